@@ -1,0 +1,56 @@
+"""Shared infrastructure: atomic writes, catalogs, the CLI root."""
+
+import json
+
+import pytest
+
+from rgtools import catalog, fileio
+from rgtools.cli import main
+from rgtools.errors import DataError
+
+
+def test_atomic_write_replaces_and_leaves_no_temp(tmp_path):
+    target = tmp_path / "a" / "b.json"
+    fileio.write_json(target, {"b": 1, "a": [1, 2]})
+    fileio.write_json(target, {"a": 2})
+    assert json.loads(target.read_text()) == {"a": 2}
+    assert [p.name for p in target.parent.iterdir()] == ["b.json"]
+
+
+def test_atomic_write_keeps_old_file_on_failure(tmp_path):
+    target = tmp_path / "x.txt"
+    fileio.write_text(target, "old")
+
+    def broken(f):
+        f.write(b"partial")
+        raise RuntimeError("boom")
+
+    with pytest.raises(RuntimeError):
+        fileio.write_with(target, broken)
+    assert target.read_text() == "old"
+    assert [p.name for p in tmp_path.iterdir()] == ["x.txt"]
+
+
+def test_canonical_json_is_order_independent():
+    assert fileio.canonical_json({"b": 1, "a": 2}) == fileio.canonical_json({"a": 2, "b": 1})
+
+
+def test_bundled_synthetic_catalog():
+    cat = catalog.bundled_catalog("synthetic")
+    assert len(cat) >= 20
+    assert cat[0].parts == ["handle", "rim", "body"]
+    assert cat[0].part_index("body") == 3
+
+
+def test_malformed_catalog_is_one_line_error(tmp_path):
+    bad = tmp_path / "catalog.json"
+    bad.write_text('{"objects": [{"id": 1}]}')
+    with pytest.raises(DataError, match="catalog.json: malformed catalog"):
+        catalog.read_catalog(bad)
+
+
+def test_cli_version(capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(["--version"])
+    assert exc.value.code in (0, None)
+    assert "rgtools" in capsys.readouterr().out
