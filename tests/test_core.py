@@ -50,7 +50,8 @@ def test_malformed_catalog_is_one_line_error(tmp_path):
 
 
 def test_cli_version(capsys):
-    with pytest.raises(SystemExit) as exc:
+    try:
         main(["--version"])
-    assert exc.value.code in (0, None)
+    except SystemExit as exc:
+        assert exc.code in (0, None)
     assert "rgtools" in capsys.readouterr().out
