@@ -29,6 +29,10 @@ class CatalogObject:
     category: str
     parts: list[str] = field(default_factory=list)
 
+    def target_name(self, part: str | None = None) -> str:
+        """The name a model must generate for this target: ``"mug"`` or ``"mug handle"``."""
+        return self.name if part is None else f"{self.name} {part}"
+
     def part_index(self, part: str) -> int:
         """1-based index of ``part`` (as stored in part-label arrays)."""
         return self.parts.index(part) + 1
