@@ -1,0 +1,180 @@
+"""Deterministic merge of reviewed instruction files.
+
+Reviews arrive as instruction files (one per reviewer, or per review round) whose records carry the reviewer's
+``status``. :func:`merge_records` combines them; the result does not depend on the order of the files or of
+their lines.
+
+Rules (in this order):
+
+1. **Same id, same record.** Every line with one ``id`` must describe the same target, kind and style and the
+   same normalised text; otherwise the id is not stable and the merge stops with a ``file:line`` error.
+2. **Decision per id.** Drafts are not reviews. Any ``rejected`` review rejects the record ("one veto");
+   otherwise one ``approved`` review approves it; a record with drafts only stays a draft. When both
+   ``approved`` and ``rejected`` occur, the id is listed as a *status conflict*.
+3. **Split.** If reviews disagree on ``split``, ``test`` wins (a held-out instruction must never leak into
+   training) and the id is listed as a *split conflict*.
+4. **Merged fields.** ``reviewer``: the reviewers of the deciding reviews, sorted, comma-separated; ``time``: the
+   latest of their times; ``note``: their distinct notes, sorted, joined with ``"; "``; ``text``: the spelling of
+   the latest deciding review (ties: by reviewer, then text).
+5. **Exact duplicates**: approved records of the same target whose normalised texts are equal but whose ids
+   differ; the smallest id is kept, the others are dropped and listed.
+6. **Near duplicates**: approved records of the same target with a token Jaccard similarity ≥ ``near_jaccard``
+   or a :class:`difflib.SequenceMatcher` ratio ≥ ``near_ratio`` of their normalised texts; listed (both kept,
+   unless ``drop_near_duplicates``, which drops the larger id).
+7. **Ambiguous texts**: the same normalised text approved for different targets; listed, both kept.
+
+Only approved records are written.
+"""
+
+from __future__ import annotations
+
+import difflib
+import logging
+from collections import defaultdict
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from rgtools.errors import DataError
+from rgtools.instructions.records import InstructionRecord, normalise_text
+
+log = logging.getLogger(__name__)
+
+Source = tuple[Path, list[tuple[int, InstructionRecord]]]
+
+
+@dataclass
+class MergeResult:
+    """Merged records plus everything a reviewer should look at."""
+
+    records: list[InstructionRecord]
+    """Approved records, sorted by id."""
+    rejected: list[str] = field(default_factory=list)
+    drafts: list[str] = field(default_factory=list)
+    status_conflicts: list[dict] = field(default_factory=list)
+    split_conflicts: list[dict] = field(default_factory=list)
+    exact_duplicates: list[dict] = field(default_factory=list)
+    near_duplicates: list[dict] = field(default_factory=list)
+    ambiguous: list[dict] = field(default_factory=list)
+
+    def report(self) -> dict:
+        """The JSON report (``rgtools instructions merge`` writes it beside the output)."""
+        return {
+            "approved": len(self.records),
+            "rejected": self.rejected,
+            "drafts": self.drafts,
+            "status_conflicts": self.status_conflicts,
+            "split_conflicts": self.split_conflicts,
+            "exact_duplicates": self.exact_duplicates,
+            "near_duplicates": self.near_duplicates,
+            "ambiguous": self.ambiguous,
+            "rule": "any rejection rejects; otherwise one approval approves; split conflicts resolve to test",
+        }
+
+
+def _content(rec: InstructionRecord) -> tuple:
+    return (rec.dataset, rec.object_id, rec.part, rec.kind, rec.style, normalise_text(rec.text))
+
+
+def token_jaccard(a: str, b: str) -> float:
+    """Jaccard similarity of the word sets of two normalised texts."""
+    sa, sb = set(a.split()), set(b.split())
+    return len(sa & sb) / len(sa | sb) if sa | sb else 1.0
+
+
+def merge_records(sources: Sequence[Source], near_jaccard: float = 0.8, near_ratio: float = 0.9,
+                  drop_near_duplicates: bool = False) -> MergeResult:
+    """Merge review files, each given as ``(path, [(line number, record), ...])`` (see module docstring)."""
+    by_id: dict[str, list[tuple[str, InstructionRecord]]] = defaultdict(list)
+    first_seen: dict[str, tuple[str, tuple]] = {}
+    # Visit sources in a fixed order so the first error reported is the same for any input order.
+    ordered = sorted(((str(p), ln, r) for p, rows in sources for ln, r in rows),
+                     key=lambda t: (t[2].id, t[0], t[1]))
+    for path, lineno, rec in ordered:
+        where = f"{path}:{lineno}"
+        content = _content(rec)
+        if rec.id in first_seen and first_seen[rec.id][1] != content:
+            other = first_seen[rec.id][0]
+            raise DataError(where, f"record {rec.id} differs from the one at {other} (same id, other target, "
+                                   "kind, style or text)")
+        first_seen.setdefault(rec.id, (where, content))
+        by_id[rec.id].append((where, rec))
+
+    result = MergeResult(records=[])
+    approved: list[InstructionRecord] = []
+    for rec_id in sorted(by_id):
+        reviews = [r for _, r in by_id[rec_id] if r.status != "draft"]
+        if not reviews:
+            result.drafts.append(rec_id)
+            continue
+        statuses = {r.status for r in reviews}
+        status = "rejected" if "rejected" in statuses else "approved"
+        if len(statuses) > 1:
+            result.status_conflicts.append({
+                "id": rec_id, "resolved": status,
+                "reviews": sorted(f"{r.reviewer or '?'}:{r.status}" for r in reviews)})
+        deciding = sorted((r for r in reviews if r.status == status), key=lambda r: (r.time, r.reviewer, r.text))
+        splits = {r.split for r in reviews}
+        split = "test" if "test" in splits else "train"
+        if len(splits) > 1:
+            result.split_conflicts.append({
+                "id": rec_id, "resolved": split,
+                "reviews": sorted(f"{r.reviewer or '?'}:{r.split}" for r in reviews)})
+        merged = deciding[-1].with_(
+            status=status, split=split,
+            reviewer=",".join(sorted({r.reviewer for r in deciding if r.reviewer})),
+            time=max(r.time for r in deciding),
+            note="; ".join(sorted({r.note for r in deciding if r.note})))
+        if status == "rejected":
+            result.rejected.append(rec_id)
+        else:
+            approved.append(merged)
+
+    approved = _drop_exact_duplicates(approved, result)
+    result.records = _flag_near_duplicates(approved, result, near_jaccard, near_ratio, drop_near_duplicates)
+    _flag_ambiguous(result.records, result)
+    log.info("merged %d ids: %d approved, %d rejected, %d drafts, %d conflicts", len(by_id), len(result.records),
+             len(result.rejected), len(result.drafts), len(result.status_conflicts) + len(result.split_conflicts))
+    return result
+
+
+def _drop_exact_duplicates(records: list[InstructionRecord], result: MergeResult) -> list[InstructionRecord]:
+    keep: dict[tuple, InstructionRecord] = {}
+    for rec in sorted(records, key=lambda r: r.id):
+        key = (rec.target, normalise_text(rec.text))
+        if key in keep:
+            result.exact_duplicates.append({"id": rec.id, "dup_of": keep[key].id})
+        else:
+            keep[key] = rec
+    return sorted(keep.values(), key=lambda r: r.id)
+
+
+def _flag_near_duplicates(records: list[InstructionRecord], result: MergeResult, near_jaccard: float,
+                          near_ratio: float, drop: bool) -> list[InstructionRecord]:
+    groups: dict[tuple, list[InstructionRecord]] = defaultdict(list)
+    for rec in records:
+        groups[rec.target].append(rec)
+    dropped: set[str] = set()
+    for target in sorted(groups, key=lambda t: (t[0], t[1], t[2] or "")):
+        group = groups[target]
+        norms = [normalise_text(r.text) for r in group]
+        for i in range(len(group)):
+            for j in range(i + 1, len(group)):
+                jac = token_jaccard(norms[i], norms[j])
+                ratio = difflib.SequenceMatcher(None, norms[i], norms[j], autojunk=False).ratio()
+                if jac >= near_jaccard or ratio >= near_ratio:
+                    result.near_duplicates.append({"id": group[j].id, "similar_to": group[i].id,
+                                                   "jaccard": round(jac, 3), "ratio": round(ratio, 3)})
+                    if drop and group[i].id not in dropped:
+                        dropped.add(group[j].id)
+    return [r for r in records if r.id not in dropped]
+
+
+def _flag_ambiguous(records: list[InstructionRecord], result: MergeResult) -> None:
+    by_text: dict[tuple, list[InstructionRecord]] = defaultdict(list)
+    for rec in records:
+        by_text[(rec.dataset, normalise_text(rec.text))].append(rec)
+    for key in sorted(by_text):
+        targets = {r.target for r in by_text[key]}
+        if len(targets) > 1:
+            result.ambiguous.append({"text": key[1], "ids": sorted(r.id for r in by_text[key])})
