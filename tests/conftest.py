@@ -6,3 +6,59 @@ os.environ.setdefault("RGTOOLS_NO_PROGRESS", "1")
 os.environ.setdefault("HF_HUB_OFFLINE", "1")
 os.environ.setdefault("TRANSFORMERS_OFFLINE", "1")
 os.environ.setdefault("MPLBACKEND", "Agg")
+
+
+import pytest  # noqa: E402
+
+
+@pytest.fixture(scope="session")
+def tiny_graspnet_root(tmp_path_factory):
+    """A tiny GraspNet-1Billion root written with rgtools.graspnet's writers (treat as read-only; copy it
+    before planting problems). 2 scenes × 2 cameras × 3 frames of 24×32 px, objects 0 and 2 (boxes),
+    full 300×12×4 grasp grids with 3 and 5 points, consistent poses (C_0 = I, static scene)."""
+    from types import SimpleNamespace
+
+    import numpy as np
+    import trimesh
+    from scipy.spatial.transform import Rotation
+
+    from rgtools import graspnet as g
+
+    root = tmp_path_factory.mktemp("graspnet") / "root"
+    rng = np.random.default_rng(0)
+    obj_ids, num_points, scene_ids, num_frames = [0, 2], {0: 3, 2: 5}, [0, 1], 3
+    K = np.array([[100.0, 0, 16], [0, 100.0, 12], [0, 0, 1]])
+    for o in obj_ids:
+        box = trimesh.creation.box((0.05, 0.04, 0.03))
+        g.write_model(root, o, trimesh.Trimesh(box.vertices + 0.01 * o, box.faces, process=False))
+        n = num_points[o]
+        g.write_grasp_label(root, o, rng.random((n, 3)), rng.random((n, 300, 12, 4, 3)),
+                            rng.choice([-1.0, 0.1, 0.4, 1.0], (n, 300, 12, 4)), rng.random((n, 300, 12, 4)) < 0.3)
+        g.write_part_ground_truth(root, o, np.arange(len(box.faces)) % 3, ["lid", "side"])
+    for s in scene_ids:
+        g.write_object_id_list(g.object_id_list_path(root, s), obj_ids)
+        g.write_rs_wrt_kn(g.rs_wrt_kn_path(root, s), np.tile(np.eye(4), (num_frames, 1, 1)))
+        g.write_collision_labels(root, s, [rng.random((num_points[o], 300, 12, 4)) < 0.5 for o in obj_ids])
+        T_table_obj = np.tile(np.eye(4), (len(obj_ids), 1, 1))
+        T_table_obj[:, :3, :3] = Rotation.random(len(obj_ids), random_state=s).as_matrix()
+        T_table_obj[:, :3, 3] = rng.uniform(-0.2, 0.2, (len(obj_ids), 3))
+        for cam in g.CAMERAS:
+            T_table_cam = np.tile(np.eye(4), (num_frames, 1, 1))
+            T_table_cam[:, :3, :3] = Rotation.random(num_frames, random_state=7).as_matrix()
+            T_table_cam[:, :3, 3] = rng.uniform(-0.5, 0.5, (num_frames, 3))
+            g.write_camK(g.camera_file(root, s, cam, "camK"), K)
+            g.write_camera_poses(g.camera_file(root, s, cam, "camera_poses"),
+                                 np.linalg.inv(T_table_cam[0]) @ T_table_cam)
+            g.write_cam0_wrt_table(g.camera_file(root, s, cam, "cam0_wrt_table"), T_table_cam[0])
+            for a in range(num_frames):
+                X = np.linalg.inv(T_table_cam[a]) @ T_table_obj
+                g.write_rgb(g.frame_path(root, s, cam, "rgb", a), rng.integers(0, 256, (24, 32, 3), dtype=np.uint8))
+                g.write_depth(g.frame_path(root, s, cam, "depth", a),
+                              rng.integers(0, 3000, (24, 32)).astype(np.uint16))
+                g.write_label(g.frame_path(root, s, cam, "label", a),
+                              rng.choice([0] + [o + 1 for o in obj_ids], (24, 32)))
+                g.write_meta(g.frame_path(root, s, cam, "meta", a), X, obj_ids, K)
+                g.write_annotation(g.frame_path(root, s, cam, "annotations", a), obj_ids, X)
+                g.write_rect_labels(g.frame_path(root, s, cam, "rect", a), rng.random((5, 7)))
+    return SimpleNamespace(root=root, obj_ids=obj_ids, num_points=num_points, scene_ids=scene_ids,
+                           num_frames=num_frames, K=K, image_size=(32, 24))
