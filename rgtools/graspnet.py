@@ -1345,6 +1345,10 @@ class _Checker:
             return self.grids[obj_id]
         path = grasp_label_path(self.root, obj_id)
         grid = None
+        if not path.is_file():
+            self.add("error", path, "missing file (expected the object's grasp labels)")
+            self.grids[obj_id] = None
+            return None
         headers = self.guard(npz_headers, path)
         if headers is not None:
             num_before = len(self.problems)
@@ -1664,11 +1668,7 @@ def check_root(cfg: CheckConfig) -> CheckReport:
         else:
             checker.add("error", model_dir(root, obj_id), "missing model folder (object used by a scene)")
     for obj_id in progress.track(sorted(label_ids), desc="grasp labels", unit="object"):
-        path = grasp_label_path(root, obj_id)
-        if not path.is_file():
-            checker.add("error", path, "missing file (expected the object's grasp labels)")
-        else:
-            checker.grasp_grid(obj_id)
+        checker.grasp_grid(obj_id)
     for obj_id in sorted(gt_ids):
         checker.check_part_gt(obj_id)
     if cfg.scenes is None:
