@@ -32,8 +32,11 @@ from typing import Any
 import numpy as np
 from scipy.spatial import cKDTree
 
-from rgtools import fileio
+from rgtools import fileio, graspnet, grasps
+from rgtools import parts as parts_mod
+from rgtools.catalog import catalog_for_root
 from rgtools.errors import ConfigError, DataError
+from rgtools.progress import track
 from rgtools.workspace import Workspace
 
 log = logging.getLogger(__name__)
@@ -383,11 +386,6 @@ def run_assign(cfg: AssignConfig) -> AssignReport:
     Objects without usable part labels (none, or not approved / auto) are listed in the report and
     logged; they stay usable at object level. Up-to-date objects are skipped unless ``cfg.force``.
     """
-    from rgtools import graspnet, grasps
-    from rgtools import parts as parts_mod
-    from rgtools.catalog import catalog_for_root
-    from rgtools.progress import track
-
     cfg.validate()
     ws = Workspace.for_root(cfg.root, cfg.workspace)
     catalog = catalog_for_root(cfg.root)

@@ -39,8 +39,12 @@ from typing import Any
 import numpy as np
 from scipy.spatial import cKDTree
 
-from rgtools import fileio
+from rgtools import fileio, graspnet, parts
+from rgtools.assign import load_assignment
 from rgtools.errors import ConfigError, DataError
+from rgtools.graspnet import CAMERAS, read_grasp_label
+from rgtools.grasps import OBJECT_ID, grasps_to_rects, object_grasps
+from rgtools.progress import bar
 from rgtools.workspace import Workspace
 
 log = logging.getLogger(__name__)
@@ -467,8 +471,6 @@ def project_frame(label: np.ndarray, K: np.ndarray, obj_ids: Sequence[int], pose
     -------
     FrameLabels
     """
-    from rgtools.grasps import OBJECT_ID, grasps_to_rects
-
     label = np.asarray(label)
     obj_ids = np.asarray(obj_ids, np.int64).reshape(-1)
     poses = np.asarray(poses, np.float64).reshape(-1, 4, 4)
@@ -561,8 +563,6 @@ class ProjectConfig:
     """Re-run frames that are up to date."""
 
     def validate(self) -> None:
-        from rgtools.graspnet import CAMERAS
-
         if not Path(self.root).is_dir():
             raise ConfigError(f"--root {self.root}: expected a dataset folder, found none")
         if not (0 < self.fric_thresh <= 10):
@@ -622,8 +622,6 @@ def _init_worker(inputs: _Inputs) -> None:
 
 
 def _grasp_label(obj_id: int):
-    from rgtools.graspnet import read_grasp_label
-
     cache: OrderedDict = _worker["labels"]
     if obj_id not in cache:
         cache[obj_id] = read_grasp_label(_worker["inputs"].root, obj_id, collision=False)
@@ -634,8 +632,6 @@ def _grasp_label(obj_id: int):
 
 
 def _assignment(obj_id: int):
-    from rgtools.assign import load_assignment
-
     inputs: _Inputs = _worker["inputs"]
     if obj_id not in inputs.assign_paths:
         return None
@@ -645,8 +641,6 @@ def _assignment(obj_id: int):
 
 
 def _scene_collisions(scene_id: int) -> tuple[list[int], list[np.ndarray] | None]:
-    from rgtools import graspnet
-
     cached_scene, value = _worker["collisions"]
     if cached_scene != scene_id:
         root = _worker["inputs"].root
@@ -666,8 +660,6 @@ def frame_grasps(scene_id: int, obj_ids: Sequence[int], poses: np.ndarray,
     grasps : (G, 17) float32
     grasp_parts : (G,) int16
     """
-    from rgtools.grasps import object_grasps
-
     inputs: _Inputs = _worker["inputs"]
     scene_ids, collisions = _scene_collisions(scene_id)
     out_grasps, out_parts = [], []
@@ -680,7 +672,7 @@ def frame_grasps(scene_id: int, obj_ids: Sequence[int], poses: np.ndarray,
         if collisions is not None and obj_id in scene_ids:
             collision = collisions[scene_ids.index(obj_id)]
         g, index = object_grasps(label, pose, collision, fric_coef_thresh=inputs.fric_thresh, obj_id=obj_id,
-                                 return_index=True)
+                                 return_label_index=True)
         assignment = _assignment(obj_id)
         parts = assignment.parts_of(index) if assignment is not None else np.zeros(len(g), np.int16)
         out_grasps.append(np.asarray(g, np.float32))
@@ -696,8 +688,6 @@ def _frame_seed(scene_id: int, camera: str, ann_id: int) -> int:
 
 def _run_frame(task: tuple[int, str, int, str]) -> bool:
     """Project one frame in a worker; returns False when it was up to date."""
-    from rgtools import graspnet
-
     scene_id, camera, ann_id, out = task
     inputs: _Inputs = _worker["inputs"]
     root = inputs.root
@@ -719,8 +709,6 @@ def _run_frame(task: tuple[int, str, int, str]) -> bool:
 
 def load_part_models(root: str | Path, ws: Workspace, obj_ids: Sequence[int]) -> dict[int, PartModel]:
     """Part models of the objects with usable part labels (approved or auto)."""
-    from rgtools import graspnet, parts
-
     models: dict[int, PartModel] = {}
     for obj_id in obj_ids:
         obj = parts.load_object_parts(ws, obj_id)
@@ -759,8 +747,6 @@ def _inputs_hash(settings: dict[str, Any], models: Mapping[int, PartModel], assi
 def list_frame_tasks(root: str | Path, scenes: Sequence[int] | None = None,
                      cameras: Sequence[str] | None = None) -> list[tuple[int, str, int]]:
     """(scene_id, camera, ann_id) of every frame of a root (optionally a subset of scenes / cameras)."""
-    from rgtools import graspnet
-
     scene_ids = graspnet.list_scenes(root) if scenes is None else sorted(scenes)
     tasks = []
     for scene_id in scene_ids:
@@ -775,9 +761,6 @@ def run_project(cfg: ProjectConfig) -> ProjectReport:
 
     Resumable: a frame file written with the same settings hash is skipped (``cfg.force`` re-runs it).
     """
-    from rgtools import graspnet
-    from rgtools.progress import bar
-
     cfg.validate()
     ws = Workspace.for_root(cfg.root, cfg.workspace)
     root = Path(cfg.root)

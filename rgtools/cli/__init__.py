@@ -21,6 +21,7 @@ from rgtools.errors import RgtoolsError
 #: Stage modules in pipeline order; each adds its commands to the app.
 STAGES: list[str] = [
     "rgtools.cli.check",
+    "rgtools.cli.pipeline",
     "rgtools.cli.export",
 ]
 
