@@ -1490,7 +1490,7 @@ class _Checker:
                 if ann_id not in present[kind]:
                     self.add("error", frame_path(self.root, scene_id, camera, kind, ann_id),
                              f"missing file (frame {ann_id} of {camera})")
-            size = self.check_images(scene_id, camera, ann_id, present, size)
+            size = self.check_images(scene_id, camera, ann_id, present, size, obj_ids)
             xml_ids, xml_poses = self.check_annotation(scene_id, camera, ann_id, present, obj_ids)
             meta = self.check_meta(scene_id, camera, ann_id, present, xml_ids, xml_poses)
             if present["rect"] and ann_id not in present["rect"]:
@@ -1510,7 +1510,7 @@ class _Checker:
             del meta
 
     def check_images(self, scene_id: int, camera: str, ann_id: int, present: dict[str, set[int]],
-                     size: tuple[int, int] | None) -> tuple[int, int] | None:
+                     size: tuple[int, int] | None, obj_ids: np.ndarray | None) -> tuple[int, int] | None:
         specs = {"rgb": ({8}, {2}, "8-bit RGB"), "depth": ({16}, {0}, "16-bit grayscale"),
                  "label": ({8, 16}, {0}, "8- or 16-bit grayscale")}
         readers = {"rgb": read_rgb, "depth": read_depth, "label": read_label}
@@ -1531,7 +1531,12 @@ class _Checker:
             elif (w, h) != size:
                 self.add("error", path, f"image is {w}×{h}, other images of this camera are {size[0]}×{size[1]}")
             if self.cfg.deep:
-                self.guard(readers[kind], path)
+                img = self.guard(readers[kind], path)
+                if kind == "label" and img is not None and obj_ids is not None:
+                    extra = np.setdiff1d(np.unique(img), np.concatenate([[0], obj_ids + 1]))
+                    if extra.size:
+                        self.add("error", path, f"label values {extra.tolist()[:5]} are not obj_id + 1 of any "
+                                                "object in object_id_list.txt")
         return size
 
     def check_annotation(self, scene_id: int, camera: str, ann_id: int, present: dict[str, set[int]],

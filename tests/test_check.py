@@ -136,11 +136,14 @@ def test_cls_indexes_mismatch_and_deep_decoding(root):
     data = bytearray(label.read_bytes())
     data[40:60] = b"\x00" * 20
     label.write_bytes(bytes(data))
+    g.write_label(g.frame_path(root, 1, "realsense", "label", 0), np.full((24, 32), 9))
     fast = check(root)
     assert fast.ok
     deep = check(root, deep=True)
     assert "cls_indexes - 1 = [0, 3]" in problems_at(deep, "scenes/scene_0000/realsense/meta/0000.mat")[0]
     assert problems_at(deep, "scenes/scene_0001/kinect/label/0001.png") == ["corrupt PNG (the decoder failed)"]
+    assert problems_at(deep, "scenes/scene_0001/realsense/label/0000.png") == [
+        "label values [9] are not obj_id + 1 of any object in object_id_list.txt"]
 
 
 def test_optional_and_compatibility_findings(root):
