@@ -40,6 +40,8 @@ import logging
 import numpy as np
 from scipy import ndimage
 
+from rgtools.grasps import rect_from_center_angle
+
 log = logging.getLogger(__name__)
 
 #: Jaw openings (pixels) are divided by this for the width map and multiplied by it when decoding.
@@ -242,14 +244,5 @@ def maps_to_rects(quality: np.ndarray, cos: np.ndarray, sin: np.ndarray, width: 
     r, c = peaks[:, 0], peaks[:, 1]
     theta = 0.5 * np.arctan2(smooth(sin, sigma_angle)[r, c], smooth(cos, sigma_angle)[r, c])
     opening = decode_width(smooth(width, sigma_width)[r, c]).astype(np.float64)
-    cx, cy = c.astype(np.float64), r.astype(np.float64)
-    rects = np.empty((len(peaks), 7), dtype=np.float32)
-    rects[:, 0] = cx
-    rects[:, 1] = cy
-    rects[:, 2] = cx + 0.5 * opening * np.cos(theta)
-    rects[:, 3] = cy + 0.5 * opening * np.sin(theta)
-    rects[:, 4] = height_ratio * opening
-    rects[:, 5] = q[r, c]
-    rects[:, 6] = obj_id
-    return rects
+    return rect_from_center_angle(c, r, theta, opening, height_ratio * opening, score=q[r, c], obj_id=obj_id)
 
