@@ -1,0 +1,320 @@
+"""Scene grasps of one frame from per-object grasp labels (graspnetAPI ``loadGrasp(format='6d')``).
+
+For each object with pose ``X = T_cam←obj`` and labels over (point, view, angle, depth):
+
+- keep ``0 < μ ≤ fric_coef_thresh`` and not in collision in this scene,
+- ``t = X·p`` (the label point in the camera frame), ``R = X_R · R_template[view, angle]``,
+- row = ``[1.1 − μ, width, 0.02, depth, R.ravel(), t, obj_id]``,
+
+rows in C order over (point, view, angle, depth), objects in the order given. The output is float32 and is
+filled in place object after object (it grows with ``ndarray.resize``), so at any time only the output and
+one object's labels are held.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Protocol
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from rgtools.errors import DataError
+from rgtools.grasps.columns import (
+    DEFAULT_FRIC_COEF_THRESH,
+    DEPTH,
+    GRASP_ARRAY_LEN,
+    GRASP_HEIGHT,
+    HEIGHT,
+    OBJECT_ID,
+    ROTATION,
+    SCORE,
+    SCORE_BASE,
+    TRANSLATION,
+    WIDTH,
+)
+from rgtools.grasps.groups import GraspGroup
+from rgtools.grasps.rotations import generate_views, template_rotations, viewpoint_to_matrix
+
+log = logging.getLogger(__name__)
+
+_SELECT_CHUNK = 1 << 16
+"""Candidates per chunk when masking (keeps temporaries in cache)."""
+_FILL_CHUNK = 1 << 14
+"""Output rows per chunk when filling."""
+ANGLE_TOLERANCE = 1e-5
+"""Radians: an offsets angle this close to k·π/A uses the cached template rotation."""
+
+
+class GraspLabelArrays(Protocol):
+    """What :func:`object_grasps` reads from a label (``rgtools.graspnet.GraspLabel`` fits)."""
+
+    points: np.ndarray
+    """(Np, 3) float: grasp points, metres, object frame."""
+    offsets: np.ndarray
+    """(Np, V, A, D, 3) float: in-plane angle (rad), depth (m), width (m)."""
+    scores: np.ndarray
+    """(Np, V, A, D) float: friction coefficient μ (lower is better, −1 = no force closure)."""
+
+
+def _check_label(label: GraspLabelArrays, collision: np.ndarray | None) -> tuple[int, int, int, int]:
+    scores = label.scores
+    if scores.ndim != 4:
+        raise ValueError(f"label scores must be (Np, V, A, D), found shape {scores.shape}")
+    shape = scores.shape
+    if label.points.shape != (shape[0], 3):
+        raise ValueError(f"label points must be ({shape[0]}, 3), found shape {label.points.shape}")
+    if label.offsets.shape != (*shape, 3):
+        raise ValueError(f"label offsets must be {(*shape, 3)}, found shape {label.offsets.shape}")
+    if collision is not None and collision.shape != shape:
+        raise ValueError(f"collision must have the label shape {shape}, found shape {collision.shape}")
+    return shape  # type: ignore[return-value]
+
+
+def select_label_grasps(
+    scores: np.ndarray,
+    collision: np.ndarray | None = None,
+    fric_coef_thresh: float = DEFAULT_FRIC_COEF_THRESH,
+) -> np.ndarray:
+    """Flat indices of the label entries kept by ``0 < μ ≤ fric_coef_thresh`` and ``~collision``.
+
+    Parameters
+    ----------
+    scores : (Np, V, A, D) float
+        Friction coefficients μ.
+    collision : (Np, V, A, D) bool or None
+        True = the grasp collides in this scene. None keeps all.
+    fric_coef_thresh : float
+        Compared in the dtype of ``scores`` (as graspnetAPI does).
+
+    Returns
+    -------
+    flat : (M,) int64
+        Ascending C-order flat indices into ``scores`` (point, view, angle, depth).
+    """
+    mu = np.ascontiguousarray(scores).reshape(-1)
+    coll = None if collision is None else np.ascontiguousarray(collision, dtype=bool).reshape(-1)
+    if coll is not None and coll.size != mu.size:
+        raise ValueError(f"collision must have {mu.size} entries like scores, found {coll.size}")
+    chunk = min(_SELECT_CHUNK, max(mu.size, 1))
+    keep = np.empty(chunk, dtype=bool)
+    positive = np.empty(chunk, dtype=bool)
+    parts = []
+    for start in range(0, mu.size, chunk):
+        stop = min(start + chunk, mu.size)
+        m, p, s = keep[: stop - start], positive[: stop - start], mu[start:stop]
+        np.less_equal(s, fric_coef_thresh, out=m)
+        np.greater(s, 0, out=p)
+        np.logical_and(m, p, out=m)
+        if coll is not None:
+            np.greater(m, coll[start:stop], out=m)  # m & ~collision
+        idx = np.flatnonzero(m)
+        idx += start
+        parts.append(idx)
+    return np.concatenate(parts) if parts else np.zeros(0, dtype=np.int64)
+
+
+def _fill_rows(
+    out: np.ndarray, flat: np.ndarray, label: GraspLabelArrays, pose: np.ndarray, obj_id: int
+) -> None:
+    """Write the rows of the label entries ``flat`` into ``out`` (len(flat), 17)."""
+    num_points, num_views, num_angles, num_depths = label.scores.shape
+    per_point = num_views * num_angles * num_depths
+    x_rot = pose[:3, :3].astype(np.float64)
+    x_t = pose[:3, 3].astype(np.float64)
+    templates = template_rotations(num_views, num_angles).reshape(-1, 3, 3)
+    # One row per (view, angle) with everything that does not vary per label entry; each output row starts
+    # as a copy of its template row (a fast whole-row take), then gets its own score, width, depth and point.
+    row_templates = np.zeros((len(templates), GRASP_ARRAY_LEN), dtype=np.float32)
+    row_templates[:, ROTATION] = np.matmul(x_rot, templates).reshape(-1, 9)  # camera frame
+    row_templates[:, HEIGHT] = GRASP_HEIGHT
+    row_templates[:, OBJECT_ID] = obj_id
+    points = (np.asarray(label.points, dtype=np.float64) @ x_rot.T + x_t).astype(np.float32)
+    offsets = np.ascontiguousarray(label.offsets).reshape(-1, 3)
+    mu = np.ascontiguousarray(label.scores).reshape(-1)
+    grid_angles = (np.arange(num_angles) * (np.pi / num_angles)).astype(offsets.dtype)
+    num_view_angles = num_views * num_angles
+    views = None
+    for start in range(0, len(flat), _FILL_CHUNK):
+        f = flat[start : start + _FILL_CHUNK]
+        rows = out[start : start + len(f)]
+        point_idx = f // per_point
+        view_angle = f // num_depths  # (point·V + view)·A + angle
+        view_angle -= point_idx * num_view_angles  # view·A + angle
+        np.take(row_templates, view_angle, axis=0, out=rows, mode="clip")
+        np.subtract(SCORE_BASE, np.take(mu, f), out=rows[:, SCORE])
+        off = np.take(offsets, f, axis=0)
+        rows[:, WIDTH] = off[:, 2]
+        rows[:, DEPTH] = off[:, 1]
+        rows[:, TRANSLATION] = np.take(points, point_idx, axis=0)
+        # The rotation uses the offsets' angle. Labels store k·π/A there, which the template has; any other
+        # angle is computed directly.
+        angle = off[:, 0]
+        angle -= np.take(grid_angles, view_angle % num_angles)
+        off_grid = np.flatnonzero(np.abs(angle) > ANGLE_TOLERANCE)
+        if off_grid.size:
+            if views is None:
+                views = generate_views(num_views)
+            towards = -views[view_angle[off_grid] // num_angles]
+            angles = np.take(offsets, f[off_grid], axis=0)[:, 0].astype(np.float64)
+            direct = viewpoint_to_matrix(towards, angles)
+            rows[off_grid, ROTATION] = np.matmul(x_rot, direct).astype(np.float32).reshape(-1, 9)
+
+
+def object_grasps(
+    label: GraspLabelArrays,
+    pose: ArrayLike,
+    collision: np.ndarray | None = None,
+    fric_coef_thresh: float = DEFAULT_FRIC_COEF_THRESH,
+    obj_id: int = -1,
+    return_label_index: bool = False,
+) -> np.ndarray | tuple[np.ndarray, np.ndarray]:
+    """6D grasps of one object in the camera frame.
+
+    Parameters
+    ----------
+    label : GraspLabelArrays
+        ``points (Np, 3)``, ``offsets (Np, V, A, D, 3)``, ``scores (Np, V, A, D)`` (e.g.
+        ``rgtools.graspnet.read_grasp_label``); its self-collision flags are not used (as in graspnetAPI).
+    pose : (4, 4) float
+        ``T_cam←obj`` of this frame.
+    collision : (Np, V, A, D) bool or None
+        Scene collision flags of this object; None keeps all.
+    fric_coef_thresh : float
+        Keep ``0 < μ ≤ fric_coef_thresh``.
+    obj_id : int
+        Written into the object-id column.
+    return_label_index : bool
+        Also return each row's flat index into the label arrays.
+
+    Returns
+    -------
+    grasps : (M, 17) float32
+        Rows in C order over (point, view, angle, depth).
+    label_index : (M,) int64, only with ``return_label_index``
+        ``np.ravel_multi_index((point, view, angle, depth), scores.shape)`` of each row.
+    """
+    collision = None if collision is None else np.asarray(collision)
+    _check_label(label, collision)
+    pose = _check_pose(pose)
+    flat = select_label_grasps(label.scores, collision, fric_coef_thresh)
+    grasps = np.empty((len(flat), GRASP_ARRAY_LEN), dtype=np.float32)
+    _fill_rows(grasps, flat, label, pose, obj_id)
+    return (grasps, flat) if return_label_index else grasps
+
+
+def _check_pose(pose: ArrayLike) -> np.ndarray:
+    pose = np.asarray(pose, dtype=np.float64)
+    if pose.shape != (4, 4):
+        raise ValueError(f"pose must be (4, 4), found shape {pose.shape}")
+    return pose
+
+
+SceneObject = tuple[int, GraspLabelArrays, ArrayLike, "np.ndarray | None"]
+"""``(obj_id, label, pose T_cam←obj (4, 4), collision (Np, V, A, D) bool or None)``."""
+
+
+def scene_grasps(
+    objects: Iterable[SceneObject],
+    fric_coef_thresh: float = DEFAULT_FRIC_COEF_THRESH,
+    return_label_index: bool = False,
+) -> GraspGroup | tuple[GraspGroup, np.ndarray]:
+    """Concatenated :func:`object_grasps` of a stream of objects, holding one object's labels at a time.
+
+    Parameters
+    ----------
+    objects : iterable of (obj_id, label, pose, collision)
+        Consumed lazily; pass a generator that reads each label when asked so that only one is in memory.
+    fric_coef_thresh : float
+    return_label_index : bool
+        Also return, per row, the flat index of the grasp in its object's label arrays.
+
+    Returns
+    -------
+    grasps : GraspGroup
+        (M, 17) float32, objects in the order given.
+    label_index : (M,) int64, only with ``return_label_index``
+        See :func:`object_grasps`; the object is the row's object-id column.
+    """
+    out = np.empty((0, GRASP_ARRAY_LEN), dtype=np.float32)
+    index = np.empty(0, dtype=np.int64)
+    for item in objects:
+        obj_id, label, pose, collision = item
+        del item
+        collision = None if collision is None else np.asarray(collision)
+        _check_label(label, collision)
+        flat = select_label_grasps(label.scores, collision, fric_coef_thresh)
+        start = len(out)
+        # ndarray.resize reallocates in place (mremap for large blocks): no second copy of the output.
+        out.resize((start + len(flat), GRASP_ARRAY_LEN), refcheck=False)
+        _fill_rows(out[start:], flat, label, _check_pose(pose), int(obj_id))
+        if return_label_index:
+            index.resize(start + len(flat), refcheck=False)
+            index[start:] = flat
+        log.debug("object %d: %d grasps", obj_id, len(flat))
+        del label, collision, flat  # drop this object's labels before the next one is read
+    group = GraspGroup(out)
+    return (group, index) if return_label_index else group
+
+
+def load_scene_grasps(
+    root: str | Path,
+    scene_id: int,
+    camera: str,
+    ann_id: int,
+    fric_coef_thresh: float = DEFAULT_FRIC_COEF_THRESH,
+    obj_ids: Iterable[int] | None = None,
+    return_label_index: bool = False,
+) -> GraspGroup | tuple[GraspGroup, np.ndarray]:
+    """Scene grasps of one frame of a GraspNet-1Billion root (graspnetAPI ``loadGrasp(format='6d')``).
+
+    Reads the frame's annotation (object ids and ``T_cam←obj``), the scene's collision labels (object ``i``
+    of the annotation pairs with ``arr_i``, as in graspnetAPI) and each object's grasp label in turn.
+
+    Parameters
+    ----------
+    root : path
+        Dataset root.
+    scene_id, camera, ann_id
+        The frame (``camera`` is ``"kinect"`` or ``"realsense"``).
+    fric_coef_thresh : float
+        Keep ``0 < μ ≤ fric_coef_thresh``.
+    obj_ids : iterable of int or None
+        Only these objects (others in the frame are skipped); None = all.
+    return_label_index : bool
+        Also return each row's flat (point, view, angle, depth) index into its object's label arrays.
+
+    Returns
+    -------
+    grasps : GraspGroup
+        (M, 17) float32, camera frame of the frame, objects in annotation order.
+    label_index : (M,) int64, only with ``return_label_index``
+    """
+    from rgtools import graspnet  # the format module; imported here so the maths never needs it
+
+    frame_obj_ids, poses = graspnet.read_annotation(root, scene_id, camera, ann_id)
+    collisions = graspnet.read_collision_labels(root, scene_id)
+    if len(collisions) < len(frame_obj_ids):
+        raise DataError(
+            graspnet.collision_label_path(root, scene_id),
+            f"{len(collisions)} collision arrays for the {len(frame_obj_ids)} objects of frame {ann_id}",
+        )
+    wanted = None if obj_ids is None else {int(i) for i in obj_ids}
+
+    def objects():
+        for i, obj_id in enumerate(np.asarray(frame_obj_ids).tolist()):
+            if wanted is not None and obj_id not in wanted:
+                continue
+            label = graspnet.read_grasp_label(root, obj_id)
+            if collisions[i].shape != label.scores.shape:
+                raise DataError(
+                    graspnet.collision_label_path(root, scene_id),
+                    f"arr_{i} has shape {collisions[i].shape}, expected {label.scores.shape} "
+                    f"like the grasp label of object {obj_id}",
+                )
+            yield obj_id, label, poses[i], collisions[i]
+            del label
+
+    return scene_grasps(objects(), fric_coef_thresh, return_label_index)
