@@ -62,3 +62,24 @@ def tiny_graspnet_root(tmp_path_factory):
                 g.write_rect_labels(g.frame_path(root, s, cam, "rect", a), rng.random((5, 7)))
     return SimpleNamespace(root=root, obj_ids=obj_ids, num_points=num_points, scene_ids=scene_ids,
                            num_frames=num_frames, K=K, image_size=(32, 24))
+
+
+@pytest.fixture(scope="session")
+def tiny_shards(tmp_path_factory):
+    """Exported training shards (treat as read-only): 4 scenes × 3 frames of 64×48 px from the export
+    tests' in-memory source (objects 0 "mug" with parts handle/body and 3 "box"), paper split (scenes
+    0–2 train, 3 test), 2 frames per shard, approved train and test instructions for every target × style.
+    ``path`` is the export folder (pass it to ``rgtools.data.ReasoningGraspDataset``)."""
+    from types import SimpleNamespace
+
+    from test_export_support import FakeSource, write_instruction_file
+
+    from rgtools.export import ExportConfig, export
+
+    base = tmp_path_factory.mktemp("shards")
+    (base / "root").mkdir()
+    instructions = write_instruction_file(base)
+    config = ExportConfig(root=base / "root", out=base / "shards", instructions=[instructions],
+                          executor="serial", frames_per_shard=2)
+    manifest = export(config, source=FakeSource())
+    return SimpleNamespace(path=config.out, manifest=manifest, instructions=instructions, source=FakeSource())

@@ -1,0 +1,195 @@
+"""Tests of rgtools.data: expansion, crops and maps, decoding, splits, scenarios, shuffling, DDP/workers."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+torch = pytest.importorskip("torch")
+
+from rgtools.data import (  # noqa: E402
+    ReasoningGraspDataset,
+    collate,
+    crop_square,
+    crop_transform,
+    rects_to_crop,
+    workspace_square,
+)
+from rgtools.errors import ConfigError  # noqa: E402
+from rgtools.export import FrameId  # noqa: E402
+from rgtools.maps import rects_to_maps  # noqa: E402
+
+
+def _frame_of(tiny_shards, key: str):
+    s, cam, a = key.split("_")
+    return tiny_shards.source.load(FrameId(int(s[1:]), cam, int(a)))
+
+
+def test_expands_every_target_and_instruction_of_the_split(tiny_shards):
+    for split in ("train", "test"):
+        ds = ReasoningGraspDataset(tiny_shards.path, split=split, image_size=32)
+        samples = list(ds)
+        assert len(samples) == tiny_shards.manifest["counts"][split]["samples"] == ds.count()
+        ids = {(s["key"], s["obj_id"], s["part"], s["instruction_id"]) for s in samples}
+        assert len(ids) == len(samples)
+        assert {s["instruction"].split()[0] for s in samples} == {split}  # texts start with their split
+        assert {s["scenario"] for s in samples} == {"object/explicit", "object/implicit", "part/explicit",
+                                                    "part/implicit"}
+
+
+def test_sample_fields_shapes_and_dtypes(tiny_shards):
+    sample = next(iter(ReasoningGraspDataset(tiny_shards.path, image_size=40)))
+    assert sample["rgb"].shape == (3, 40, 40) and sample["rgb"].dtype == torch.float32
+    assert 0.0 <= float(sample["rgb"].min()) and float(sample["rgb"].max()) <= 1.0
+    assert sample["depth"].shape == (1, 40, 40) and sample["maps"].shape == (4, 40, 40)
+    assert sample["rects"].ndim == 2 and sample["rects"].shape[1] == 7
+    assert sample["bbox"].shape == (4,) and sample["crop"].shape == (3,)
+    for key in ("instruction", "instruction_id", "kind", "style", "level", "scenario", "target_name", "key"):
+        assert isinstance(sample[key], str)
+    assert isinstance(sample["obj_id"], int)
+
+
+def test_depth_is_metres_from_16_bit_png(tiny_shards):
+    sample = next(iter(ReasoningGraspDataset(tiny_shards.path, image_size=32)))
+    frame = _frame_of(tiny_shards, sample["key"])
+    x0, y0, side = workspace_square(frame.inst, 0.1)
+    expected = crop_square(frame.depth, x0, y0, side, 32, nearest=True).astype(np.float32) / 1000.0
+    np.testing.assert_allclose(sample["depth"][0].numpy(), expected, rtol=1e-6)
+    assert float(sample["depth"].max()) > 0.255  # would saturate at 255 mm with an 8-bit decode
+
+
+def test_rects_bbox_and_maps_are_in_crop_pixels(tiny_shards):
+    size = 48
+    for sample in ReasoningGraspDataset(tiny_shards.path, image_size=size):
+        frame = _frame_of(tiny_shards, sample["key"])
+        x0, y0, scale = sample["crop"].tolist()
+        rects = sample["rects"].numpy()
+        select = frame.rects[:, 6] == sample["obj_id"]
+        if sample["part"] is not None:
+            select &= frame.rect_parts == {"handle": 1, "body": 2}[sample["part"]]
+        back = rects.copy()
+        back[:, [0, 2]] = back[:, [0, 2]] / scale + x0
+        back[:, [1, 3]] = back[:, [1, 3]] / scale + y0
+        back[:, 4] /= scale
+        np.testing.assert_allclose(back, frame.rects[select], atol=1e-3)
+        np.testing.assert_array_equal(sample["maps"].numpy(), rects_to_maps(rects, size))
+        bx0, by0, bx1, by1 = sample["bbox"].tolist()
+        assert 0 <= bx0 < bx1 <= size and 0 <= by0 < by1 <= size
+        assert np.all((rects[:, 0] >= bx0) & (rects[:, 0] <= bx1) & (rects[:, 1] >= by0) & (rects[:, 1] <= by1))
+
+
+def test_crop_geometry_matches_opencv_resize():
+    img = np.zeros((60, 80), np.uint8)
+    img[30, 50] = 255
+    x0, y0, side = 20, 10, 40
+    crop = crop_transform(x0, y0, side, 20)
+    out = crop_square(img, x0, y0, side, 20, nearest=True)
+    r, c = np.argwhere(out == 255)[0]
+    point = rects_to_crop(np.array([[50, 30, 51, 30, 2, 1, 0]], np.float32), crop)[0]
+    assert abs(point[0] - c) <= 0.5 and abs(point[1] - r) <= 0.5
+
+
+def test_workspace_square_pads_and_stays_inside():
+    mask = np.zeros((100, 200), np.uint8)
+    mask[40:60, 10:50] = 1
+    x0, y0, side = workspace_square(mask, 0.1)
+    assert side == 48 and x0 >= 0 and y0 >= 0 and x0 + side <= 200 and y0 + side <= 100
+    assert x0 <= 10 and x0 + side >= 50 and y0 <= 40 and y0 + side >= 60
+    tall = np.ones((10, 10), np.uint8)
+    x0, y0, side = workspace_square(tall, 0.5)
+    assert side == 20 and (x0, y0) == (-5, -5)  # larger than the image: centred, padded
+
+
+def test_scenarios_filter(tiny_shards):
+    ds = ReasoningGraspDataset(tiny_shards.path, scenarios=["part/implicit"], image_size=32)
+    samples = list(ds)
+    assert samples and {s["scenario"] for s in samples} == {"part/implicit"}
+    assert all(s["part"] in ("handle", "body") and s["style"] == "implicit" for s in samples)
+    assert len(samples) == ds.count() == tiny_shards.manifest["counts"]["train"]["samples_by_scenario"]["part/implicit"]
+    with pytest.raises(ConfigError, match="scenarios"):
+        ReasoningGraspDataset(tiny_shards.path, scenarios=["object/vague"])
+
+
+def test_seeded_shuffle_is_reproducible_and_a_permutation(tiny_shards):
+    def order(**kw):
+        return [(s["key"], s["instruction_id"]) for s in ReasoningGraspDataset(tiny_shards.path, image_size=16, **kw)]
+
+    plain = order()
+    a, b, c = order(shuffle=True, seed=1), order(shuffle=True, seed=1), order(shuffle=True, seed=2)
+    assert a == b and a != c and a != plain and sorted(a) == sorted(plain)
+    ds = ReasoningGraspDataset(tiny_shards.path, image_size=16, shuffle=True, seed=1)
+    ds.set_epoch(1)
+    assert [(s["key"], s["instruction_id"]) for s in ds] != a
+
+
+def test_ddp_ranks_and_workers_split_the_shards(tiny_shards, monkeypatch):
+    everything = sorted((s["key"], s["instruction_id"]) for s in ReasoningGraspDataset(tiny_shards.path, image_size=16))
+    parts = []
+    for rank in range(2):
+        monkeypatch.setenv("RANK", str(rank))
+        monkeypatch.setenv("WORLD_SIZE", "2")
+        parts.append([(s["key"], s["instruction_id"]) for s in ReasoningGraspDataset(tiny_shards.path, image_size=16)])
+    monkeypatch.delenv("RANK")
+    monkeypatch.delenv("WORLD_SIZE")
+    assert parts[0] and parts[1] and set(parts[0]).isdisjoint(parts[1])
+    assert sorted(parts[0] + parts[1]) == everything
+    loader = torch.utils.data.DataLoader(ReasoningGraspDataset(tiny_shards.path, image_size=16), batch_size=5,
+                                         num_workers=2, collate_fn=collate)
+    seen = sorted(p for batch in loader for p in zip(batch["key"], batch["instruction_id"], strict=True))
+    assert seen == everything
+
+
+@pytest.mark.filterwarnings("ignore:This DataLoader will create")
+def test_more_workers_than_shards_is_not_an_error(tiny_shards):
+    loader = torch.utils.data.DataLoader(ReasoningGraspDataset(tiny_shards.path, split="test", image_size=16),
+                                         batch_size=4, num_workers=3, collate_fn=collate)  # 2 test shards
+    assert sum(len(b["key"]) for b in loader) == tiny_shards.manifest["counts"]["test"]["samples"]
+
+
+def test_collate_stacks_tensors_and_keeps_lists(tiny_shards):
+    batch = collate(list(ReasoningGraspDataset(tiny_shards.path, image_size=16))[:3])
+    assert batch["rgb"].shape == (3, 3, 16, 16) and batch["maps"].shape == (3, 4, 16, 16)
+    assert batch["bbox"].shape == (3, 4) and batch["obj_id"].dtype == torch.long
+    assert isinstance(batch["rects"], list) and len(batch["rects"]) == 3 and isinstance(batch["part"], list)
+
+
+def test_instructions_given_as_records_are_attached_by_target(tiny_shards):
+    from rgtools.instructions.records import InstructionRecord
+
+    extra = [InstructionRecord.create("synthetic", 0, "handle", "question", "implicit", "what do I hold?",
+                                      status="approved", split="train")]
+    samples = list(ReasoningGraspDataset(tiny_shards.path, image_size=16, instructions=extra))
+    assert samples and {s["instruction"] for s in samples} == {"what do I hold?"}
+    assert {(s["obj_id"], s["part"]) for s in samples} == {(0, "handle")}
+    assert len(samples) == tiny_shards.manifest["counts"]["train"]["frames"]
+    from_file = list(ReasoningGraspDataset(tiny_shards.path, image_size=16, instructions=tiny_shards.instructions))
+    assert len(from_file) == tiny_shards.manifest["counts"]["train"]["samples"]
+
+
+def test_explicit_shard_list_without_manifest_needs_instructions(tiny_shards, tmp_path):
+    import shutil
+
+    shard = tmp_path / "train-000000.tar"
+    shutil.copy(tiny_shards.path / "train-000000.tar", shard)
+    with pytest.raises(ConfigError, match="instructions"):
+        ReasoningGraspDataset([shard])
+    samples = list(ReasoningGraspDataset([shard], instructions=tiny_shards.instructions, dataset="synthetic",
+                                         image_size=16))
+    assert {s["key"] for s in samples} == {"s0000_kinect_0000", "s0000_kinect_0001"}
+
+
+def test_huggingface_datasets_reads_the_shards(tiny_shards):
+    datasets = pytest.importorskip("datasets")
+    files = [str(tiny_shards.path / s["name"]) for s in tiny_shards.manifest["shards"] if s["split"] == "train"]
+    ds = datasets.load_dataset("webdataset", data_files={"train": files}, split="train", streaming=True)
+    rows = list(ds)
+    assert len(rows) == tiny_shards.manifest["counts"]["train"]["frames"]
+    row = rows[0]
+    depth = np.array(row["depth.png"])
+    assert depth.dtype == np.uint16 and depth.max() > 255
+    meta = row["json"]
+    assert meta["key"] == row["__key__"] and meta["split"] == "train" and meta["targets"]
+    assert np.asarray(row["rect.npy"]).shape[1] == 7
+    assert json.dumps(meta)  # plain JSON types
