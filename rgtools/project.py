@@ -405,24 +405,31 @@ def cap_per_group(groups: np.ndarray, cap: int, seed: int) -> np.ndarray:
 
     Parameters
     ----------
-    groups : (G,) int
+    groups : (G,) int ≥ 0
         Group key per item.
     cap : int
         Maximum items per group (≤ 0 keeps everything).
+    seed : int
+        Seed of the random choice (the same seed and input give the same subset).
 
     Returns
     -------
     keep : (k,) int64
     """
-    groups = np.asarray(groups)
+    groups = np.asarray(groups, np.int64)
     if cap <= 0 or len(groups) == 0:
         return np.arange(len(groups))
+    g = groups - groups.min()
+    counts = np.bincount(g)
+    big = np.flatnonzero(counts > cap)
+    if len(big) == 0:
+        return np.arange(len(groups))
     keys = np.random.default_rng(seed).random(len(groups))
-    order = np.lexsort((keys, groups))
-    sorted_groups = groups[order]
-    starts = np.r_[0, np.flatnonzero(np.diff(sorted_groups)) + 1]
-    rank = np.arange(len(groups)) - np.repeat(starts, np.diff(np.r_[starts, len(groups)]))
-    return np.sort(order[rank < cap])
+    keep = counts[g] <= cap
+    for b in big:  # a few (object, part) groups per frame
+        idx = np.flatnonzero(g == b)
+        keep[idx[np.argpartition(keys[idx], cap)[:cap]]] = True
+    return np.flatnonzero(keep)
 
 
 # ----------------------------------------------------------------------------- one frame, pure arrays
@@ -499,8 +506,9 @@ def project_frame(label: np.ndarray, K: np.ndarray, obj_ids: Sequence[int], pose
     grasp_parts = np.asarray(grasp_parts, np.int16).reshape(-1)
     grasp_obj = np.rint(grasps[:, OBJECT_ID]).astype(np.int64)
     on_kept = np.isin(grasp_obj, kept_ids)
-    grasps, grasp_parts, grasp_obj = grasps[on_kept], grasp_parts[on_kept], grasp_obj[on_kept]
-    rects, survivors = grasps_to_rects(grasps, K, approach_thresh=filters.approach_thresh)
+    if not on_kept.all():
+        grasps, grasp_parts, grasp_obj = grasps[on_kept], grasp_parts[on_kept], grasp_obj[on_kept]
+    rects, _ = grasps_to_rects(grasps, K, approach_thresh=filters.approach_thresh)
     rects = np.asarray(rects, np.float32).reshape(-1, 7)
     inside = rects_inside(rects, label.shape)
     rects = rects[inside]
@@ -509,14 +517,15 @@ def project_frame(label: np.ndarray, K: np.ndarray, obj_ids: Sequence[int], pose
 
     def counts(objs: np.ndarray, parts: np.ndarray | None = None) -> np.ndarray:
         if parts is None:
-            return np.array([(objs == o).sum() for o in kept_ids], np.int32)
-        return np.array([((objs == o) & (parts == k)).sum() for o, k in zip(part_obj, part_idx, strict=True)],
-                        np.int32)
+            return np.bincount(objs, minlength=int(kept_ids.max(initial=0)) + 1)[kept_ids].astype(np.int32)
+        keys = (objs + 1) * 256 + parts  # the same (obj_id + 1, part) key as row_key
+        per_key = np.bincount(keys, minlength=int(row_key.max(initial=0)) + 1)
+        return per_key[row_key].astype(np.int32)
 
     obj_num_grasps, obj_num_rects = counts(grasp_obj), counts(rect_obj)
-    part_num_grasps, part_num_rects = counts(grasp_obj, grasp_parts), counts(rect_obj, rect_parts)
+    part_num_grasps = counts(grasp_obj, grasp_parts.astype(np.int64))
+    part_num_rects = counts(rect_obj, rect_parts.astype(np.int64))
     keep = cap_per_group(grasp_obj * 256 + grasp_parts, filters.max_grasps_per_part, seed)
-    del survivors
     return FrameLabels(
         scene_id=scene_id, camera=camera, ann_id=ann_id,
         obj_ids=kept_ids.astype(np.int32),
@@ -651,34 +660,45 @@ def _scene_collisions(scene_id: int) -> tuple[list[int], list[np.ndarray] | None
     return value
 
 
-def frame_grasps(scene_id: int, obj_ids: Sequence[int], poses: np.ndarray,
-                 keep: Sequence[int]) -> tuple[np.ndarray, np.ndarray]:
-    """Scene grasps of a frame for the objects in ``keep``, with their assigned parts (worker context).
+def scene_part_grasps(obj_ids: Sequence[int], poses: np.ndarray, labels: Mapping[int, Any],
+                      assignments: Mapping[int, Any], collisions: Mapping[int, np.ndarray] | None = None,
+                      fric_thresh: float = 0.4) -> tuple[np.ndarray, np.ndarray]:
+    """Scene grasps of a frame with the part of each grasp.
+
+    Parameters
+    ----------
+    obj_ids : (K,) int, poses : (K, 4, 4) float
+        Objects (only those in ``labels`` are used) and their ``T_cam←obj``.
+    labels : mapping obj_id → grasp label (``points``, ``offsets``, ``scores``; rgtools.graspnet.GraspLabel)
+    assignments : mapping obj_id → rgtools.assign.PartAssignment
+        Objects missing here get part 0.
+    collisions : mapping obj_id → (Np, V, A, D) bool, optional
+        The scene's collision labels.
+    fric_thresh : float
+        Keep 0 < μ ≤ this.
 
     Returns
     -------
     grasps : (G, 17) float32
+        Camera frame, objects in ``obj_ids`` order.
     grasp_parts : (G,) int16
     """
-    inputs: _Inputs = _worker["inputs"]
-    scene_ids, collisions = _scene_collisions(scene_id)
     out_grasps, out_parts = [], []
     for obj_id, pose in zip(obj_ids, poses, strict=True):
         obj_id = int(obj_id)
-        if obj_id not in keep:
+        if obj_id not in labels:
             continue
-        label = _grasp_label(obj_id)
-        collision = None
-        if collisions is not None and obj_id in scene_ids:
-            collision = collisions[scene_ids.index(obj_id)]
-        g, index = object_grasps(label, pose, collision, fric_coef_thresh=inputs.fric_thresh, obj_id=obj_id,
+        collision = None if collisions is None else collisions.get(obj_id)
+        g, index = object_grasps(labels[obj_id], pose, collision, fric_coef_thresh=fric_thresh, obj_id=obj_id,
                                  return_label_index=True)
-        assignment = _assignment(obj_id)
+        assignment = assignments.get(obj_id)
         parts = assignment.parts_of(index) if assignment is not None else np.zeros(len(g), np.int16)
-        out_grasps.append(np.asarray(g, np.float32))
-        out_parts.append(parts.astype(np.int16))
+        out_grasps.append(g)
+        out_parts.append(parts.astype(np.int16, copy=False))
     if not out_grasps:
         return np.zeros((0, 17), np.float32), np.zeros(0, np.int16)
+    if len(out_grasps) == 1:
+        return out_grasps[0], out_parts[0]
     return np.concatenate(out_grasps), np.concatenate(out_parts)
 
 
@@ -698,12 +718,16 @@ def _run_frame(task: tuple[int, str, int, str]) -> bool:
     f = inputs.filters
     areas = np.bincount(label.ravel().astype(np.int64), minlength=int(np.max(obj_ids, initial=0)) + 2)
     keep = [int(o) for o in obj_ids if int(o) not in f.drop_objects and areas[int(o) + 1] >= f.min_mask_area]
-    grasps, grasp_parts = frame_grasps(scene_id, obj_ids, poses, keep)
-    labels = project_frame(label, K, obj_ids, poses, inputs.models, grasps, grasp_parts, f, depth,
+    scene_ids, collisions = _scene_collisions(scene_id)
+    by_obj = None if collisions is None else {o: collisions[i] for i, o in enumerate(scene_ids) if o in keep}
+    labels = {o: _grasp_label(o) for o in keep}
+    assignments = {o: a for o in keep if (a := _assignment(o)) is not None}
+    grasps, grasp_parts = scene_part_grasps(obj_ids, poses, labels, assignments, by_obj, inputs.fric_thresh)
+    del labels
+    result = project_frame(label, K, obj_ids, poses, inputs.models, grasps, grasp_parts, f, depth,
                            scene_id=scene_id, camera=camera, ann_id=ann_id,
                            seed=_frame_seed(scene_id, camera, ann_id))
-    labels = FrameLabels(**{**labels.__dict__, "settings_hash": inputs.settings_hash})
-    save_frame_labels(out, labels)
+    save_frame_labels(out, FrameLabels(**{**result.__dict__, "settings_hash": inputs.settings_hash}))
     return True
 
 
