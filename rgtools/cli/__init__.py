@@ -22,6 +22,7 @@ from rgtools.errors import RgtoolsError
 STAGES: list[str] = [
     "rgtools.cli.check",
     "rgtools.cli.pipeline",
+    "rgtools.cli.instructions",
     "rgtools.cli.export",
 ]
 

@@ -20,7 +20,6 @@ with :func:`assign_splits`. The output depends only on the inputs.
 from __future__ import annotations
 
 import hashlib
-import math
 from collections import defaultdict
 from collections.abc import Iterable
 from dataclasses import dataclass
@@ -136,6 +135,3 @@ def assemble(cfg: AssembleConfig) -> list[InstructionRecord]:
     return sorted(records, key=lambda r: r.id)
 
 
-def default_split_count(n: int, test_fraction: float) -> int:
-    """How many of ``n`` records :func:`assign_splits` holds out."""
-    return min(n - 1, max(1, math.floor(test_fraction * n + 0.5))) if n >= 2 and test_fraction > 0 else 0

@@ -178,3 +178,63 @@ def _flag_ambiguous(records: list[InstructionRecord], result: MergeResult) -> No
         targets = {r.target for r in by_text[key]}
         if len(targets) > 1:
             result.ambiguous.append({"text": key[1], "ids": sorted(r.id for r in by_text[key])})
+
+
+@dataclass(frozen=True)
+class MergeConfig:
+    """Options of ``rgtools instructions merge``."""
+
+    inputs: tuple[Path, ...]
+    """Reviewed instruction files (any order: the output does not depend on it)."""
+    out: Path
+    """Merged file: approved records only, sorted by id."""
+    report: Path | None = None
+    """JSON report of conflicts and duplicates (default: ``<out>.report.json``)."""
+    catalog: Path | None = None
+    """Catalog to check targets against (default: the bundled one of each record's dataset)."""
+    near_jaccard: float = 0.8
+    """Token-Jaccard similarity at or above which two texts of one target are near duplicates."""
+    near_ratio: float = 0.9
+    """difflib ratio at or above which two texts of one target are near duplicates."""
+    drop_near_duplicates: bool = False
+    """Drop the larger id of each near-duplicate pair instead of only listing it."""
+
+    def validate(self) -> None:
+        from rgtools.errors import ConfigError
+
+        if not self.inputs:
+            raise ConfigError("merge: give at least one input file")
+        for path in self.inputs:
+            if not Path(path).is_file():
+                raise ConfigError(f"merge: input {path} does not exist")
+        if Path(self.out).resolve() in {Path(p).resolve() for p in self.inputs}:
+            raise ConfigError(f"-o: {self.out} is also an input; write the merge to a new file")
+        for name in ("near_jaccard", "near_ratio"):
+            value = getattr(self, name)
+            if not 0 < value <= 1:
+                raise ConfigError(f"--{name.replace('_', '-')}: expected a number in (0, 1], found {value}")
+
+    @property
+    def report_path(self) -> Path:
+        return self.report or self.out.with_name(self.out.name.removesuffix(".jsonl") + ".report.json")
+
+
+def merge_files(cfg: MergeConfig) -> MergeResult:
+    """Read, check and merge ``cfg.inputs``; write the approved records and the report.
+
+    Every input is read and every record's target checked before anything is written, so a malformed line or
+    an unknown object or part raises a ``file:line`` :class:`DataError` and leaves no output.
+    """
+    from rgtools.fileio import write_json
+    from rgtools.instructions.records import read_records_with_lines, write_records
+    from rgtools.instructions.validate import check_known_targets
+
+    cfg.validate()
+    sources = [(Path(p), read_records_with_lines(p)) for p in sorted(cfg.inputs, key=str)]
+    check_known_targets(sources, cfg.catalog)
+    result = merge_records(sources, cfg.near_jaccard, cfg.near_ratio, cfg.drop_near_duplicates)
+    report = result.report()
+    report["inputs"] = sorted(Path(p).name for p in cfg.inputs)
+    write_records(cfg.out, result.records)
+    write_json(cfg.report_path, report)
+    return result

@@ -189,3 +189,38 @@ def check_known_targets(sources, catalog_path: str | Path | None = None) -> None
             targets = loaded[rec.dataset]
             if not targets.has_target(rec.object_id, rec.part):
                 raise DataError(f"{path}:{lineno}", f"unknown target {targets.describe(rec.object_id, rec.part)}")
+
+
+@dataclass(frozen=True)
+class ValidateConfig:
+    """Options of ``rgtools instructions validate``."""
+
+    files: tuple[Path, ...]
+    """Instruction files to check together (coverage counts over all of them)."""
+    catalog: Path | None = None
+    """Catalog (default: the bundled one of each record's dataset)."""
+    lexicon: Path | None = None
+    """Lexicon (default: the bundled one of each record's dataset)."""
+    min_per_kind: int = 5
+    """Approved implicit questions, and instructions, required per object and per part."""
+    coverage: bool = True
+    """Check coverage (off for partial files such as one reviewer's batch)."""
+    strict: bool = False
+    """Fail on warnings too."""
+
+    def validate(self) -> None:
+        from rgtools.errors import ConfigError
+
+        if not self.files:
+            raise ConfigError("validate: give at least one instruction file")
+        if self.min_per_kind < 0:
+            raise ConfigError(f"--min-per-kind: expected a count >= 0, found {self.min_per_kind}")
+
+
+def run_validation(cfg: ValidateConfig) -> ValidationReport:
+    """Validate ``cfg.files``; the report's ``ok`` is False on an error (or a warning with ``strict``)."""
+    cfg.validate()
+    report = validate_files(cfg.files, cfg.catalog, cfg.lexicon, cfg.min_per_kind, cfg.coverage)
+    if cfg.strict and report.warnings:
+        report.errors.extend(Issue(w.path, w.line, f"(strict) {w.message}") for w in report.warnings)
+    return report
