@@ -29,15 +29,18 @@ then ``os.replace``), so a failed write never leaves a partial file under the fi
 
 from __future__ import annotations
 
+import contextlib
 import io
 import logging
 import os
 import re
 import struct
+import threading
 import xml.dom.minidom
 import xml.etree.ElementTree as ET
 import zipfile
 from collections.abc import Iterable, Sequence
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
@@ -1229,12 +1232,16 @@ class CheckConfig:
     """Also check pose invariants: C_0 = I, meta poses = XML poses, cls_indexes = ids + 1, C_i·X_i constant."""
     pose_tolerance: float = 2e-3
     """Absolute tolerance of the pose invariants (matrix entries; metres for translations)."""
+    workers: int = 0
+    """Threads that check frames in parallel (image decoding releases the GIL); 0 = one per CPU, up to 8."""
 
     def validate(self) -> None:
         if not Path(self.root).is_dir():
             raise ConfigError(f"--root {self.root}: not a folder (expected a GraspNet-1Billion dataset root)")
         if self.scenes is not None and any(int(s) < 0 for s in self.scenes):
             raise ConfigError(f"--scenes: scene ids must be ≥ 0, got {list(self.scenes)}")
+        if self.workers < 0:
+            raise ConfigError(f"--workers must be ≥ 0, got {self.workers}")
         if not self.pose_tolerance > 0:
             raise ConfigError(f"pose_tolerance must be > 0, got {self.pose_tolerance}")
 
@@ -1300,6 +1307,8 @@ class _Checker:
         self.problems: list[Problem] = []
         self.grids: dict[int, tuple[int, ...] | None] = {}  # obj_id -> grasp-label (Np, V, A, D)
         self.model_faces: dict[int, int] = {}
+        self._local = threading.local()
+        self.pool: ThreadPoolExecutor | None = None
 
     # -- recording -----------------------------------------------------------------------------------
     def rel(self, path: Path) -> str:
@@ -1309,7 +1318,14 @@ class _Checker:
             return str(path)
 
     def add(self, severity: Severity, path: Path, message: str) -> None:
-        self.problems.append(Problem(severity, self.rel(path), message))
+        sink = getattr(self._local, "sink", None)  # per-frame list inside a worker thread
+        (self.problems if sink is None else sink).append(Problem(severity, self.rel(path), message))
+
+    def map(self, fn, items: list, desc: str) -> list:
+        """``[fn(x) for x in items]`` in order, on the thread pool when there is one."""
+        if self.pool is None:
+            return [fn(x) for x in progress.track(items, desc=desc, unit="frame")]
+        return list(progress.track(self.pool.map(fn, items), desc=desc, total=len(items), unit="frame"))
 
     def guard(self, fn, *args, severity: Severity = "error"):
         """Run ``fn(*args)``; a DataError becomes a problem and the result is None."""
@@ -1482,38 +1498,56 @@ class _Checker:
             if camera_poses is not None and len(camera_poses) and not np.allclose(
                     camera_poses[0], np.eye(4), atol=self.cfg.pose_tolerance):
                 self.add("error", poses_path, "camera_poses[0] is not the identity (C_0 = I)")
-        first_world = None  # C_i·X_i of the first frame, per object
+        def one_frame(ann_id: int) -> tuple[list[Problem], list[tuple[Path, tuple[int, int]]], np.ndarray | None]:
+            self._local.sink = []
+            try:
+                for kind in REQUIRED_FRAME_KINDS:
+                    if ann_id not in present[kind]:
+                        self.add("error", frame_path(self.root, scene_id, camera, kind, ann_id),
+                                 f"missing file (frame {ann_id} of {camera})")
+                sizes = self.check_images(scene_id, camera, ann_id, present, obj_ids)
+                xml_ids, xml_poses = self.check_annotation(scene_id, camera, ann_id, present, obj_ids)
+                self.check_meta(scene_id, camera, ann_id, present, xml_ids, xml_poses)
+                if present["rect"] and ann_id not in present["rect"]:
+                    self.add("warning", frame_path(self.root, scene_id, camera, "rect", ann_id),
+                             "missing file (other frames of this camera have rect labels)")
+                elif ann_id in present["rect"]:
+                    self.check_rect(frame_path(self.root, scene_id, camera, "rect", ann_id))
+                world = None
+                if camera_poses is not None and xml_poses is not None and ann_id < len(camera_poses):
+                    world = camera_poses[ann_id] @ xml_poses
+                return self._local.sink, sizes, world
+            finally:
+                del self._local.sink
+
+        results = self.map(one_frame, frames_sorted, desc=f"scene {scene_id:04d} {camera}")
         size = None
-        desc = f"scene {scene_id:04d} {camera}"
-        for ann_id in progress.track(frames_sorted, desc=desc, unit="frame"):
-            for kind in REQUIRED_FRAME_KINDS:
-                if ann_id not in present[kind]:
-                    self.add("error", frame_path(self.root, scene_id, camera, kind, ann_id),
-                             f"missing file (frame {ann_id} of {camera})")
-            size = self.check_images(scene_id, camera, ann_id, present, size, obj_ids)
-            xml_ids, xml_poses = self.check_annotation(scene_id, camera, ann_id, present, obj_ids)
-            meta = self.check_meta(scene_id, camera, ann_id, present, xml_ids, xml_poses)
-            if present["rect"] and ann_id not in present["rect"]:
-                self.add("warning", frame_path(self.root, scene_id, camera, "rect", ann_id),
-                         "missing file (other frames of this camera have rect labels)")
-            elif ann_id in present["rect"]:
-                self.check_rect(frame_path(self.root, scene_id, camera, "rect", ann_id))
-            if camera_poses is not None and xml_poses is not None and ann_id < len(camera_poses):
-                world = camera_poses[ann_id] @ xml_poses
-                if first_world is None:
-                    first_world = (ann_id, world)
-                elif world.shape == first_world[1].shape and not np.allclose(
-                        world, first_world[1], atol=5 * self.cfg.pose_tolerance):
-                    err = float(np.abs(world - first_world[1]).max())
-                    self.add("error", frame_path(self.root, scene_id, camera, "annotations", ann_id),
-                             f"C_i·X_i differs from frame {first_world[0]} by {err:.4f} (the scene should be static)")
-            del meta
+        first_world = None  # (ann_id, C_i·X_i) of the first frame with poses
+        for ann_id, (problems, sizes, world) in zip(frames_sorted, results, strict=True):
+            self.problems.extend(problems)
+            for path, wh in sizes:
+                if size is None:
+                    size = wh
+                elif wh != size:
+                    self.add("error", path, f"image is {wh[0]}×{wh[1]}, other images of this camera are "
+                                            f"{size[0]}×{size[1]}")
+            if world is None:
+                continue
+            if first_world is None:
+                first_world = (ann_id, world)
+            elif world.shape == first_world[1].shape and not np.allclose(
+                    world, first_world[1], atol=5 * self.cfg.pose_tolerance):
+                err = float(np.abs(world - first_world[1]).max())
+                self.add("error", frame_path(self.root, scene_id, camera, "annotations", ann_id),
+                         f"C_i·X_i differs from frame {first_world[0]} by {err:.4f} (the scene should be static)")
 
     def check_images(self, scene_id: int, camera: str, ann_id: int, present: dict[str, set[int]],
-                     size: tuple[int, int] | None, obj_ids: np.ndarray | None) -> tuple[int, int] | None:
+                     obj_ids: np.ndarray | None) -> list[tuple[Path, tuple[int, int]]]:
+        """Check a frame's PNGs; returns (path, (width, height)) of each well-formed one."""
         specs = {"rgb": ({8}, {2}, "8-bit RGB"), "depth": ({16}, {0}, "16-bit grayscale"),
                  "label": ({8, 16}, {0}, "8- or 16-bit grayscale")}
         readers = {"rgb": read_rgb, "depth": read_depth, "label": read_label}
+        sizes = []
         for kind, (depths, types, what) in specs.items():
             if ann_id not in present[kind]:
                 continue
@@ -1526,10 +1560,7 @@ class _Checker:
                 self.add("error", path, f"expected a {what} PNG, found {bit_depth}-bit "
                                         f"{_COLOR_TYPES.get(color_type, f'color type {color_type}')}")
                 continue
-            if size is None:
-                size = (w, h)
-            elif (w, h) != size:
-                self.add("error", path, f"image is {w}×{h}, other images of this camera are {size[0]}×{size[1]}")
+            sizes.append((path, (w, h)))
             if self.cfg.deep:
                 img = self.guard(readers[kind], path)
                 if kind == "label" and img is not None and obj_ids is not None:
@@ -1537,7 +1568,7 @@ class _Checker:
                     if extra.size:
                         self.add("error", path, f"label values {extra.tolist()[:5]} are not obj_id + 1 of any "
                                                 "object in object_id_list.txt")
-        return size
+        return sizes
 
     def check_annotation(self, scene_id: int, camera: str, ann_id: int, present: dict[str, set[int]],
                          obj_ids: np.ndarray | None) -> tuple[np.ndarray | None, np.ndarray | None]:
@@ -1656,10 +1687,14 @@ def check_root(cfg: CheckConfig) -> CheckReport:
     present_scenes = list_scenes(root)
     scene_ids = list(cfg.scenes) if cfg.scenes is not None else present_scenes
     used: set[int] = set()
-    for scene_id in scene_ids:
-        if scene_id in present_scenes:
-            counts["scenes"] += 1
-        used |= checker.check_scene(scene_id, counts)
+    workers = cfg.workers or min(8, os.cpu_count() or 1)
+    with ThreadPoolExecutor(workers) if workers > 1 else contextlib.nullcontext() as pool:
+        checker.pool = pool
+        for scene_id in scene_ids:
+            if scene_id in present_scenes:
+                counts["scenes"] += 1
+            used |= checker.check_scene(scene_id, counts)
+    checker.pool = None
 
     models, labels, parts_gt = list_models(root), list_grasp_labels(root), list_part_ground_truth(root)
     if cfg.scenes is None:

@@ -68,6 +68,8 @@ def test_missing_and_truncated_files_are_each_named(root):
     assert "malformed XML" in problems_at(report, "scenes/scene_0000/realsense/annotations/0000.xml")[0]
     assert "textured.obj" in problems_at(report, "models/002/textured.obj")[0]
     assert len(report.errors) == 5
+    # the same findings in the same order whether frames are checked serially or on threads
+    assert check(root, workers=1).problems == check(root, workers=3).problems == report.problems
 
 
 def test_wrong_kinds_and_shapes(root):

@@ -35,11 +35,12 @@ def check(
     poses: Annotated[bool, typer.Option(
         "--poses", help="Check pose invariants: C_0 = I, meta = XML poses, cls_indexes = ids + 1, static scene.")] = False,
     as_json: Annotated[bool, typer.Option("--json", help="Print the report as JSON on stdout.")] = False,
+    workers: Annotated[int, typer.Option("--workers", help="Threads checking frames in parallel; 0 = one per CPU.")] = 0,
 ) -> None:
     from rgtools.graspnet import CheckConfig, check_root, parse_scene_ids
 
     cfg = CheckConfig(root=root, scenes=parse_scene_ids(scenes) if scenes is not None else None,
-                      deep=deep, poses=poses)
+                      deep=deep, poses=poses, workers=workers)
     report = check_root(cfg)
     if as_json:
         typer.echo(json.dumps(report.to_json(), indent=2))
