@@ -335,3 +335,72 @@ def test_cli_reports_bad_options_in_one_line(tmp_path):
     assert result.exit_code != 0 and "--executor" in str(result.exception)
     result = CliRunner().invoke(app, ["export", "--help"])
     assert result.exit_code == 0 and "rgtools export --root" in result.output
+
+
+# ----------------------------------------------------------------------------------------------- a real root
+
+
+@pytest.fixture(scope="module")
+def projected_root(tiny_graspnet_root, tmp_path_factory):
+    """A copy of the tiny GraspNet root with a catalog, imported part labels, assignments and projections."""
+    import shutil
+
+    from rgtools.assign import AssignConfig, run_assign
+    from rgtools.instructions.records import InstructionRecord, write_records
+    from rgtools.parts import import_ground_truth
+    from rgtools.project import ProjectConfig, run_project
+    from rgtools.workspace import Workspace
+
+    base = tmp_path_factory.mktemp("projected")
+    root = base / "root"
+    shutil.copytree(tiny_graspnet_root.root, root)
+    objects = [{"id": o, "name": f"thing{o}", "category": "box", "parts": ["lid", "side"]} for o in (0, 2)]
+    (root / "catalog.json").write_text(json.dumps({"dataset": "synthetic", "version": 1, "objects": objects}))
+    import_ground_truth(root, Workspace.for_root(root))
+    run_assign(AssignConfig(root=root))
+    run_project(ProjectConfig(root=root, min_mask_area=0, min_part_area=0, fric_thresh=1.0))
+    records = [InstructionRecord.create("synthetic", o, None, "instruction", "explicit", f"{split} pick {o}",
+                                        status="approved", split=split) for o in (0, 2) for split in ("train", "test")]
+    write_records(base / "instructions.jsonl", records)
+    return root, base / "instructions.jsonl"
+
+
+def test_cli_exports_a_projected_root_losslessly(projected_root, tmp_path):
+    from rgtools import graspnet as g
+    from rgtools.cli import app
+    from rgtools.project import load_frame_labels
+    from rgtools.workspace import Workspace
+
+    root, instructions = projected_root
+    out = tmp_path / "shards"
+    result = CliRunner().invoke(app, ["export", "--root", str(root), "--out", str(out), "--instructions",
+                                      str(instructions), "--executor", "serial", "--rgb-format", "png",
+                                      "--max-grasps", "10", "--frames-per-shard", "4"])
+    assert result.exit_code == 0, result.output
+    manifest = read_manifest(out)
+    assert manifest["split"]["train"] == [0] and manifest["split"]["test"] == [1]
+    assert manifest["counts"]["train"]["frames"] == manifest["counts"]["test"]["frames"] == 6  # 2 cameras × 3
+    ws = Workspace.for_root(root)
+    with open(out / "train-000000.tar", "rb") as f:
+        key, fields = read_tar(f)[0]
+    assert key == "s0000_kinect_0000"
+    sample = decode_sample(fields)
+    np.testing.assert_array_equal(sample["depth"], g.read_depth(g.frame_path(root, 0, "kinect", "depth", 0)))
+    np.testing.assert_array_equal(sample["rgb"], g.read_rgb(g.frame_path(root, 0, "kinect", "rgb", 0)))
+    np.testing.assert_array_equal(sample["inst"], g.read_label(g.frame_path(root, 0, "kinect", "label", 0)))
+    labels = load_frame_labels(ws.frame(0, "kinect", 0))
+    np.testing.assert_array_equal(sample["part"], labels.part_mask)
+    np.testing.assert_array_equal(sample["rects"], labels.rects)
+    assert len(sample["grasps"]) == min(10, int((labels.grasps[:, 0] > 0).sum()))
+    np.testing.assert_allclose(sample["meta"]["K"], g.read_camK(g.camera_file(root, 0, "kinect", "camK")))
+    assert sample["meta"]["obj_ids"] == [0, 2] and len(sample["meta"]["object_poses"]) == 2
+
+
+def test_frames_without_part_labels_are_reported(projected_root, tmp_path):
+    import shutil
+
+    root, instructions = projected_root
+    copy = tmp_path / "root"
+    shutil.copytree(root, copy)
+    with pytest.raises(ConfigError, match="no part labels"):
+        export(ExportConfig(root=copy, out=tmp_path / "out", instructions=[instructions], executor="serial"))
