@@ -32,7 +32,7 @@ from typing import Any
 
 import numpy as np
 
-from rgtools import __version__, fileio
+from rgtools import __version__, fileio, graspnet
 from rgtools.errors import ConfigError, DataError
 from rgtools.progress import track
 from rgtools.workspace import Workspace
@@ -228,81 +228,42 @@ def parse_obj_ids(text: str | None) -> list[int] | None:
 
 
 # --------------------------------------------------------------------------------------------------------
-# reading the dataset root (through rgtools.graspnet when it provides the reader)
+# reading the dataset root (only rgtools.graspnet knows its paths)
 
 
 def model_path(root: str | Path, obj_id: int) -> Path:
     """``<root>/models/%03d/nontextured.ply``."""
-    try:
-        from rgtools import graspnet
-
-        return Path(graspnet.model_dir(root, obj_id)) / "nontextured.ply"
-    except (ImportError, AttributeError):
-        return Path(root) / "models" / f"{obj_id:03d}" / "nontextured.ply"
+    return graspnet.model_mesh_path(root, obj_id)
 
 
 def list_models(root: str | Path) -> list[int]:
     """Object ids that have a model folder under the root."""
-    try:
-        from rgtools import graspnet
-
-        return sorted(int(i) for i in graspnet.list_models(root))
-    except (ImportError, AttributeError):
-        models = Path(root) / "models"
-        if not models.is_dir():
-            return []
-        return sorted(int(p.name) for p in models.iterdir() if p.name.isdigit() and (p / "nontextured.ply").is_file())
+    return sorted(int(i) for i in graspnet.list_models(root))
 
 
 def read_model(root: str | Path, obj_id: int):
-    """The object's ``nontextured.ply`` as a ``trimesh.Trimesh`` (faces in file order) or ``trimesh.PointCloud``."""
+    """The object's ``nontextured.ply``: a ``trimesh.Trimesh`` (faces in file order) or, for a PLY without
+    faces, a ``trimesh.PointCloud``."""
     import trimesh
 
-    path = model_path(root, obj_id)
     try:
-        from rgtools import graspnet
-
-        reader = graspnet.read_model_mesh
-    except (ImportError, AttributeError):
-        reader = None
-    if reader is not None:
-        return reader(root, obj_id)
-    if not path.is_file():
-        raise DataError(path, "model file not found")
-    try:
-        return trimesh.load(path, process=False, force=None)
-    except Exception as exc:  # trimesh raises many types on bad files
-        raise DataError(path, f"cannot read the model ({exc})") from exc
+        return graspnet.read_model_mesh(root, obj_id)
+    except DataError:
+        path = model_path(root, obj_id)
+        if not path.is_file():
+            raise
+        try:
+            cloud = trimesh.load(path, file_type="ply", process=False)
+        except Exception:  # trimesh raises many types; the mesh reader's error says it better
+            cloud = None
+        if isinstance(cloud, trimesh.PointCloud) and len(cloud.vertices) > 0:
+            return cloud
+        raise
 
 
 def read_part_ground_truth(root: str | Path, obj_id: int) -> tuple[np.ndarray, list[str]] | None:
     """``(face_labels (F,) int16, part names)`` from ``<root>/parts_gt/%03d.npz``, or None when absent."""
-    try:
-        from rgtools import graspnet
-
-        reader = graspnet.read_part_ground_truth
-    except (ImportError, AttributeError):
-        reader = None
-    if reader is not None:
-        found = reader(root, obj_id)
-        if found is None:
-            return None
-        labels, names = found
-        return np.asarray(labels, dtype=np.int16), [str(n) for n in names]
-    path = Path(root) / "parts_gt" / f"{obj_id:03d}.npz"
-    if not path.is_file():
-        return None
-    try:
-        with np.load(path, allow_pickle=False) as z:
-            labels = np.asarray(z["face_labels"])
-            names = [str(n) for n in z["parts"]]
-    except Exception as exc:
-        raise DataError(path, f"cannot read part ground truth ({exc})") from exc
-    if labels.ndim != 1 or not np.issubdtype(labels.dtype, np.integer):
-        raise DataError(path, f"face_labels: expected (F,) integers, found {labels.shape} {labels.dtype}")
-    if labels.size and (labels.min() < 0 or labels.max() > len(names)):
-        raise DataError(path, f"face_labels: values must be 0..{len(names)}, found {labels.min()}..{labels.max()}")
-    return labels.astype(np.int16), names
+    return graspnet.read_part_ground_truth(root, obj_id)
 
 
 def catalog_parts(root: str | Path, obj_id: int) -> tuple[str | None, list[str]]:
@@ -711,7 +672,7 @@ def import_ground_truth(
         if not obj.is_mesh:
             raise DataError(model_path(root, obj_id), "part ground truth needs a triangle mesh")
         if len(gt_labels) != len(obj.face_labels):
-            raise DataError(Path(root) / "parts_gt" / f"{obj_id:03d}.npz",
+            raise DataError(graspnet.part_ground_truth_path(root, obj_id),
                             f"face_labels has {len(gt_labels)} entries, the mesh has {len(obj.face_labels)} faces")
         names = list(obj.parts)
         remap = np.zeros(len(gt_names) + 1, dtype=np.int16)
