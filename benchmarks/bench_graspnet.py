@@ -34,6 +34,8 @@ W, H = 1280, 720
 def build_scene(root: Path, scene_id: int, num_frames: int, obj_ids: list[int], rng: np.random.Generator) -> None:
     """One scene: real per-scene files, one written frame per camera hard-linked to every ann id."""
     g.write_object_id_list(g.object_id_list_path(root, scene_id), obj_ids)
+    grids = [g.read_grasp_label(root, o, collision=False).grid_shape for o in obj_ids]
+    g.write_collision_labels(root, scene_id, [rng.random(grid) < 0.3 for grid in grids])
     g.write_rs_wrt_kn(g.rs_wrt_kn_path(root, scene_id), np.tile(np.eye(4), (num_frames, 1, 1)))
     K = np.array([[631.55, 0, 638.43], [0, 631.21, 366.50], [0, 0, 1]])
     poses = np.tile(np.eye(4), (len(obj_ids), 1, 1))
