@@ -69,7 +69,7 @@ class FrameLabels:
     scene_id, ann_id : int
     camera : str
     obj_ids : (K,) int32
-        Objects present in the frame and kept by the filters, annotation order.
+        Objects present in the frame and kept by the filters, in meta.mat order (= the XML order).
     obj_has_parts : (K,) bool
         The object has usable part labels (otherwise it is usable at object level only).
     obj_mask_areas : (K,) int32
@@ -713,7 +713,10 @@ def _run_frame(task: tuple[int, str, int, str]) -> bool:
     root = inputs.root
     label = graspnet.read_label(graspnet.frame_path(root, scene_id, camera, "label", ann_id))
     depth = graspnet.read_depth(graspnet.frame_path(root, scene_id, camera, "depth", ann_id))
-    obj_ids, poses = graspnet.read_annotation(graspnet.frame_path(root, scene_id, camera, "annotations", ann_id))
+    # Poses from meta.mat (float32; the XML rounds to 4 decimals, which moves part boundaries seen at
+    # grazing angles by a pixel or more); the same objects and order as the XML.
+    meta = graspnet.read_meta(graspnet.frame_path(root, scene_id, camera, "meta", ann_id))
+    obj_ids, poses = meta.obj_ids, meta.poses
     K = graspnet.read_camK(graspnet.camera_file(root, scene_id, camera, "camK"))
     f = inputs.filters
     areas = np.bincount(label.ravel().astype(np.int64), minlength=int(np.max(obj_ids, initial=0)) + 2)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from types import SimpleNamespace
+
 import numpy as np
 import pytest
 import trimesh
@@ -214,3 +216,191 @@ def test_filters_remove_what_they_should():
     out = project.project_frame(label, K, [0, 1, 2], poses, models, grasps, grasp_parts,
                                 ProjectFilters(min_mask_area=101))
     assert out.obj_ids.tolist() == [0] and not (out.grasps[:, 16] == 1).any()
+
+
+# ----------------------------------------------------------------------------- a whole root, end to end
+
+MINI_K = np.array([[160.0, 0, 79.5], [0, 160.0, 59.5], [0, 0, 1]])
+MINI_H, MINI_W = 120, 160
+
+
+def cylinder_model():
+    mesh = trimesh.creation.cylinder(radius=0.03, height=0.09, sections=32).subdivide()
+    z = mesh.triangles_center[:, 2]
+    return mesh, (1 + (z > -0.015) + (z > 0.015)).astype(np.int16)
+
+
+def render_gt(meshes, face_labels, poses, K, shape):
+    """(label png, depth mm, GT part mask) by ray casting the posed meshes (test-side, independent)."""
+    import open3d as o3d
+
+    scene = o3d.t.geometry.RaycastingScene()
+    for mesh, pose in zip(meshes, poses, strict=True):
+        v = np.asarray(mesh.vertices) @ pose[:3, :3].T + pose[:3, 3]
+        scene.add_triangles(o3d.core.Tensor(v.astype(np.float32)), o3d.core.Tensor(mesh.faces.astype(np.uint32)))
+    v, u = np.mgrid[0 : shape[0], 0 : shape[1]]
+    d = np.stack([(u - K[0, 2]) / K[0, 0], (v - K[1, 2]) / K[1, 1], np.ones(u.shape)], -1).reshape(-1, 3)
+    rays = np.concatenate([np.zeros_like(d), d], axis=1).astype(np.float32)
+    hit = scene.cast_rays(o3d.core.Tensor(rays))
+    gid = hit["geometry_ids"].numpy().astype(np.int64)
+    prim = hit["primitive_ids"].numpy().astype(np.int64)
+    valid = gid != o3d.t.geometry.RaycastingScene.INVALID_ID
+    label = np.where(valid, gid + 1, 0)
+    gt = np.zeros(len(gid), np.int64)
+    for g, fl in enumerate(face_labels):
+        sel = valid & (gid == g)
+        if fl is not None:
+            gt[sel] = fl[prim[sel]]
+    depth = np.where(valid, np.rint(hit["t_hit"].numpy() * 1000), 0)
+    return label.reshape(shape), depth.reshape(shape).astype(np.uint16), gt.reshape(shape)
+
+
+@pytest.fixture(scope="module")
+def mini_root(tmp_path_factory):
+    """A root with a two-box object (0), a three-part cylinder (1) and a box without parts (2): one scene,
+    kinect only, 3 frames of 160×120 px in which the cylinder hides part of the two-box object."""
+    from scipy.spatial.transform import Rotation
+
+    from rgtools import graspnet as g
+    from rgtools.grasps import ANGLES, DEPTHS
+
+    root = tmp_path_factory.mktemp("parts") / "mini"
+    rng = np.random.default_rng(0)
+    m0 = two_box_model()
+    mesh0 = trimesh.Trimesh(m0.vertices, m0.faces, process=False)
+    mesh1, fl1 = cylinder_model()
+    mesh2 = trimesh.creation.box((0.05, 0.05, 0.05))
+    meshes, face_labels = [mesh0, mesh1, mesh2], [m0.face_labels, fl1, None]
+    names = [("twobox", ["left", "right"]), ("can", ["base", "body", "top"]), ("block", [])]
+    fileio_catalog = {"dataset": "mini", "version": 1, "objects": [
+        {"id": i, "name": n, "category": n, "parts": p} for i, (n, p) in enumerate(names)]}
+    from rgtools import fileio
+
+    fileio.write_json(g.catalog_path(root), fileio_catalog)
+    for obj_id, (mesh, fl) in enumerate(zip(meshes, face_labels, strict=True)):
+        g.write_model(root, obj_id, trimesh.Trimesh(mesh.vertices, mesh.faces, process=False))
+        if fl is not None:
+            g.write_part_ground_truth(root, obj_id, fl, names[obj_id][1])
+        n = 12
+        points, _ = trimesh.sample.sample_surface(mesh, n, seed=obj_id)
+        shape = (n, 300, 12, 4)
+        offsets = np.empty((*shape, 3), np.float32)
+        offsets[..., 0] = ANGLES[None, None, :, None]
+        offsets[..., 1] = DEPTHS
+        offsets[..., 2] = 0.04
+        scores = np.where(rng.random(shape) < 0.3, rng.choice([0.1, 0.2, 0.4, 0.8], shape), -1.0)
+        g.write_grasp_label(root, obj_id, points, offsets, scores, np.zeros(shape, bool))
+    obj_ids = [0, 1, 2]
+    X0 = np.tile(np.eye(4), (3, 1, 1))
+    X0[0, :3, 3] = (-0.02, 0.0, 0.55)
+    X0[1, :3, :3] = Rotation.from_euler("x", 80, degrees=True).as_matrix()
+    X0[1, :3, 3] = (0.04, 0.01, 0.45)
+    X0[2, :3, :3] = Rotation.from_euler("xyz", (20, 30, 10), degrees=True).as_matrix()
+    X0[2, :3, 3] = (-0.13, -0.06, 0.6)
+    cams = np.tile(np.eye(4), (3, 1, 1))  # C_i = T_cam0<-cam_i
+    for i in (1, 2):
+        cams[i, :3, :3] = Rotation.from_euler("y", 4 * i, degrees=True).as_matrix()
+        cams[i, :3, 3] = (0.03 * i, 0.0, 0.0)
+    g.write_object_id_list(g.object_id_list_path(root, 0), obj_ids)
+    collisions = np.zeros((len(obj_ids), 12, 300, 12, 4), bool)
+    collisions[:, :2] = True  # the first two grasp points of every object collide in this scene
+    g.write_collision_labels(root, 0, list(collisions))
+    g.write_camK(g.camera_file(root, 0, "kinect", "camK"), MINI_K)
+    g.write_camera_poses(g.camera_file(root, 0, "kinect", "camera_poses"), cams)
+    g.write_cam0_wrt_table(g.camera_file(root, 0, "kinect", "cam0_wrt_table"), np.eye(4))
+    gts = []
+    for a in range(3):
+        X = np.linalg.inv(cams[a]) @ X0
+        label, depth, gt = render_gt(meshes, face_labels, X, MINI_K, (MINI_H, MINI_W))
+        g.write_rgb(g.frame_path(root, 0, "kinect", "rgb", a), np.zeros((MINI_H, MINI_W, 3), np.uint8))
+        g.write_depth(g.frame_path(root, 0, "kinect", "depth", a), depth)
+        g.write_label(g.frame_path(root, 0, "kinect", "label", a), label.astype(np.uint8))
+        g.write_meta(g.frame_path(root, 0, "kinect", "meta", a), X, obj_ids, MINI_K)
+        g.write_annotation(g.frame_path(root, 0, "kinect", "annotations", a), obj_ids, X)
+        gts.append((label, gt))
+    return SimpleNamespace(root=root, gts=gts, names=names)
+
+
+def part_ious(fl, label, gt, names):
+    """IoU per visible GT part, matched by part name (object, part name) -> IoU."""
+    out = {}
+    for obj_id, (_, part_names) in enumerate(names):
+        for k, name in enumerate(part_names, start=1):
+            gt_mask = (label == obj_id + 1) & (gt == k)
+            if gt_mask.sum() == 0 or obj_id not in fl.obj_ids:
+                continue
+            rows = (fl.part_obj_ids == obj_id) & (fl.part_names == name)
+            pk = int(fl.part_indices[rows][0])
+            mask = fl.part_pixels(label, obj_id, pk)
+            out[(obj_id, name)] = (mask & gt_mask).sum() / (mask | gt_mask).sum()
+    return out
+
+
+def test_run_over_a_root_matches_ground_truth_and_resumes(mini_root, tmp_path):
+    from rgtools import assign as assign_mod
+    from rgtools import graspnet, grasps, parts
+    from rgtools.workspace import Workspace
+
+    root = mini_root.root
+    ws = Workspace.for_root(root, tmp_path / "ws")
+    parts.import_ground_truth(root, ws)
+    report = assign_mod.run_assign(assign_mod.AssignConfig(root=root, workspace=ws.path))
+    assert report.objects_without_parts == [2]
+    assert [o.obj_id for o in report.objects] == [0, 1]
+    cfg = project.ProjectConfig(root=root, workspace=ws.path, min_mask_area=10, min_part_area=0)
+    first = project.run_project(cfg)
+    assert (first.frames_written, first.frames_skipped) == (3, 0)
+    assert first.objects_without_parts == [2]
+    for a, (label, gt) in enumerate(mini_root.gts):
+        fl = project.load_frame_labels(ws.frame(0, "kinect", a))
+        assert fl.obj_ids.tolist() == [0, 1, 2] and fl.obj_has_parts.tolist() == [True, True, False]
+        ious = part_ious(fl, label, gt, mini_root.names)
+        assert len(ious) >= 4 and min(ious.values()) >= 0.98, ious  # rendered exactly: near 1
+        assert not fl.part_mask[label == 3].any()  # the object without parts has no part pixels
+        # 6D grasps: the friction filter and the scene's collision labels hold, parts follow the assignment.
+        assert (fl.grasps[:, grasps.SCORE] >= 1.1 - 0.4 - 1e-6).all()
+        label_shape = (12, 300, 12, 4)
+        for obj_id in (0, 1, 2):
+            gl = graspnet.read_grasp_label(root, obj_id)
+            mu = np.asarray(gl.scores)
+            expected = int(((mu > 0) & (mu <= 0.4))[2:].sum())
+            assert fl.obj_num_grasps[fl.obj_ids == obj_id].tolist() == [expected]
+        a0 = assign_mod.load_assignment(ws.assign(0))
+        assert a0.label_shape == label_shape
+        # Rects: centre in the image, part = part mask at the centre on the same object.
+        c = np.rint(fl.rects[:, :2]).astype(int)
+        on_obj = label[c[:, 1], c[:, 0]] == fl.rects[:, 6] + 1
+        np.testing.assert_array_equal(fl.rect_parts, np.where(on_obj, fl.part_mask[c[:, 1], c[:, 0]], 0))
+    # Resume: nothing to do; a removed frame is rewritten alone; a changed setting re-runs everything.
+    assert project.run_project(cfg).frames_written == 0
+    ws.frame(0, "kinect", 1).unlink()
+    assert project.run_project(cfg).frames_written == 1
+    cfg.min_part_area = 5
+    assert project.run_project(cfg).frames_written == 3
+    # A truncated frame file is rewritten, not trusted.
+    path = ws.frame(0, "kinect", 2)
+    path.write_bytes(path.read_bytes()[:50])
+    assert project.run_project(cfg).frames_written == 1
+    project.load_frame_labels(path)
+
+
+def test_cli_runs_the_pipeline(mini_root, tmp_path, capsys):
+    from rgtools import parts
+    from rgtools.cli import main
+    from rgtools.workspace import Workspace
+
+    root, wsp = mini_root.root, tmp_path / "ws"
+    parts.import_ground_truth(root, Workspace.for_root(root, wsp))
+    main(["assign", "--root", str(root), "--workspace", str(wsp)])
+    out = capsys.readouterr().out
+    assert "twobox" in out and "without usable part labels" in out and "2" in out.splitlines()[-1]
+    main(["project", "--root", str(root), "--workspace", str(wsp), "--workers", "2", "--drop-objects", "2"])
+    assert "3 frame(s) written" in capsys.readouterr().out
+    fl = project.load_frame_labels(Workspace.for_root(root, wsp).frame(0, "kinect", 0))
+    assert 2 not in fl.obj_ids and 2 in fl.dropped_obj_ids
+    main(["stats", "--root", str(root), "--workspace", str(wsp)])
+    assert "Num. samples: 3" in capsys.readouterr().out
+    with pytest.raises(SystemExit) as exc:
+        main(["project", "--root", str(root), "--workspace", str(wsp), "--drop-objects", "x"])
+    assert exc.value.code == 1
+    assert "--drop-objects" in capsys.readouterr().err
