@@ -1,0 +1,191 @@
+"""The generator against a loopback server that speaks the chat-completions API (no network)."""
+
+import json
+import threading
+from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+
+import pytest
+
+from rgtools.instructions.client import (
+    EndpointError,
+    GenerateConfig,
+    generate_descriptions,
+    generate_instructions,
+    parse_answer,
+)
+from rgtools.instructions.prompts import DEFAULT_DESCRIPTION_PROMPT, load_prompt
+from rgtools.instructions.records import read_records
+
+pytest.importorskip("openai")
+
+
+def good_answer(messages):
+    tag = "part" if "Part description" in messages[1]["content"] else "object"
+    return json.dumps({
+        "questions": [f"Which {tag} would help me with chore number {i}?" for i in range(5)],
+        "instructions": [f"Bring me what I need for chore number {i}." for i in range(5)],
+    })
+
+
+class FakeServer:
+    """Answers POST /v1/chat/completions with ``reply(messages, body) -> content``."""
+
+    def __init__(self, reply):
+        self.reply = reply
+        self.requests = []
+        server = self
+
+        class Handler(BaseHTTPRequestHandler):
+            def do_POST(self):  # noqa: N802 (http.server API)
+                body = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
+                server.requests.append(body)
+                content = server.reply(body["messages"], body)
+                payload = json.dumps({
+                    "id": "cmpl-1", "object": "chat.completion", "created": 0, "model": body["model"],
+                    "choices": [{"index": 0, "finish_reason": "stop",
+                                 "message": {"role": "assistant", "content": content}}],
+                    "usage": {"prompt_tokens": 1, "completion_tokens": 1, "total_tokens": 2}}).encode()
+                self.send_response(200)
+                self.send_header("Content-Type", "application/json")
+                self.send_header("Content-Length", str(len(payload)))
+                self.end_headers()
+                self.wfile.write(payload)
+
+            def log_message(self, *args):
+                pass
+
+        self.httpd = ThreadingHTTPServer(("127.0.0.1", 0), Handler)
+        self.thread = threading.Thread(target=self.httpd.serve_forever, daemon=True)
+
+    @property
+    def base_url(self):
+        return f"http://127.0.0.1:{self.httpd.server_address[1]}/v1"
+
+    def __enter__(self):
+        self.thread.start()
+        return self
+
+    def __exit__(self, *exc):
+        self.httpd.shutdown()
+        self.httpd.server_close()
+
+
+def _cfg(tmp_path, base_url, **kw):
+    kw.setdefault("targets", ("mug", "0/handle"))
+    return GenerateConfig(base_url=base_url, model="test-model", out=tmp_path / "drafts.jsonl", **kw)
+
+
+def test_generate_writes_drafts_and_replays_from_cache(tmp_path):
+    with FakeServer(lambda messages, body: good_answer(messages)) as server:
+        cfg = _cfg(tmp_path, server.base_url)
+        result = generate_instructions(cfg)
+        assert result.requests == 2 and not result.failures
+        first = cfg.out.read_bytes()
+        records = read_records(cfg.out)
+        assert len(records) == 20
+        assert {r.status for r in records} == {"draft"}
+        assert {(r.object_id, r.part) for r in records} == {(0, None), (0, "handle")}
+        assert sum(r.kind == "question" for r in records) == 10
+        assert all("model=test-model" in r.note and "prompt=instructions@1" in r.note for r in records)
+        body = server.requests[0]
+        assert body["model"] == "test-model"
+        assert body["response_format"]["type"] == "json_schema"
+        assert body["seed"] == 0 and "temperature" in body
+        assert "Target: mug" in body["messages"][1]["content"]
+        # Re-run: nothing is requested and the output is byte-identical.
+        again = generate_instructions(cfg)
+        assert again.requests == 0 and again.cached == 2
+        assert len(server.requests) == 2
+        assert cfg.out.read_bytes() == first
+    # The cache alone is enough once the server is gone.
+    assert generate_instructions(cfg).requests == 0
+    assert cfg.out.read_bytes() == first
+
+
+def test_invalid_answer_is_retried_with_the_error(tmp_path):
+    answers = iter(["Sure! Here you go: {", json.dumps({"questions": ["only one?"], "instructions": []})])
+
+    def reply(messages, body):
+        return next(answers, None) or good_answer(messages)
+
+    with FakeServer(reply) as server:
+        cfg = _cfg(tmp_path, server.base_url, targets=("mug",))
+        result = generate_instructions(cfg)
+        assert result.requests == 3 and not result.failures
+        assert len(read_records(cfg.out)) == 10
+        retry = server.requests[1]["messages"]
+        assert retry[-2]["role"] == "assistant" and "not valid" in retry[-1]["content"]
+        # The whole conversation replays from the cache.
+        assert generate_instructions(cfg).requests == 0
+
+
+def test_target_without_a_valid_answer_is_reported(tmp_path):
+    with FakeServer(lambda messages, body: "no JSON at all") as server:
+        cfg = _cfg(tmp_path, server.base_url, targets=("mug",), max_attempts=2)
+        result = generate_instructions(cfg)
+        assert len(server.requests) == 2
+        assert result.records == [] and len(result.failures) == 1
+        assert "mug" in result.failures[0] and "not JSON" in result.failures[0]
+
+
+def test_leaking_answer_is_noted_in_the_draft(tmp_path):
+    def reply(messages, body):
+        answer = json.loads(good_answer(messages))
+        answer["instructions"][0] = "Bring me the coffee mug please."
+        return json.dumps(answer)
+
+    with FakeServer(reply) as server:
+        cfg = _cfg(tmp_path, server.base_url, targets=("mug",), response_format="json_object")
+        generate_instructions(cfg)
+        assert server.requests[0]["response_format"] == {"type": "json_object"}
+    noted = [r for r in read_records(cfg.out) if "names the target" in r.note]
+    assert [r.text for r in noted] == ["Bring me the coffee mug please."]
+
+
+def test_no_endpoint_gives_one_line_error(tmp_path):
+    with FakeServer(lambda m, b: "") as server:
+        url = server.base_url  # a port that was just open and is now closed
+    cfg = _cfg(tmp_path, url, targets=("mug",), timeout_s=5)
+    with pytest.raises(EndpointError) as info:
+        generate_instructions(cfg)
+    message = str(info.value)
+    assert "\n" not in message and url in message and "no OpenAI-compatible endpoint" in message
+    assert not cfg.out.exists()
+
+
+def test_describe_writes_descriptions(tmp_path):
+    def reply(messages, body):
+        return "```json\n" + json.dumps({"description": "A thing used for testing descriptions.",
+                                         "parts": {"handle": "The loop on the side."}}) + "\n```"
+
+    with FakeServer(reply) as server:
+        cfg = GenerateConfig(base_url=server.base_url, model="m", targets=("mug",), out=tmp_path / "d.json",
+                             prompt=DEFAULT_DESCRIPTION_PROMPT)
+        out = generate_descriptions(cfg)
+    assert out["0"]["parts"]["handle"] == "The loop on the side."
+    assert json.loads((tmp_path / "d.json").read_text()) == out
+
+
+def test_parse_answer_checks_the_schema():
+    schema = load_prompt(DEFAULT_DESCRIPTION_PROMPT).response_schema
+    with pytest.raises(ValueError, match="description"):
+        parse_answer('{"parts": {}}', schema)
+    assert parse_answer('{"description": "Twenty or more characters here.", "parts": {}}', schema)["parts"] == {}
+
+
+@pytest.mark.parametrize("field, value, match", [("base_url", "localhost:8000", "--base-url"),
+                                                 ("response_format", "xml", "--response-format"),
+                                                 ("dataset", "ycb", "--dataset")])
+def test_config_errors_name_the_option(tmp_path, field, value, match):
+    from rgtools.errors import ConfigError
+
+    kw = {"base_url": "http://127.0.0.1:1/v1", "model": "m", "out": tmp_path / "x.jsonl", field: value}
+    with pytest.raises(ConfigError, match=match):
+        generate_instructions(GenerateConfig(**kw))
+
+
+def test_unknown_target_is_a_config_error(tmp_path):
+    from rgtools.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="mug/spout"):
+        generate_instructions(_cfg(tmp_path, "http://127.0.0.1:1/v1", targets=("mug/spout",)))
