@@ -11,8 +11,8 @@ Definitions (per object; a *sample* is one frame of one camera):
 * **Rect grasps per sample**: the same for its rect grasps (centre in the image).
 * **Num. scenes**: scenes where the object is kept in at least one sample.
 
-Dataset row: objects and parts kept in at least one sample, instructions (records of the instruction
-file, else n/a), grasps (6D grasps summed over all samples), grasps per object (grasps divided by the
+Dataset row: objects and parts kept in at least one sample, instructions (approved records of the
+instruction file, else n/a), grasps (6D grasps summed over all samples), grasps per object (grasps divided by the
 number of (object, sample) pairs) and samples.
 """
 
@@ -98,7 +98,10 @@ class DatasetStats:
 
 
 def read_instruction_counts(path: str | Path) -> tuple[int, dict[tuple[int, str | None], int]]:
-    """Count instruction records per (object_id, part) in a JSONL file.
+    """Count the approved instruction records per (object_id, part) in a JSONL file.
+
+    Records with a ``status`` other than ``approved`` (drafts, rejected) are not counted; records
+    without a ``status`` field are.
 
     Returns
     -------
@@ -118,6 +121,8 @@ def read_instruction_counts(path: str | Path) -> tuple[int, dict[tuple[int, str 
             key = (int(rec["object_id"]), rec.get("part") or None)
         except (ValueError, KeyError, TypeError) as exc:
             raise DataError(path, f"line {lineno}: expected a JSON record with object_id and part ({exc})") from exc
+        if rec.get("status", "approved") != "approved":
+            continue  # drafts and rejected records are not part of the dataset
         counts[key] += 1
         total += 1
     return total, dict(counts)

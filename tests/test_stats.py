@@ -72,11 +72,12 @@ def test_instruction_counts(projected, tmp_path):
     root, _ = projected
     path = tmp_path / "instr.jsonl"
     records = [{"id": "a", "object_id": 0, "part": "handle"}, {"id": "b", "object_id": 0, "part": None},
-               {"id": "c", "object_id": 0, "part": "handle"}, {"id": "d", "object_id": 3}]
+               {"id": "c", "object_id": 0, "part": "handle"}, {"id": "d", "object_id": 3},
+               {"id": "e", "object_id": 3, "status": "draft"}, {"id": "f", "object_id": 0, "status": "approved"}]
     path.write_text("\n".join(json.dumps(r) for r in records) + "\n")
     s = stats.compute_stats(root, instructions=path)
-    assert s.num_instructions == 4
-    assert {o.obj_id: o.instructions for o in s.objects} == {0: 3, 3: 1}
+    assert s.num_instructions == 5
+    assert {o.obj_id: o.instructions for o in s.objects} == {0: 4, 3: 1}
     assert {p.part: p.instructions for p in s.parts} == {"handle": 2, "body": 0}
     path.write_text('{"id": "x"}\n')
     with pytest.raises(DataError, match="line 1"):
