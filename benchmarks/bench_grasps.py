@@ -147,7 +147,6 @@ def main() -> None:
     rects = G.grasps_to_rects(grasps[:1000], "kinect")[0]
     best, med = timed(lambda: G.rect_iou(rects[:, None], rects[None, :]), max(1, args.repeat // 2))
     rows.append(("rect_iou, 1,000 × 1,000 pairs", f"{best * 1e3:.0f} ms", f"{med * 1e3:.0f} ms", "-"))
-    del grasps, nms_input
 
     # 4. scene grasps of one frame: 9 objects streamed one at a time
     label = make_label(num_points, rng)

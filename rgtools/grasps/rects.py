@@ -348,6 +348,7 @@ def _intersection_area(a: np.ndarray, b: np.ndarray) -> np.ndarray:
         t = _cross(w[..., 0], w[..., 1], da[..., 0], da[..., 1]) / denom
     e = 1e-12
     hit = (np.abs(denom) > tol[:, None, None]) & (s >= -e) & (s <= 1 + e) & (t >= -e) & (t <= 1 + e)
+    s = np.where(hit, s, 0.0)
     crossings = (pa + s[..., None] * da).reshape(num, -1, 2)
     points = np.concatenate([a, b, crossings], axis=1)  # (P, 2V + V², 2)
     valid = np.concatenate([a_in_b, b_in_a, hit.reshape(num, -1)], axis=1)

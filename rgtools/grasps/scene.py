@@ -270,8 +270,9 @@ def load_scene_grasps(
 ) -> GraspGroup | tuple[GraspGroup, np.ndarray]:
     """Scene grasps of one frame of a GraspNet-1Billion root (graspnetAPI ``loadGrasp(format='6d')``).
 
-    Reads the frame's annotation (object ids and ``T_cam←obj``), the scene's collision labels (object ``i``
-    of the annotation pairs with ``arr_i``, as in graspnetAPI) and each object's grasp label in turn.
+    Reads the frame's annotation (object ids and ``T_cam←obj``), then for each object in turn its grasp
+    label and its scene collision array (object ``i`` of the annotation pairs with ``arr_i``, as in
+    graspnetAPI), so that only one object's labels are in memory at a time.
 
     Parameters
     ----------
@@ -294,27 +295,23 @@ def load_scene_grasps(
     """
     from rgtools import graspnet  # the format module; imported here so the maths never needs it
 
-    frame_obj_ids, poses = graspnet.read_annotation(root, scene_id, camera, ann_id)
-    collisions = graspnet.read_collision_labels(root, scene_id)
-    if len(collisions) < len(frame_obj_ids):
-        raise DataError(
-            graspnet.collision_label_path(root, scene_id),
-            f"{len(collisions)} collision arrays for the {len(frame_obj_ids)} objects of frame {ann_id}",
-        )
+    annotation = graspnet.frame_path(root, scene_id, camera, "annotations", ann_id)
+    frame_obj_ids, poses = graspnet.read_annotation(annotation)
     wanted = None if obj_ids is None else {int(i) for i in obj_ids}
 
     def objects():
         for i, obj_id in enumerate(np.asarray(frame_obj_ids).tolist()):
             if wanted is not None and obj_id not in wanted:
                 continue
-            label = graspnet.read_grasp_label(root, obj_id)
-            if collisions[i].shape != label.scores.shape:
+            label = graspnet.read_grasp_label(root, obj_id, collision=False)
+            collision = graspnet.read_collision_label(root, scene_id, i)
+            if collision.shape != label.scores.shape:
                 raise DataError(
                     graspnet.collision_label_path(root, scene_id),
-                    f"arr_{i} has shape {collisions[i].shape}, expected {label.scores.shape} "
-                    f"like the grasp label of object {obj_id}",
+                    f"arr_{i} has shape {collision.shape}, expected {label.scores.shape} "
+                    f"like the grasp label of object {obj_id} ({annotation.name} object {i})",
                 )
-            yield obj_id, label, poses[i], collisions[i]
-            del label
+            yield obj_id, label, poses[i], collision
+            del label, collision
 
     return scene_grasps(objects(), fric_coef_thresh, return_label_index)
