@@ -100,19 +100,18 @@ def nearest_parts(queries: np.ndarray, points: np.ndarray, point_labels: np.ndar
     m = len(queries)
     if len(part_ids) == 0:
         return NearestParts(np.zeros(m, np.int16), np.full(m, np.inf, np.float32), np.full(m, np.inf, np.float32))
-    # One tree per part: exact nearest distance to every part, hence the exact gap to the runner-up.
-    dists = np.empty((len(part_ids), m), np.float64)
-    for row, part in enumerate(part_ids):
-        tree = cKDTree(points[point_labels == part])
-        dists[row], _ = tree.query(queries, k=1, workers=workers)
-    order = np.argsort(dists, axis=0, kind="stable")
-    best = order[0]
-    best_d = np.take_along_axis(dists, order[:1], axis=0)[0]
-    if len(part_ids) > 1:
-        gaps = np.take_along_axis(dists, order[1:2], axis=0)[0] - best_d
-    else:
-        gaps = np.full(m, np.inf)
-    return NearestParts(part_ids[best].astype(np.int16), best_d.astype(np.float32), gaps.astype(np.float32))
+    # One tree per part: the exact distance to every part, hence the exact gap to the runner-up. A running
+    # best / second-best keeps memory at O(M) (ties go to the lower part index).
+    best_d = np.full(m, np.inf)
+    second_d = np.full(m, np.inf)
+    best_p = np.zeros(m, np.int16)
+    for part in part_ids:
+        d, _ = cKDTree(points[point_labels == part]).query(queries, k=1, workers=workers)
+        better = d < best_d
+        second_d = np.where(better, best_d, np.minimum(second_d, d))
+        best_d = np.where(better, d, best_d)
+        best_p[better] = part
+    return NearestParts(best_p, best_d.astype(np.float32), (second_d - best_d).astype(np.float32))
 
 
 def grasp_centres(points: np.ndarray, approaches: np.ndarray, depths: np.ndarray) -> np.ndarray:
