@@ -24,6 +24,7 @@ STAGES: list[str] = [
     "rgtools.cli.pipeline",
     "rgtools.cli.instructions",
     "rgtools.cli.export",
+    "rgtools.cli.model",
 ]
 
 app = typer.Typer(
