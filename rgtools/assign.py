@@ -169,6 +169,7 @@ class PartAssignment:
     point_ambiguous: np.ndarray
     grasp_ambiguous: np.ndarray
     source_hash: str = ""
+    parts_hash: str = ""
 
     def parts_of(self, flat_index: np.ndarray, per_grasp: bool = True) -> np.ndarray:
         """Part index of grasps given by their flat (point, view, angle, depth) index.
@@ -204,6 +205,7 @@ def save_assignment(path: str | Path, assignment: PartAssignment) -> None:
             point_ambiguous=assignment.point_ambiguous.astype(bool),
             grasp_ambiguous=assignment.grasp_ambiguous.astype(bool),
             source_hash=np.array(assignment.source_hash),
+            parts_hash=np.array(assignment.parts_hash),
         )
 
     fileio.write_with(path, writer)
@@ -229,6 +231,7 @@ def load_assignment(path: str | Path) -> PartAssignment:
                 point_ambiguous=z["point_ambiguous"],
                 grasp_ambiguous=z["grasp_ambiguous"],
                 source_hash=str(z["source_hash"]),
+                parts_hash=str(z["parts_hash"]),
             )
     except (KeyError, ValueError, OSError, EOFError, zipfile.BadZipFile) as exc:
         raise DataError(path, f"malformed assignment file ({exc})") from exc
@@ -361,6 +364,14 @@ def summarise_assignment(assignment: PartAssignment, scores: np.ndarray, name: s
     )
 
 
+def labels_hash(points: np.ndarray, point_labels: np.ndarray) -> str:
+    """sha256 of an object's annotation points (float32) and point labels (int16): which labels an
+    assignment was made from (``rgtools project`` refuses a stale assignment)."""
+    h = hashlib.sha256(np.ascontiguousarray(points, np.float32).tobytes())
+    h.update(np.ascontiguousarray(point_labels, np.int16).tobytes())
+    return h.hexdigest()
+
+
 def _source_hash(settings: dict[str, Any], ann_points: np.ndarray, ann_labels: np.ndarray,
                  label_path: Path) -> str:
     h = hashlib.sha256(fileio.canonical_json(settings).encode())
@@ -417,7 +428,8 @@ def run_assign(cfg: AssignConfig) -> AssignReport:
             assignment = assign_object(obj_id, list(obj_parts.parts), obj_parts.points, obj_parts.point_labels,
                                        np.asarray(label.points), shape, approaches, depths, cfg.margin,
                                        cfg.workers)
-            assignment = PartAssignment(**{**assignment.__dict__, "source_hash": source_hash})
+            assignment = PartAssignment(**{**assignment.__dict__, "source_hash": source_hash,
+                                           "parts_hash": labels_hash(obj_parts.points, obj_parts.point_labels)})
             save_assignment(out_path, assignment)
             report = summarise_assignment(assignment, scores, name)
         reports.append(report)

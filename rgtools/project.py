@@ -40,7 +40,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from rgtools import fileio, graspnet, parts
-from rgtools.assign import load_assignment
+from rgtools.assign import labels_hash, load_assignment
 from rgtools.errors import ConfigError, DataError
 from rgtools.graspnet import CAMERAS, read_grasp_label
 from rgtools.grasps import OBJECT_ID, grasps_to_rects, object_grasps
@@ -799,6 +799,10 @@ def run_project(cfg: ProjectConfig) -> ProjectReport:
         if not path.is_file():
             raise DataError(path, f"object {obj_id} has part labels but no assignment; run "
                                   f"`rgtools assign --root {root}` first")
+        stored = load_assignment(path)
+        if stored.parts_hash != labels_hash(models[obj_id].points, models[obj_id].point_labels):
+            raise DataError(path, f"stale: the part labels of object {obj_id} changed since it was written; run "
+                                  f"`rgtools assign --root {root}` again")
         assign_paths[obj_id] = path
     without = sorted(set(label_ids) - set(models))
     if without:

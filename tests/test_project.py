@@ -382,6 +382,12 @@ def test_run_over_a_root_matches_ground_truth_and_resumes(mini_root, tmp_path):
     path.write_bytes(path.read_bytes()[:50])
     assert project.run_project(cfg).frames_written == 1
     project.load_frame_labels(path)
+    # Part labels edited after `assign`: the stale assignment is refused with a clear message.
+    obj = parts.load_object_parts(ws, 0)
+    obj.point_labels = np.where(obj.point_labels == 1, 2, obj.point_labels).astype(np.int16)
+    parts.save_object_parts(ws, obj)
+    with pytest.raises(project.DataError, match="rgtools assign"):
+        project.run_project(cfg)
 
 
 def test_cli_runs_the_pipeline(mini_root, tmp_path, capsys):
