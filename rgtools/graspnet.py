@@ -356,30 +356,44 @@ def npz_headers(path: PathLike) -> dict[str, tuple[tuple[int, ...], np.dtype]]:
 
 
 def _load_npz(path: Path, keys: Iterable[str] | None = None, mmap: bool = False) -> dict[str, np.ndarray]:
-    """Load arrays of an npz. With ``mmap``, uncompressed (stored) members are memory-mapped read-only."""
+    """Load arrays of an npz.
+
+    Uncompressed (stored) members are memory-mapped read-only when ``mmap`` is set, else read with one
+    sequential read. Compressed members are inflated; several large members are inflated on threads
+    (zlib releases the GIL).
+    """
     _require_file(path, "a .npz archive")
-    out: dict[str, np.ndarray] = {}
     try:
         with zipfile.ZipFile(path) as zf:
             infos = {i.filename[:-4]: i for i in zf.infolist() if i.filename.endswith(".npy")}
-            wanted = list(infos) if keys is None else list(keys)
-            for key in wanted:
-                if key not in infos:
-                    raise DataError(path, f"missing array {key!r} (found {', '.join(sorted(infos)) or 'none'})")
-                info = infos[key]
-                if mmap and info.compress_type == zipfile.ZIP_STORED:
-                    out[key] = _memmap_member(path, zf, info)
-                    continue
-                with zf.open(info) as member:
-                    out[key] = np.lib.format.read_array(member, allow_pickle=False)
+        wanted = list(infos) if keys is None else list(keys)
+        for key in wanted:
+            if key not in infos:
+                raise DataError(path, f"missing array {key!r} (found {', '.join(sorted(infos)) or 'none'})")
+        members = [infos[k] for k in wanted]
+
+        def load(info: zipfile.ZipInfo) -> np.ndarray:
+            if info.compress_type == zipfile.ZIP_STORED:
+                arr = _memmap_member(path, info)
+                return arr if mmap else np.array(arr)
+            with zipfile.ZipFile(path) as zf, zf.open(info) as member:
+                return np.lib.format.read_array(member, allow_pickle=False)
+
+        compressed = [i for i in members if i.compress_type != zipfile.ZIP_STORED]
+        if len(compressed) > 1 and sum(i.file_size for i in compressed) > 64 * 2**20:
+            with ThreadPoolExecutor(min(len(members), os.cpu_count() or 1)) as pool:
+                arrays = list(pool.map(load, members))
+        else:
+            arrays = [load(i) for i in members]
     except DataError:
         raise
     except (zipfile.BadZipFile, ValueError, OSError, EOFError, SyntaxError, NotImplementedError) as exc:
         raise DataError(path, f"truncated or malformed .npz archive ({exc})") from exc
-    return out
+    return dict(zip(wanted, arrays, strict=True))
 
 
-def _memmap_member(path: Path, zf: zipfile.ZipFile, info: zipfile.ZipInfo) -> np.ndarray:
+def _memmap_member(path: Path, info: zipfile.ZipInfo) -> np.ndarray:
+    """Memory-map an uncompressed npz member (read-only)."""
     with open(path, "rb") as f:
         f.seek(info.header_offset)
         local = f.read(30)
@@ -390,12 +404,30 @@ def _memmap_member(path: Path, zf: zipfile.ZipFile, info: zipfile.ZipInfo) -> np
         start = f.tell()
         shape, dtype, fortran = _npy_header(f)
         offset = f.tell()
-    if offset - start + int(np.prod(shape, dtype=np.int64)) * dtype.itemsize > info.file_size:
+    if dtype.hasobject:
+        raise ValueError(f"member {info.filename} holds Python objects (not allowed)")
+    count = int(np.prod(shape, dtype=np.int64))
+    if offset - start + count * dtype.itemsize > info.file_size:
         raise ValueError(f"member {info.filename} is shorter than its header says")
-    if int(np.prod(shape, dtype=np.int64)) == 0:
+    if count == 0:
         return np.zeros(shape, dtype=dtype)
-    return np.memmap(path, dtype=dtype, mode="r", offset=offset, shape=shape,
-                     order="F" if fortran else "C")
+    return np.memmap(path, dtype=dtype, mode="r", offset=offset, shape=shape, order="F" if fortran else "C")
+
+
+def _write_npz(path: PathLike, arrays: dict[str, np.ndarray], compress_level: int | None) -> None:
+    """Write an npz (what ``np.savez[_compressed]`` writes) atomically; ``compress_level`` None = stored,
+    else the zlib level 1..9 (numpy's ``savez_compressed`` uses 6)."""
+    if compress_level is not None and not 0 <= compress_level <= 9:
+        raise ValueError(f"compress_level must be in 0..9, got {compress_level}")
+
+    def writer(f) -> None:
+        method = zipfile.ZIP_STORED if compress_level is None else zipfile.ZIP_DEFLATED
+        with zipfile.ZipFile(f, "w", compression=method, compresslevel=compress_level, allowZip64=True) as zf:
+            for name, arr in arrays.items():
+                with zf.open(f"{name}.npy", "w", force_zip64=True) as member:
+                    np.lib.format.write_array(member, np.asanyarray(arr), allow_pickle=False)
+
+    fileio.write_with(path, writer)
 
 
 def _load_npy(path: Path, what: str) -> np.ndarray:
@@ -1040,7 +1072,8 @@ def read_grasp_label(root: PathLike, obj_id: int, *, collision: bool = True, mma
 
 
 def write_grasp_label(root: PathLike, obj_id: int, points: np.ndarray, offsets: np.ndarray,
-                      scores: np.ndarray, collision: np.ndarray, *, compress: bool = True) -> None:
+                      scores: np.ndarray, collision: np.ndarray, *, compress: bool = True,
+                      compress_level: int = 6) -> None:
     """Write ``grasp_label/%03d_labels.npz`` (keys points, offsets, scores, collision).
 
     Parameters
@@ -1054,6 +1087,9 @@ def write_grasp_label(root: PathLike, obj_id: int, points: np.ndarray, offsets: 
     collision : (Np, V, A, D) bool
     compress : bool
         Deflate the archive (smaller; uncompressed files can be memory-mapped by the reader).
+    compress_level : int
+        zlib level when compressing: 6 (numpy's default) is about 3× slower to write than 1 and
+        about 25 % smaller on realistic labels.
     """
     arrays = {
         "points": np.asarray(points, dtype=np.float32),
@@ -1065,8 +1101,7 @@ def write_grasp_label(root: PathLike, obj_id: int, points: np.ndarray, offsets: 
         _check_grasp_label_shapes(Path("grasp label"), {k: v.shape for k, v in arrays.items()}, GRASP_LABEL_KEYS)
     except DataError as exc:
         raise ValueError(exc.problem) from None
-    saver = np.savez_compressed if compress else np.savez
-    fileio.write_with(grasp_label_path(root, obj_id), lambda f: saver(f, **arrays))
+    _write_npz(grasp_label_path(root, obj_id), arrays, compress_level if compress else None)
 
 
 def _collision_keys(path: Path, names: Iterable[str]) -> list[str]:
@@ -1107,14 +1142,15 @@ def read_collision_label(root: PathLike, scene_id: int, index: int) -> np.ndarra
     return arr.astype(bool, copy=False)
 
 
-def write_collision_labels(root: PathLike, scene_id: int, collisions: Sequence[np.ndarray]) -> None:
+def write_collision_labels(root: PathLike, scene_id: int, collisions: Sequence[np.ndarray], *,
+                           compress_level: int = 6) -> None:
     """Write ``collision_label/scene_%04d/collision_labels.npz``: ``arr_k`` = (Np_k, V, A, D) bool of the
-    k-th object of ``object_id_list.txt`` (compressed)."""
+    k-th object of ``object_id_list.txt`` (compressed at zlib ``compress_level``)."""
     arrays = [np.asarray(c, dtype=bool) for c in collisions]
     for k, a in enumerate(arrays):
         if a.ndim != 4:
             raise ValueError(f"collision {k} must be (Np, V, A, D), got {a.shape}")
-    fileio.write_with(collision_label_path(root, scene_id), lambda f: np.savez_compressed(f, *arrays))
+    _write_npz(collision_label_path(root, scene_id), {f"arr_{k}": a for k, a in enumerate(arrays)}, compress_level)
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -1140,7 +1176,7 @@ def write_part_ground_truth(root: PathLike, obj_id: int, face_labels: np.ndarray
         raise ValueError(f"face_labels must lie in [0, {len(parts)}] (0 = none, 1-based part index)")
     arrays = {"face_labels": face_labels.astype(np.int16),
               "parts": np.array(parts, dtype=str) if parts else np.zeros(0, dtype="<U1")}
-    fileio.write_with(part_ground_truth_path(root, obj_id), lambda f: np.savez_compressed(f, **arrays))
+    _write_npz(part_ground_truth_path(root, obj_id), arrays, 6)
 
 
 def read_part_ground_truth(root: PathLike, obj_id: int) -> tuple[np.ndarray, list[str]] | None:

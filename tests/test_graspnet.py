@@ -318,8 +318,25 @@ def test_grasp_label_round_trip(tmp_path, compress):
     assert label.collision.dtype == bool
     np.testing.assert_array_equal(label.collision, collision)
     assert isinstance(label.offsets, np.memmap) == (not compress)
+    assert not label.scores.flags.writeable or compress  # mapped arrays are read-only
+    with np.load(g.grasp_label_path(tmp_path, 3), allow_pickle=False) as raw:  # plain numpy reads it
+        np.testing.assert_array_equal(raw["scores"], scores.astype(np.float32))
+        assert raw["collision"].dtype == bool and raw["points"].dtype == np.float32
     assert g.read_grasp_label(tmp_path, 3, collision=False).collision is None
     assert not isinstance(g.read_grasp_label(tmp_path, 3, mmap=False).offsets, np.memmap)
+
+
+def test_grasp_label_compress_level(tmp_path):
+    rng = np.random.default_rng(12)
+    scores = rng.choice([-1.0, 0.2], (3, 300, 12, 4))
+    args = (rng.random((3, 3)), rng.random((3, 300, 12, 4, 3)), scores, scores > 0)
+    g.write_grasp_label(tmp_path / "fast", 1, *args, compress_level=1)
+    g.write_grasp_label(tmp_path / "small", 1, *args, compress_level=9)
+    sizes = [g.grasp_label_path(tmp_path / d, 1).stat().st_size for d in ("fast", "small")]
+    assert sizes[1] < sizes[0]
+    np.testing.assert_array_equal(g.read_grasp_label(tmp_path / "fast", 1).scores, scores.astype(np.float32))
+    with pytest.raises(ValueError, match="compress_level"):
+        g.write_grasp_label(tmp_path, 1, *args, compress_level=12)
 
 
 def test_grasp_label_writer_rejects_inconsistent_shapes(tmp_path):
