@@ -26,7 +26,7 @@ import cv2
 import numpy as np
 
 #: PNG zlib level for every PNG member (fixed: the level changes the bytes).
-PNG_COMPRESSION = 3
+PNG_COMPRESSION = 1
 #: Default JPEG quality of the RGB member.
 JPEG_QUALITY = 95
 #: Fixed tar metadata of every member.

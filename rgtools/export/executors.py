@@ -6,7 +6,8 @@ depend on which executor ran the jobs or on how many workers it had.
 
 - ``serial``: in this process; the reference for determinism and for debugging.
 - ``process`` (default): ``concurrent.futures.ProcessPoolExecutor`` with the ``forkserver`` start
-  method, ``workers`` processes (default: the CPU count), one BLAS/OpenCV thread each.
+  method (safe when the caller has threads; the server preloads the export modules so workers start
+  in milliseconds), ``workers`` processes (default: the CPU count), one BLAS/OpenCV thread each.
 - ``ray`` (``pip install 'rgtools[ray]'``): one Ray task per shard (``num_cpus=1``, retried up to 3
   times), at most ``2 × cluster CPUs`` in flight. ``address=None`` starts a private local instance with
   ``workers`` CPUs and stops it afterwards; ``address="auto"`` joins the cluster on this machine (it
@@ -30,6 +31,9 @@ log = logging.getLogger(__name__)
 
 J = TypeVar("J")
 EXECUTORS: tuple[str, ...] = ("serial", "process", "ray")
+#: Modules the process pool's fork server imports once (its workers inherit them).
+PRELOAD: tuple[str, ...] = ("numpy", "cv2", "scipy.io", "rgtools.export.writer", "rgtools.export.source",
+                            "rgtools.export.cornell", "rgtools.project")
 
 
 def _single_thread_worker() -> None:
@@ -48,6 +52,8 @@ def run_serial(fn: Callable[[J], Any], jobs: Sequence[J]) -> Iterator[Any]:
 def run_process(fn: Callable[[J], Any], jobs: Sequence[J], workers: int | None = None) -> Iterator[Any]:
     workers = min(workers or os.cpu_count() or 1, max(1, len(jobs)))
     context = multiprocessing.get_context("forkserver")
+    # Workers fork from a server that imported these once, instead of importing them each.
+    context.set_forkserver_preload(list(PRELOAD))
     with ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=_single_thread_worker) as pool:
         futures = [pool.submit(fn, job) for job in jobs]
         try:
