@@ -1,0 +1,193 @@
+"""Tests of rgtools.models: GR-ConvNet, fusion, text encoders, the offline reasoner, the bbox baseline."""
+
+import numpy as np
+import pytest
+import torch
+from test_models_fakes import FakeDataset, fake_collate
+
+from rgtools.errors import ConfigError
+from rgtools.models import ModelConfig, build_model
+from rgtools.models.baselines import BoxGrounder, box_mask
+from rgtools.models.grconvnet import GRConvNet, grasp_loss, prepare_input
+from rgtools.models.reasoning import OfflineReasoner, answer_text, masked_mean, name_mask
+
+
+@pytest.fixture(scope="module")
+def batch():
+    return fake_collate(FakeDataset(6, 32, seed=1).samples)
+
+
+@pytest.mark.parametrize(("inch", "c", "expected"), [(4, 16, 479_156), (1, 32, 1_893_124)])
+def test_grconvnet_matches_reference_parameter_counts(inch, c, expected):
+    # Counts of the reference grconvnet3 (arch.txt of skumra/robotic-grasping).
+    assert sum(p.numel() for p in GRConvNet(inch, c).parameters()) == expected
+
+
+@pytest.mark.parametrize("size", [32, 64, 96])
+def test_grconvnet_output_shape(size):
+    net = GRConvNet(3, 4, cond_dim=5).eval()
+    assert net.encode(torch.zeros(2, 3, size, size)).shape == (2, 16, size // 4, size // 4)
+    assert net(torch.zeros(2, 3, size, size), torch.zeros(2, 5)).shape == (2, 4, size, size)
+
+
+def test_fusion_changes_output_and_trains_the_image_encoder():
+    torch.manual_seed(0)
+    net = GRConvNet(3, 4, cond_dim=3).eval()
+    x = torch.rand(2, 3, 32, 32)
+    a = net(x, torch.zeros(2, 3))
+    b = net(x, torch.ones(2, 3))
+    assert not torch.allclose(a, b)
+    net.train()
+    cond = torch.randn(2, 3, requires_grad=True)
+    loss, _ = grasp_loss(net(x, cond), torch.zeros(2, 4, 32, 32))
+    loss.backward()
+    assert net.conv1[0].weight.grad.abs().sum() > 0  # image features are not detached
+    assert cond.grad.abs().sum() > 0
+    with pytest.raises(ValueError):
+        net(x, torch.zeros(2, 4))
+
+
+def test_grasp_loss_is_sum_of_four_smooth_l1():
+    pred = torch.zeros(1, 4, 8, 8)
+    target = torch.zeros(1, 4, 8, 8)
+    target[:, 2] = 0.5
+    loss, parts = grasp_loss(pred, target)
+    assert loss.item() == pytest.approx(0.5 * 0.5**2)
+    assert parts["sin"] == pytest.approx(0.125) and parts["quality"] == 0.0
+
+
+def test_prepare_input_depth_first_and_normalised():
+    rgb = torch.rand(2, 3, 8, 8)
+    depth = torch.full((2, 1, 8, 8), 0.8)
+    depth[:, :, 0, 0] = 0.0  # invalid → mean
+    depth[:, :, 1, 1] = 3.0  # far → clipped
+    x = prepare_input(rgb, depth)
+    assert x.shape == (2, 4, 8, 8)
+    assert x[:, 0, 0, 0].abs().max() < 1e-6
+    assert x[:, 0].max() <= 1.0
+    assert torch.allclose(x[:, 1:].mean(dim=(1, 2, 3)), torch.zeros(2), atol=1e-6)
+    assert prepare_input(None, depth).shape == (2, 1, 8, 8)
+    with pytest.raises(ValueError):
+        prepare_input(None, None)
+
+
+def test_name_mask_selects_tokens_between_spt():
+    spt = 9
+    ids = torch.tensor([[1, spt, 4, 5, spt, 2], [1, spt, spt, 2, 0, 0], [1, spt, 4, 2, 0, 0]])
+    mask, ok = name_mask(ids, spt)
+    assert mask.tolist()[0] == [False, False, True, True, False, False]
+    assert ok.tolist() == [True, False, False]
+    assert not mask[1].any() and not mask[2].any()
+    states = torch.arange(6, dtype=torch.float32).view(1, 6, 1).repeat(3, 1, 2)
+    mean = masked_mean(states, mask, torch.ones(3, 6, dtype=torch.bool))
+    assert mean[0].tolist() == [2.5, 2.5] and mean[1].tolist() == [2.5, 2.5]
+
+
+def test_config_validation():
+    with pytest.raises(ConfigError):
+        ModelConfig(name="nope").validate()
+    with pytest.raises(ConfigError):
+        ModelConfig(image_size=30).validate()
+    with pytest.raises(ConfigError):
+        ModelConfig(use_rgb=False, use_depth=False).validate()
+    with pytest.raises(ConfigError):
+        ModelConfig(name="reasoning-grconvnet", backend="llava").validate()
+    cfg = ModelConfig(name="text-grconvnet", use_depth=True)
+    assert ModelConfig.from_dict(cfg.to_dict()) == cfg
+    assert cfg.in_channels == 4 and "with depth" in cfg.label
+
+
+def test_offline_reasoner_learns_to_generate_spt_names():
+    torch.manual_seed(0)
+    reasoner = OfflineReasoner(hidden=32, max_answer_tokens=8)
+    assert reasoner.tokenizer(answer_text("mug handle"), add_special_tokens=False)["input_ids"].count(
+        reasoner.spt_id) == 2
+    batch = {"instruction": ["I would like to drink coffee", "I need to cut the bread", "peel the fruit"],
+             "target_name": ["mug", "knife handle", "banana"]}
+    opt = torch.optim.Adam([p for p in reasoner.parameters() if p.requires_grad], lr=1e-2)
+    first = None
+    for _ in range(80):
+        loss, h = reasoner.teacher_forced(batch)
+        first = first if first is not None else loss.item()
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+    assert h.shape == (3, 32)
+    assert loss.item() < 0.1 * first
+    names, h_gen, ok = reasoner.generate(batch)
+    assert names == batch["target_name"] and all(ok)
+    _, h_tf = reasoner.teacher_forced(batch)
+    assert torch.allclose(h_gen, h_tf, atol=1e-5)  # same states for the same answer
+    reasoner.set_frozen(True)
+    assert not any(p.requires_grad for p in reasoner.parameters())
+
+
+def test_box_grounder_and_mask():
+    torch.manual_seed(0)
+    g = BoxGrounder(text_dim=4, image_size=32, cells=8)
+    rgb = torch.rand(2, 3, 32, 32)
+    text = torch.randn(2, 4)
+    boxes = torch.tensor([[2.0, 2.0, 10.0, 12.0], [16.0, 8.0, 30.0, 20.0]])
+    opt = torch.optim.Adam(g.parameters(), lr=1e-2)
+    losses = []
+    for _ in range(40):
+        loss = g.loss(rgb, text, boxes)
+        losses.append(loss.item())
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+    assert losses[-1] < losses[0]
+    g.eval()
+    pred = g.predict(rgb, text)
+    assert pred.shape == (2, 4) and torch.all(pred[:, 2:] >= pred[:, :2])
+    centres = (pred[:, :2] + pred[:, 2:]) / 2
+    true = (boxes[:, :2] + boxes[:, 2:]) / 2
+    assert torch.all((centres - true).abs() <= 4.0)  # within one grid cell
+    mask = box_mask(boxes, 32, margin=0.0)
+    assert mask[0, 2, 2] and mask[0, 12, 10] and not mask[0, 13, 10] and not mask[0, 0, 0]
+
+
+@pytest.mark.parametrize("name", ["grconvnet", "text-grconvnet", "reasoning-grconvnet", "vlm-bbox-grconvnet"])
+def test_models_train_step_infer_and_state_round_trip(name, batch):
+    torch.manual_seed(0)
+    cfg = ModelConfig(name=name, image_size=32, channels=4, feature_dim=8, decoder_hidden=16, use_depth=True)
+    model = build_model(cfg)
+    loss, parts = model.training_loss(batch, epoch=0)
+    loss.backward()
+    assert torch.isfinite(loss) and "grasp" in parts
+    assert ("text" in parts) == (name == "reasoning-grconvnet")
+    assert ("box" in parts) == (name == "vlm-bbox-grconvnet")
+    model.eval()
+    inf = model.infer(batch)
+    assert inf.maps.shape == (6, 4, 32, 32)
+    assert (inf.texts is not None) == (name == "reasoning-grconvnet")
+    assert (inf.boxes is not None) == (name == "vlm-bbox-grconvnet")
+    state = model.persistent_state()
+    assert not any(k.startswith(("text_encoder.", "reasoner.encoder.")) for k in state)
+    clone = build_model(cfg)
+    clone.load_persistent_state(state)
+    clone.eval()
+    assert torch.allclose(clone.infer(batch).maps, inf.maps, atol=1e-5)
+
+
+def test_reasoning_schedule_freezes_backend_from_third_epoch(batch):
+    model = build_model(ModelConfig(name="reasoning-grconvnet", image_size=32, channels=4, feature_dim=8,
+                                    decoder_hidden=16))
+    assert model.lambda_text(0) == 1.0 and model.lambda_text(1) == 1.0 and model.lambda_text(2) == 0.0
+    model.on_epoch_start(2)
+    loss, parts = model.training_loss(batch, epoch=2)
+    loss.backward()
+    assert all(p.grad is None for p in model.reasoner.parameters())
+    assert model.project.net[0].weight.grad is not None
+    assert loss.item() == pytest.approx(parts["grasp"], rel=1e-5)  # λt = 0
+
+
+def test_text_encoder_is_frozen_and_cached():
+    from rgtools.models.text import MiniLMEncoder
+
+    enc = MiniLMEncoder()
+    a = enc(["pick up the mug", "I would like some coffee"])
+    b = enc(["I would like some coffee"])
+    assert a.shape == (2, 384) and torch.allclose(a[1], b[0])
+    assert np.allclose(a.norm(dim=1).numpy(), 1.0, atol=1e-5)
+    assert not any(p.requires_grad for p in enc.parameters())

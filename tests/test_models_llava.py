@@ -1,0 +1,112 @@
+"""The LLaVA + LoRA reasoning backend on a tiny random LLaVA built offline from configs."""
+
+import pytest
+import torch
+from test_models_fakes import FakeDataset, fake_collate
+
+pytest.importorskip("peft")
+transformers = pytest.importorskip("transformers")
+
+from rgtools.models import ModelConfig, build_model  # noqa: E402
+from rgtools.models.llava import InstructMixer, LlavaReasoner  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def tiny_llava(tmp_path_factory):
+    """A random 2-layer LLaVA (CLIP 32 px / patch 8, Llama hidden 64) and a word-level tokenizer, saved."""
+    from tokenizers import Tokenizer, models, pre_tokenizers
+
+    batch = fake_collate(FakeDataset(12, 32, seed=3).samples)
+    words = {w for t in batch["instruction"] + batch["target_name"] for w in t.split()}
+    words |= {"USER", "ASSISTANT", ":", "photo", "a", "describe", "it", "is"}
+    vocab = {w: i for i, w in enumerate(["<unk>", "<s>", "</s>", "<pad>", *sorted(words)])}
+    tk = Tokenizer(models.WordLevel(vocab, unk_token="<unk>"))
+    tk.pre_tokenizer = pre_tokenizers.Whitespace()
+    tok = transformers.PreTrainedTokenizerFast(tokenizer_object=tk, unk_token="<unk>", bos_token="<s>",
+                                               eos_token="</s>", pad_token="<pad>")
+    tok.add_special_tokens({"additional_special_tokens": ["<image>", "[SPT]"]})
+    cfg = transformers.LlavaConfig(
+        vision_config=transformers.CLIPVisionConfig(hidden_size=32, intermediate_size=64, num_hidden_layers=2,
+                                                    num_attention_heads=4, image_size=32, patch_size=8),
+        text_config=transformers.LlamaConfig(vocab_size=len(tok), hidden_size=64, intermediate_size=128,
+                                             num_hidden_layers=2, num_attention_heads=4, num_key_value_heads=4,
+                                             bos_token_id=1, eos_token_id=2, pad_token_id=3),
+        image_token_index=tok.convert_tokens_to_ids("<image>"), image_seq_length=16)
+    torch.manual_seed(0)
+    model = transformers.LlavaForConditionalGeneration(cfg)
+    path = tmp_path_factory.mktemp("tiny_llava")
+    model.save_pretrained(path)
+    tok.save_pretrained(path)
+    return path, batch
+
+
+def test_lora_targets_llm_linears_and_projector_only(tiny_llava):
+    path, _ = tiny_llava
+    r = LlavaReasoner.from_pretrained(path, ModelConfig(lora_rank=4, lora_alpha=8))
+    names = [n for n, p in r.model.named_parameters() if p.requires_grad]
+    lora = {n.split(".lora_")[0] for n in names if "lora_" in n}
+    assert any("multi_modal_projector.linear_1" in n for n in lora)
+    for kind in ("q_proj", "k_proj", "v_proj", "o_proj", "gate_proj", "up_proj", "down_proj"):
+        assert any(f"language_model.layers.0.{'self_attn' if 'proj' in kind and kind[0] in 'qkvo' else 'mlp'}.{kind}"
+                   in n for n in lora), kind
+    assert not any("vision_tower" in n for n in names)
+    assert any("trainable_tokens" in n for n in names)
+    assert r.tokenizer("[SPT]", add_special_tokens=False)["input_ids"] == [r.spt_id]
+
+
+def test_reasoning_grconvnet_with_llava_trains_generates_and_round_trips(tiny_llava):
+    path, batch = tiny_llava
+    cfg = ModelConfig(name="reasoning-grconvnet", backend="llava", llava_path=str(path), image_size=32, channels=4,
+                      feature_dim=8, lora_rank=8, lora_alpha=16, max_answer_tokens=6)
+    torch.manual_seed(0)
+    model = build_model(cfg)
+    params = [p for p in model.parameters() if p.requires_grad]
+    opt = torch.optim.Adam(params, lr=3e-3)
+    first = None
+    for step in range(2):
+        loss, parts = model.training_loss(batch, epoch=0)
+        opt.zero_grad()
+        loss.backward()
+        if step == 1:  # lora_B starts at zero, so lora_A gets gradient from the second step
+            lora_grads = [p.grad for n, p in model.reasoner.model.named_parameters() if "lora_A" in n]
+            assert any(g is not None and g.abs().sum() > 0 for g in lora_grads)
+        opt.step()
+        first = first or parts["text"]
+    assert model.project.net[0].weight.grad.abs().sum() > 0
+    model.eval()
+    inf = model.infer(batch)
+    assert inf.maps.shape == (12, 4, 32, 32) and len(inf.texts) == 12 and len(inf.text_ok) == 12
+    state = model.persistent_state()
+    assert any("lora_" in k for k in state)
+    assert not any("vision_tower" in k and "lora_" not in k for k in state)
+    clone = build_model(cfg)
+    clone.load_persistent_state(state)
+    clone.eval()
+    assert torch.allclose(clone.infer(batch).maps, inf.maps, atol=1e-4)
+    model.on_epoch_start(2)  # third epoch: LoRA frozen, λt = 0
+    assert not any(p.requires_grad for n, p in model.reasoner.model.named_parameters() if "lora_" in n)
+    assert model.lambda_text(2) == 0.0
+
+
+def test_instruct_mixer_and_loss(tiny_llava, tmp_path):
+    import json
+
+    import cv2
+    import numpy as np
+
+    path, _ = tiny_llava
+    cv2.imwrite(str(tmp_path / "a.png"), np.full((40, 40, 3), 128, np.uint8))
+    (tmp_path / "instruct.json").write_text(json.dumps([
+        {"image": "a.png", "conversations": [{"from": "human", "value": "<image>\ndescribe it"},
+                                             {"from": "gpt", "value": "it is a photo"}]},
+        {"conversations": [{"from": "human", "value": "describe a mug"}, {"from": "gpt", "value": "a mug"}]}]))
+    mixer = InstructMixer(tmp_path / "instruct.json", seed=0)
+    r = LlavaReasoner.from_pretrained(path, ModelConfig(lora_rank=4, lora_alpha=8))
+    loss = r.instruct_loss(mixer.sample(3))
+    loss.backward()
+    assert torch.isfinite(loss)
+    (tmp_path / "bad.json").write_text(json.dumps([{"conversations": []}]))
+    from rgtools.errors import DataError
+
+    with pytest.raises(DataError):
+        InstructMixer(tmp_path / "bad.json")
