@@ -100,12 +100,15 @@ def timed(fn, repeat: int = 1) -> tuple[float, object]:
     return best, out
 
 
-def bench_check(root: Path, scenes: tuple[int, ...] | None) -> None:
-    for label, kw in [("fast", {}), ("--poses", {"poses": True}), ("--deep", {"deep": True})]:
+def bench_check(root: Path, scenes: tuple[int, ...] | None, deep: bool) -> None:
+    modes = [("fast", {}), ("fast, 1 thread", {"workers": 1}), ("--poses", {"poses": True})]
+    if deep:
+        modes += [("--deep", {"deep": True}), ("--deep, 1 thread", {"deep": True, "workers": 1})]
+    for label, kw in modes:
         cfg = g.CheckConfig(root=root, scenes=scenes, **kw)
-        seconds, report = timed(lambda cfg=cfg: g.check_root(cfg), repeat=2 if label == "fast" else 1)
+        seconds, report = timed(lambda cfg=cfg: g.check_root(cfg), repeat=1 if "deep" in label else 2)
         frames = sum(report.counts["frames"].values())
-        print(f"check {label:8s}: {seconds:7.2f} s for {frames} frames ({1e3 * seconds / max(frames, 1):.2f} ms/frame), "
+        print(f"check {label:16s}: {seconds:7.2f} s for {frames} frames ({1e3 * seconds / max(frames, 1):.2f} ms/frame), "
               f"{len(report.errors)} errors")
 
 
@@ -113,31 +116,30 @@ def bench_load_frame(root: Path, scene_id: int, n: int) -> None:
     frames = g.list_frames(root, scene_id, "kinect")[:n]
     g.load_frame(root, scene_id, "kinect", frames[0])  # warm imports
     seconds, _ = timed(lambda: [g.load_frame(root, scene_id, "kinect", a) for a in frames])
-    print(f"load_frame        : {len(frames) / seconds:7.1f} frames/s ({1e3 * seconds / len(frames):.1f} ms/frame, "
+    print(f"load_frame              : {len(frames) / seconds:7.1f} frames/s ({1e3 * seconds / len(frames):.1f} ms/frame, "
           f"{W}×{H})")
 
 
 def bench_labels(work: Path, num_points: int) -> None:
     rng = np.random.default_rng(1)
     cells = num_points * 300 * 12 * 4
-    print(f"grasp labels      : {num_points} points × 300 × 12 × 4 = {cells / 1e6:.1f}M grasps per object")
-    for compress in (True, False):
-        root = work / ("compressed" if compress else "stored")
-        arrays = label_arrays(num_points, rng)
-        seconds, _ = timed(lambda root=root, a=arrays, c=compress: g.write_grasp_label(
-            root, 0, a["points"], a["offsets"], a["scores"], a["collision"], compress=c))
-        del arrays
+    print(f"grasp labels            : {num_points} points × 300 × 12 × 4 = {cells / 1e6:.1f}M grasps per object")
+    arrays = label_arrays(num_points, rng)
+    for name, compress, level in [("level 6", True, 6), ("level 1", True, 1), ("stored ", False, 6)]:
+        root = work / name.replace(" ", "")
+        seconds, _ = timed(lambda root=root, a=arrays, c=compress, lv=level: g.write_grasp_label(
+            root, 0, a["points"], a["offsets"], a["scores"], a["collision"], compress=c, compress_level=lv))
         size = g.grasp_label_path(root, 0).stat().st_size / 2**20
-        name = "compressed" if compress else "stored    "
-        print(f"  {name} write {seconds:6.2f} s, {size:7.1f} MiB")
-        t_full, _ = timed(lambda root=root: g.read_grasp_label(root, 0, mmap=False))
-        t_nocoll, _ = timed(lambda root=root: g.read_grasp_label(root, 0, collision=False, mmap=False))
-        line = f"  {name} read  {t_full:6.2f} s (all keys, in memory), {t_nocoll:6.2f} s (without collision)"
+        t_full, _ = timed(lambda root=root: g.read_grasp_label(root, 0, mmap=False), repeat=2)
+        t_nocoll, _ = timed(lambda root=root: g.read_grasp_label(root, 0, collision=False, mmap=False), repeat=2)
+        line = (f"  {name} write {seconds:6.2f} s, {size:6.1f} MiB; read {t_full:5.2f} s (all keys), "
+                f"{t_nocoll:5.2f} s (no collision)")
         if not compress:
             t_map, _ = timed(lambda root=root: g.read_grasp_label(root, 0), repeat=3)
             t_touch, _ = timed(lambda root=root: float(np.asarray(g.read_grasp_label(root, 0).scores).sum()))
             line += f", {1e3 * t_map:.2f} ms (mmap), {t_touch:.2f} s (mmap + sum of scores)"
         print(line)
+        g.grasp_label_path(root, 0).unlink()
 
 
 def main() -> None:
@@ -146,6 +148,7 @@ def main() -> None:
     parser.add_argument("--scenes", default=None, help="scene ids of --root to check, e.g. 0-4")
     parser.add_argument("--frames", type=int, default=256, help="frames per camera of the built scene")
     parser.add_argument("--points", type=int, default=1000, help="grasp points of the label benchmark")
+    parser.add_argument("--no-deep", action="store_true", help="skip the (slow) check --deep run")
     args = parser.parse_args()
     os.environ.setdefault("RGTOOLS_NO_PROGRESS", "1")
     with tempfile.TemporaryDirectory(prefix="bench_graspnet_") as tmp:
@@ -159,7 +162,7 @@ def main() -> None:
             build_objects(root, [0, 1, 2, 3], 20, rng)
             build_scene(root, 0, args.frames, [0, 1, 2, 3], rng)
             print(f"built 1 scene × {args.frames} frames × 2 cameras ({W}×{H}) in {time.perf_counter() - t0:.1f} s")
-        bench_check(root, scenes)
+        bench_check(root, scenes, deep=not args.no_deep)
         first = (scenes or tuple(g.list_scenes(root)))[0]
         bench_load_frame(root, first, 32)
         bench_labels(work, args.points)
