@@ -1,0 +1,107 @@
+"""Headless Chromium for the annotator: screenshots, end-to-end tests and the first-view benchmark.
+
+Uses the system browser (Debian ``chromium`` at ``/usr/bin/chromium``) through PyPI ``playwright``; never
+``playwright install`` (it downloads browsers). WebGL runs on SwiftShader (software), so keep clouds small.
+
+    python -m annotator.browser docs/images/annotator.png    # screenshot of the app on the sample data
+"""
+
+from __future__ import annotations
+
+import contextlib
+import logging
+import sys
+import tempfile
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+from rgtools._optional import require
+
+log = logging.getLogger(__name__)
+
+CHROMIUM = "/usr/bin/chromium"
+#: Headless flags: no sandbox (containers), software WebGL through SwiftShader, no background traffic.
+#: (``--disable-gpu --disable-software-rasterizer`` together would disable WebGL.)
+CHROMIUM_ARGS = ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+                 "--disable-background-networking", "--disable-dev-shm-usage", "--no-first-run",
+                 "--disable-extensions", "--disable-component-update"]
+
+
+@contextlib.contextmanager
+def chromium_page(width: int = 1280, height: int = 800) -> Iterator:
+    """A Playwright ``Page`` in headless Debian Chromium (closed on exit)."""
+    sync_api = require("playwright.sync_api")
+    with sync_api.sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS)
+        try:
+            page = browser.new_page(viewport={"width": width, "height": height})
+            yield page
+        finally:
+            browser.close()
+
+
+def wait_for(predicate, timeout_s: float = 30.0, interval_s: float = 0.05, what: str = "condition"):
+    """Poll ``predicate()`` until it returns something truthy; raise TimeoutError naming ``what``."""
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        value = predicate()
+        if value:
+            return value
+        time.sleep(interval_s)
+    raise TimeoutError(f"timed out after {timeout_s:.0f} s waiting for {what}")
+
+
+def open_app(page, app, timeout_s: float = 60.0):
+    """Load the app in ``page`` and wait until its object is drawn; returns the client's ``ClientState``."""
+    page.goto(f"http://127.0.0.1:{app.port}/")
+    state = wait_for(lambda: next((s for s in app.states.values() if s.session is not None and s.clouds), None),
+                     timeout_s, what="the annotator to open an object")
+    return state
+
+
+def screenshot(path: str | Path, width: int = 1280, height: int = 800) -> Path:
+    """Serve the sample data (mug with imported ground truth), open it headless, write a PNG."""
+    from annotator.app import AnnotateConfig, AnnotatorApp
+    from annotator.sample_data import make_sample_root
+    from rgtools import parts
+    from rgtools.workspace import Workspace
+
+    path = Path(path)
+    with tempfile.TemporaryDirectory() as tmp:
+        root = make_sample_root(Path(tmp) / "sample")
+        ws = Workspace.for_root(root)
+        parts.import_ground_truth(root, ws, num_points=30_000)
+        app = AnnotatorApp(AnnotateConfig(root=root, port=0, user="demo", num_points=30_000))
+        app.start()
+        try:
+            with chromium_page(width, height) as page:
+                state = open_app(page, app)
+                # show a live selection too: a rectangle over the middle of the mug
+                from annotator.selection import Camera
+
+                camera = wait_for(lambda: _camera_or_none(state), what="the browser camera")
+                state.session.select_rect(camera, (0.42, 0.30), (0.58, 0.45))
+                app._draw_selection(state)
+                time.sleep(2.5)
+                path.parent.mkdir(parents=True, exist_ok=True)
+                page.screenshot(path=str(path))
+                assert isinstance(camera, Camera)
+        finally:
+            app.stop()
+    return path
+
+
+def _camera_or_none(state):
+    from annotator.selection import Camera
+
+    try:
+        return Camera.from_viser(state.client.camera)
+    except Exception:  # viser asserts until the first camera message arrived
+        return None
+
+
+if __name__ == "__main__":
+    logging.basicConfig(level=logging.INFO)
+    out = screenshot(sys.argv[1] if len(sys.argv) > 1 else "docs/images/annotator.png")
+    print(f"wrote {out} ({out.stat().st_size // 1024} KB)")

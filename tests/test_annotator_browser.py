@@ -1,0 +1,98 @@
+"""End to end in headless Debian Chromium: open an object, Shift+drag a rectangle, commit, undo, redo,
+save; the saved labels equal what the server-side maths selects. A second tab on the same object is
+read-only (edit lock)."""
+
+import shutil
+import time
+
+import numpy as np
+import pytest
+
+from annotator.sample_data import make_sample_root
+from rgtools import parts
+from rgtools.workspace import Workspace
+
+pytestmark = pytest.mark.browser
+
+pytest.importorskip("viser")
+pytest.importorskip("playwright")
+if shutil.which("chromium") is None and not __import__("os").path.exists("/usr/bin/chromium"):
+    pytest.skip("Debian chromium is not installed", allow_module_level=True)
+
+from annotator.app import AnnotateConfig, AnnotatorApp  # noqa: E402
+from annotator.browser import _camera_or_none, chromium_page, open_app, wait_for  # noqa: E402
+from annotator.selection import project  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def app(tmp_path_factory):
+    root = make_sample_root(tmp_path_factory.mktemp("e2e") / "root", ball_size=2000)
+    app = AnnotatorApp(AnnotateConfig(root=root, port=0, user="e2e", num_points=15_000))
+    app.start()
+    yield app
+    app.stop()
+
+
+def settled_camera(state, timeout_s=20.0):
+    """Wait until the app has framed the object and the browser's camera stopped moving."""
+    wait_for(lambda: state.framed, timeout_s, what="the first camera framing")
+    last, stable_since = None, time.monotonic()
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        cam = _camera_or_none(state)
+        if cam is not None and cam == last:
+            if time.monotonic() - stable_since > 0.6:
+                return cam
+        else:
+            last, stable_since = cam, time.monotonic()
+        time.sleep(0.1)
+    raise TimeoutError("camera did not settle")
+
+
+def test_rect_commit_undo_redo_save(app):
+    ws = Workspace.for_root(app.root, app.ws.path)
+    with chromium_page(1000, 700) as page:
+        state = open_app(page, app)
+        camera = settled_camera(state)
+        s = state.session
+        # a rectangle around the projected centre of the mug body, in page pixels
+        uv, _ = project(s.obj.points, camera)
+        centre = np.median(uv, axis=0) * [camera.image_width, camera.image_height]
+        x0, y0 = centre - [70, 50]
+        x1, y1 = centre + [40, 50]
+        page.keyboard.down("Shift")
+        page.mouse.move(x0, y0)
+        page.mouse.down()
+        page.mouse.move(x1, y1, steps=8)
+        page.mouse.up()
+        page.keyboard.up("Shift")
+        wait_for(lambda: state.last_rect is not None and s.selection.any(), 15, what="the rectangle selection")
+        cam, smin, smax = state.last_rect
+        np.testing.assert_allclose(smin, [(x0 + 0.5) / cam.image_width, (y0 + 0.5) / cam.image_height], atol=2e-3)
+        expected = s.rect_mask(cam, smin, smax)  # the server-side maths, recomputed
+        np.testing.assert_array_equal(s.selection, expected)
+        assert 0 < expected.sum() < s.num_points * 0.5
+
+        page.keyboard.press("2")  # hotkey: active part 2 ("rim")
+        wait_for(lambda: s.active_part == 2, 10, what="hotkey 2")
+        page.keyboard.press("Enter")
+        wait_for(lambda: (s.labels == 2).sum() == expected.sum(), 10, what="the commit")
+        page.keyboard.press("Control+z")
+        wait_for(lambda: not s.labels.any(), 10, what="undo")
+        page.keyboard.press("Control+Shift+z")
+        wait_for(lambda: (s.labels == 2).sum() == expected.sum(), 10, what="redo")
+        page.keyboard.press("Control+s")
+        wait_for(lambda: any(e["op"] == "save" for e in parts.read_events(ws, 0)), 10, what="save")
+
+        stored = parts.load_object_parts(ws, 0)
+        np.testing.assert_array_equal(stored.point_labels, np.where(expected, 2, 0))
+        ops = [e["op"] for e in parts.read_events(ws, 0)]
+        assert ops[:1] == ["create"] and ops[1:] == ["commit", "undo", "redo", "save"]
+
+        # a second tab on the same object is read-only while the first holds it
+        other = page.context.browser.new_page()
+        other.goto(f"http://127.0.0.1:{app.port}/")
+        second = wait_for(lambda: next((x for x in app.states.values() if x is not state and x.session), None),
+                          60, what="the second tab")
+        assert second.session.read_only and not state.session.read_only
+        other.close()
