@@ -161,10 +161,11 @@ def _flag_near_duplicates(records: list[InstructionRecord], result: MergeResult,
         for i in range(len(group)):
             for j in range(i + 1, len(group)):
                 jac = token_jaccard(norms[i], norms[j])
-                ratio = difflib.SequenceMatcher(None, norms[i], norms[j], autojunk=False).ratio()
-                if jac >= near_jaccard or ratio >= near_ratio:
+                matcher = difflib.SequenceMatcher(None, norms[i], norms[j], autojunk=False)
+                # quick_ratio() bounds ratio() from above: skip the exact ratio when it cannot reach the bar
+                if jac >= near_jaccard or (matcher.quick_ratio() >= near_ratio and matcher.ratio() >= near_ratio):
                     result.near_duplicates.append({"id": group[j].id, "similar_to": group[i].id,
-                                                   "jaccard": round(jac, 3), "ratio": round(ratio, 3)})
+                                                   "jaccard": round(jac, 3), "ratio": round(matcher.ratio(), 3)})
                     if drop and group[i].id not in dropped:
                         dropped.add(group[j].id)
     return [r for r in records if r.id not in dropped]

@@ -116,6 +116,13 @@ def record_schema() -> dict:
     return json.loads(SCHEMA_PATH.read_text(encoding="utf-8"))
 
 
+@lru_cache(maxsize=1)
+def _validator():
+    import jsonschema
+
+    return jsonschema.Draft202012Validator(record_schema())
+
+
 def record_line(record: InstructionRecord) -> str:
     """The canonical JSONL line of a record (sorted keys, compact, UTF-8, no trailing newline)."""
     return json.dumps(record.to_json(), sort_keys=True, separators=(",", ":"), ensure_ascii=False)
@@ -123,10 +130,7 @@ def record_line(record: InstructionRecord) -> str:
 
 def parse_record(obj: object) -> InstructionRecord:
     """Check one decoded JSON value against the schema and build the record; ``ValueError`` if it is not one."""
-    import jsonschema
-
-    validator = jsonschema.Draft202012Validator(record_schema())
-    errors = sorted(validator.iter_errors(obj), key=lambda e: list(e.absolute_path))
+    errors = sorted(_validator().iter_errors(obj), key=lambda e: [str(p) for p in e.absolute_path])
     if errors:
         err = errors[0]
         where = ".".join(str(p) for p in err.absolute_path)
