@@ -98,7 +98,8 @@ FrameKind = Literal["rgb", "depth", "label", "meta", "annotations", "rect"]
 PathLike = str | os.PathLike
 
 _SCENE_RE = re.compile(r"^scene_(\d{4,})$")
-_FRAME_RE = re.compile(r"^(\d{4,})\.(png|mat|xml|npy)$")
+_FRAME_RES = {kind: re.compile(rf"^(\d{{4,}}){re.escape(suffix)}$") for kind, suffix in FRAME_KINDS.items()}
+_PARTS_GT_RE = re.compile(r"^(\d{3,})\.npz$")
 _MODEL_RE = re.compile(r"^(\d{3,})$")
 _LABEL_RE = re.compile(r"^(\d{3,})_labels\.npz$")
 _PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -223,32 +224,30 @@ def part_ground_truth_path(root: PathLike, obj_id: int) -> Path:
 # ---------------------------------------------------------------------------------------------------
 
 
-def _ids_in(folder: Path, pattern: re.Pattern[str], want_dir: bool | None) -> list[int]:
+def _ids_in(folder: Path, pattern: re.Pattern[str], want_dir: bool, width: int) -> list[int]:
+    """Ids in the names of ``folder``'s entries that match ``pattern`` with canonical zero padding."""
     if not folder.is_dir():
         return []
     ids = []
     with os.scandir(folder) as it:
         for entry in it:
             m = pattern.match(entry.name)
-            if m is None:
+            if m is None or m.group(1) != f"{int(m.group(1)):0{width}d}":
                 continue
-            if want_dir is not None and entry.is_dir() != want_dir:
-                continue
-            ids.append(int(m.group(1)))
+            if (entry.is_dir() if want_dir else entry.is_file()):
+                ids.append(int(m.group(1)))
     return sorted(ids)
 
 
 def list_scenes(root: PathLike) -> list[int]:
     """Ids of the ``scenes/scene_%04d`` folders present under ``root``, sorted."""
-    return _ids_in(scenes_dir(root), _SCENE_RE, want_dir=True)
+    return _ids_in(scenes_dir(root), _SCENE_RE, want_dir=True, width=4)
 
 
 def list_frame_files(root: PathLike, scene_id: int, camera: str, kind: str) -> list[int]:
     """Ann ids of the files of one frame kind present for a scene and camera, sorted."""
     folder = frame_path(root, scene_id, camera, kind, 0).parent
-    suffix = FRAME_KINDS[kind]
-    return [i for i in _ids_in(folder, _FRAME_RE, want_dir=False)
-            if (folder / f"{i:04d}{suffix}").is_file()]
+    return _ids_in(folder, _FRAME_RES[kind], want_dir=False, width=4)
 
 
 def list_frames(root: PathLike, scene_id: int, camera: str) -> list[int]:
@@ -261,17 +260,17 @@ def list_frames(root: PathLike, scene_id: int, camera: str) -> list[int]:
 
 def list_models(root: PathLike) -> list[int]:
     """Object ids of the ``models/%03d`` folders present, sorted."""
-    return _ids_in(models_dir(root), _MODEL_RE, want_dir=True)
+    return _ids_in(models_dir(root), _MODEL_RE, want_dir=True, width=3)
 
 
 def list_grasp_labels(root: PathLike) -> list[int]:
     """Object ids of the ``grasp_label/%03d_labels.npz`` files present, sorted."""
-    return _ids_in(grasp_labels_dir(root), _LABEL_RE, want_dir=False)
+    return _ids_in(grasp_labels_dir(root), _LABEL_RE, want_dir=False, width=3)
 
 
 def list_part_ground_truth(root: PathLike) -> list[int]:
     """Object ids of the ``parts_gt/%03d.npz`` files present, sorted."""
-    return _ids_in(parts_gt_dir(root), re.compile(r"^(\d{3,})\.npz$"), want_dir=False)
+    return _ids_in(parts_gt_dir(root), _PARTS_GT_RE, want_dir=False, width=3)
 
 
 # ---------------------------------------------------------------------------------------------------

@@ -79,6 +79,9 @@ def test_discovery_counts_come_from_the_data(tiny_graspnet_root, tmp_path):
     (root / "scenes" / "notes").mkdir()
     (root / "scenes" / "scene_0004" / "kinect" / "depth" / "0009.png").write_bytes(b"x")
     (root / "scenes" / "scene_0004" / "kinect" / "depth" / "readme.txt").write_bytes(b"x")
+    (root / "scenes" / "scene_0004" / "kinect" / "depth" / "00012.png").write_bytes(b"x")  # not 0012.png
+    (root / "scenes" / "scene_0004" / "kinect" / "depth" / "0013.mat").write_bytes(b"x")  # wrong kind
+    (root / "scenes" / "scene_04").mkdir()
     assert g.list_scenes(root) == [4]
     assert g.list_frames(root, 4, "kinect") == [9]
     assert g.list_frames(root, 4, "realsense") == []
