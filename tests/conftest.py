@@ -83,3 +83,54 @@ def tiny_shards(tmp_path_factory):
                           executor="serial", frames_per_shard=2)
     manifest = export(config, source=FakeSource())
     return SimpleNamespace(path=config.out, manifest=manifest, instructions=instructions, source=FakeSource())
+
+
+#: Objects of ``tiny_dataset``: mug, knife, shampoo bottle, banana (with parts), soup can, ball (part-less).
+TINY_DATASET_OBJECTS = (0, 2, 7, 11, 16, 17)
+
+
+def _tiny_dataset_key(cfg_json: dict) -> str:
+    """Hash of the tiny dataset's config and of every source file that shapes it."""
+    import hashlib
+    import json
+    from pathlib import Path
+
+    repo = Path(__file__).resolve().parent.parent
+    h = hashlib.sha256(json.dumps(cfg_json, sort_keys=True).encode())
+    files = sorted([*(repo / "rgtools" / "synth").glob("*.py"), *(repo / "rgtools" / "grasps").glob("*.py"),
+                    repo / "rgtools" / "graspnet.py", repo / "manifests" / "synthetic" / "catalog.json"])
+    for f in files:
+        h.update(f.name.encode() + f.read_bytes())
+    return h.hexdigest()[:16]
+
+
+@pytest.fixture(scope="session")
+def tiny_dataset(tmp_path_factory, request):
+    """The smallest ``rgtools synth`` dataset: a real GraspNet-1Billion-layout root (treat as read-only).
+
+    Objects 0 mug, 2 knife, 7 shampoo bottle, 11 banana, 16 soup can, 17 ball (``TINY_DATASET_OBJECTS``);
+    2 scenes × kinect + realsense × 3 frames of 1280×720; 12 grasp points per object; part ground truth in
+    ``parts_gt/``; seed 0. Built once per source version into pytest's cache (set
+    ``RGTOOLS_TINY_DATASET_NOCACHE=1`` to rebuild) and copied into this session's temporary folder, so
+    workspaces written next to it stay private. Returns the root ``Path``.
+    """
+    import os
+    import shutil
+
+    from rgtools.synth import SynthConfig, synthesize
+
+    base = tmp_path_factory.mktemp("tiny_dataset")
+    cfg = SynthConfig(out=base / "build", scenes=2, frames=3, object_ids=TINY_DATASET_OBJECTS,
+                      grasp_points=12, min_objects=4, max_objects=6, seed=0)
+    if os.environ.get("RGTOOLS_TINY_DATASET_NOCACHE"):
+        return synthesize(cfg).root
+    cache = request.config.cache.mkdir("rgtools_tiny_dataset") / _tiny_dataset_key(cfg.to_json())
+    if not (cache / "config.json").is_file():
+        synthesize(cfg)
+        try:
+            os.replace(base / "build", cache)
+        except OSError:  # another session stored the same dataset first: use that one
+            shutil.rmtree(base / "build", ignore_errors=True)
+    root = base / "synth"
+    shutil.copytree(cache, root)
+    return root

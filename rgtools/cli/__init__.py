@@ -21,6 +21,9 @@ from rgtools.errors import RgtoolsError
 #: Stage modules in pipeline order; each adds its commands to the app.
 STAGES: list[str] = [
     "rgtools.cli.check",
+    "rgtools.cli.synth",
+    "rgtools.cli.annotate",
+    "rgtools.cli.parts",
     "rgtools.cli.pipeline",
     "rgtools.cli.instructions",
     "rgtools.cli.export",
