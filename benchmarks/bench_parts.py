@@ -140,6 +140,22 @@ def bench_frame(repeats: int) -> None:
     assert part_mask.shape == (H, W)
 
 
+def bench_assign_real_size() -> None:
+    """Assign one object of GraspNet size: 3,500 grasp points × 300 views × 4 depths = 4.2M centres."""
+    rng = np.random.default_rng(1)
+    model = make_object(1, rng)  # three parts
+    mesh = trimesh.Trimesh(model.vertices, model.faces, process=False)
+    points, _ = trimesh.sample.sample_surface(mesh, 3500, seed=2)
+    approaches = -grasps.generate_views(grasps.NUM_VIEWS)
+    t0 = time.perf_counter()
+    a = assign.assign_object(1, model.parts, model.points, model.point_labels, points, (3500, 300, 12, 4),
+                             approaches, grasps.DEPTHS, 0.005)
+    dt = time.perf_counter() - t0
+    moved = float((a.grasp_parts != a.point_parts[:, None, None]).mean())
+    print(f"assign one GraspNet-size object (3 parts, 20k annotation points, 4.2M grasp centres), one core: "
+          f"{dt:.2f} s; centre part differs from point part for {100 * moved:.1f} % of (point, view, depth)")
+
+
 def bench_dataset(workers: int) -> None:
     from rgtools import parts
     from rgtools.workspace import Workspace
@@ -177,6 +193,7 @@ def main() -> None:
     parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args()
     bench_frame(args.repeats)
+    bench_assign_real_size()
     if args.dataset:
         bench_dataset(args.workers)
 
