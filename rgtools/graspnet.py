@@ -39,6 +39,7 @@ import threading
 import xml.dom.minidom
 import xml.etree.ElementTree as ET
 import zipfile
+import zlib
 from collections.abc import Iterable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -349,7 +350,7 @@ def npz_headers(path: PathLike) -> dict[str, tuple[tuple[int, ...], np.dtype]]:
                 with zf.open(info) as member:
                     shape, dtype, _ = _npy_header(member)
                 out[info.filename[:-4]] = (tuple(shape), dtype)
-    except (zipfile.BadZipFile, ValueError, OSError, EOFError, SyntaxError, NotImplementedError) as exc:
+    except (zipfile.BadZipFile, zlib.error, ValueError, OSError, EOFError, SyntaxError, NotImplementedError) as exc:
         raise DataError(path, f"truncated or malformed .npz archive ({exc})") from exc
     return out
 
@@ -386,7 +387,7 @@ def _load_npz(path: Path, keys: Iterable[str] | None = None, mmap: bool = False)
             arrays = [load(i) for i in members]
     except DataError:
         raise
-    except (zipfile.BadZipFile, ValueError, OSError, EOFError, SyntaxError, NotImplementedError) as exc:
+    except (zipfile.BadZipFile, zlib.error, ValueError, OSError, EOFError, SyntaxError, NotImplementedError) as exc:
         raise DataError(path, f"truncated or malformed .npz archive ({exc})") from exc
     return dict(zip(wanted, arrays, strict=True))
 

@@ -498,6 +498,13 @@ def test_truncated_and_malformed_npz(tiny_graspnet_root, tmp_path):
     with pytest.raises(DataError, match="truncated or malformed .npz") as info:
         g.read_grasp_label(tmp_path, 2)
     assert_one_line(info.value, dst)
+    corrupt = bytearray(src.read_bytes())  # intact zip structure, damaged deflate stream
+    middle = len(corrupt) // 2
+    corrupt[middle:middle + 64] = bytes(64)
+    dst.write_bytes(bytes(corrupt))
+    with pytest.raises(DataError, match="truncated or malformed .npz") as info:
+        g.read_grasp_label(tmp_path, 2, mmap=False)
+    assert_one_line(info.value, dst)
     np.savez(dst, points=np.zeros((2, 3)), offsets=np.zeros((2, 300, 12, 4, 3)), scores=np.zeros((3, 300, 12, 4)),
              collision=np.zeros((2, 300, 12, 4), bool))
     with pytest.raises(DataError, match="scores has 3 points, points has 2"):
