@@ -94,7 +94,7 @@ def read_texts(path: Path, targets_for=load_targets, catalog: Path | None = None
                   "note": str(doc.get("note", ""))}
         entries = doc["targets"]
     except (yaml.YAMLError, KeyError, TypeError) as exc:
-        raise DataError(path, f"malformed authoring file ({exc})") from exc
+        raise DataError(path, f"malformed authoring file ({' '.join(str(exc).split())})") from exc
     targets = targets_for(dataset, catalog)
     out = []
     for key, body in entries.items():

@@ -40,7 +40,7 @@ def render_template(source: str, variables: dict, where: str = "template") -> st
     try:
         return _env().from_string(source).render(**variables).strip()
     except jinja2.TemplateError as exc:
-        raise DataError(where, f"cannot render template ({exc})") from exc
+        raise DataError(where, f"cannot render template ({' '.join(str(exc).split())})") from exc
 
 
 def _read_yaml(path: Path) -> dict:
@@ -49,7 +49,7 @@ def _read_yaml(path: Path) -> dict:
     try:
         doc = yaml.safe_load(path.read_text(encoding="utf-8"))
     except yaml.YAMLError as exc:
-        raise DataError(path, f"not valid YAML ({exc})") from exc
+        raise DataError(path, f"not valid YAML ({' '.join(str(exc).split())})") from exc
     if not isinstance(doc, dict):
         raise DataError(path, "expected a mapping at the top level")
     return doc
