@@ -285,12 +285,18 @@ class ReasoningGraspDataset(_torch_dataset_base()):  # type: ignore[misc]
         Samples held by the shuffle buffer.
     instructions_per_target : int, optional
         Use at most this many instructions per (frame, target), drawn with the sample RNG (all by default).
+    samples_per_epoch : int, optional
+        For DDP training: every rank yields exactly this many samples per epoch (split over its
+        DataLoader workers), cycling through its shards as often as needed, so that all ranks run the
+        same number of steps (WebDataset's ``with_epoch`` pattern). When there are fewer shards than
+        ranks × workers, every rank and worker reads all shards in its own seeded order.
     """
 
     def __init__(self, shards: str | Path | Sequence[str | Path], *, split: str = "train",
                  scenarios: Iterable[str] | None = None, image_size: int = 224, shuffle: bool = False,
                  seed: int = 0, instructions: Any = None, dataset: str | None = None, crop_pad: float = 0.1,
-                 shuffle_buffer: int = 256, instructions_per_target: int | None = None):
+                 shuffle_buffer: int = 256, instructions_per_target: int | None = None,
+                 samples_per_epoch: int | None = None):
         super().__init__()
         if split not in ("train", "test"):
             raise ConfigError(f"split: expected train or test, found {split!r}")
@@ -307,6 +313,9 @@ class ReasoningGraspDataset(_torch_dataset_base()):  # type: ignore[misc]
         self.crop_pad = float(crop_pad)
         self.shuffle_buffer = int(shuffle_buffer)
         self.instructions_per_target = instructions_per_target
+        if samples_per_epoch is not None and samples_per_epoch < 1:
+            raise ConfigError(f"samples_per_epoch: expected a positive count, found {samples_per_epoch}")
+        self.samples_per_epoch = samples_per_epoch
         self.epoch = 0
         self.urls, self.folder = _resolve_shards(shards, split)
         manifest = None
@@ -391,25 +400,49 @@ class ReasoningGraspDataset(_torch_dataset_base()):  # type: ignore[misc]
                 })
         return samples
 
-    def __iter__(self) -> Iterator[dict[str, Any]]:
-        wds = require("webdataset")
-        rank, world, worker, num_workers = wds.utils.pytorch_worker_info()
-        stream_seed = (self.seed * 1_000_003 + self.epoch) % (2**31)
-        pipeline = wds.WebDataset(
-            self.urls, shardshuffle=len(self.urls) if self.shuffle else False, detshuffle=True,
-            seed=stream_seed, nodesplitter=wds.split_by_node, workersplitter=wds.split_by_worker,
-            empty_check=False)
-        rng = random.Random(f"{self.seed}/{self.epoch}/{rank}/{worker}")
-
+    def _stream(self, pipeline, rng: random.Random) -> Iterator[dict[str, Any]]:
         def samples() -> Iterator[dict[str, Any]]:
             for raw in pipeline:
                 fields = {k: v for k, v in raw.items() if not k.startswith("__")}
                 yield from self.expand(fields, rng)
 
         if self.shuffle:
-            yield from _buffer_shuffle(samples(), self.shuffle_buffer, rng)
-        else:
-            yield from samples()
+            return _buffer_shuffle(samples(), self.shuffle_buffer, rng)
+        return samples()
+
+    def __iter__(self) -> Iterator[dict[str, Any]]:
+        wds = require("webdataset")
+        rank, world, worker, num_workers = wds.utils.pytorch_worker_info()
+        rng = random.Random(f"{self.seed}/{self.epoch}/{rank}/{worker}")
+        if self.samples_per_epoch is None:
+            pipeline = wds.WebDataset(
+                self.urls, shardshuffle=len(self.urls) if self.shuffle else False, detshuffle=True,
+                seed=(self.seed * 1_000_003 + self.epoch) % (2**31), nodesplitter=wds.split_by_node,
+                workersplitter=wds.split_by_worker, empty_check=False)
+            yield from self._stream(pipeline, rng)
+            return
+        # Fixed number of samples per rank: this worker's quota, cycling through its shards.
+        quota = self.samples_per_epoch // num_workers + (worker < self.samples_per_epoch % num_workers)
+        slot, slots = rank * num_workers + worker, world * num_workers
+        mine = self.urls[slot::slots] if len(self.urls) >= slots else list(self.urls)
+        produced, cycle = 0, 0
+        while produced < quota:
+            order = list(mine)
+            if self.shuffle:
+                random.Random(f"{self.seed}/{self.epoch}/{rank}/{worker}/{cycle}").shuffle(order)
+            pipeline = wds.WebDataset(order, shardshuffle=False, nodesplitter=None, workersplitter=None,
+                                      empty_check=False)
+            before = produced
+            for sample in self._stream(pipeline, rng):
+                yield sample
+                produced += 1
+                if produced >= quota:
+                    return
+            if produced == before:
+                log.warning("shards %s yield no %s samples; stopping after %d of %d", mine[:3], self.split,
+                            produced, quota)
+                return
+            cycle += 1
 
     def count(self) -> int | None:
         """Number of samples one full pass yields (all ranks and workers together), from the export's

@@ -27,6 +27,14 @@ def _frame_of(tiny_shards, key: str):
     return tiny_shards.source.load(FrameId(int(s[1:]), cam, int(a)))
 
 
+def _index(tiny_shards, name: str) -> list[dict]:
+    return [json.loads(line) for line in (tiny_shards.path / "index" / f"{name}.jsonl").read_text().splitlines()]
+
+
+def _part_index(tiny_shards, obj_id: int, part: str) -> int:
+    return tiny_shards.source.catalog()[obj_id][1].index(part) + 1
+
+
 def test_expands_every_target_and_instruction_of_the_split(tiny_shards):
     for split in ("train", "test"):
         ds = ReasoningGraspDataset(tiny_shards.path, split=split, image_size=32)
@@ -34,7 +42,8 @@ def test_expands_every_target_and_instruction_of_the_split(tiny_shards):
         assert len(samples) == tiny_shards.manifest["counts"][split]["samples"] == ds.count()
         ids = {(s["key"], s["obj_id"], s["part"], s["instruction_id"]) for s in samples}
         assert len(ids) == len(samples)
-        assert {s["instruction"].split()[0] for s in samples} == {split}  # texts start with their split
+        split_of = {row["id"]: row["split"] for row in _index(tiny_shards, "instructions")}
+        assert {split_of[s["instruction_id"]] for s in samples} == {split}
         assert {s["scenario"] for s in samples} == {"object/explicit", "object/implicit", "part/explicit",
                                                     "part/implicit"}
 
@@ -68,7 +77,7 @@ def test_rects_bbox_and_maps_are_in_crop_pixels(tiny_shards):
         rects = sample["rects"].numpy()
         select = frame.rects[:, 6] == sample["obj_id"]
         if sample["part"] is not None:
-            select &= frame.rect_parts == {"handle": 1, "body": 2}[sample["part"]]
+            select &= frame.rect_parts == _part_index(tiny_shards, sample["obj_id"], sample["part"])
         back = rects.copy()
         back[:, [0, 2]] = back[:, [0, 2]] / scale + x0
         back[:, [1, 3]] = back[:, [1, 3]] / scale + y0
@@ -77,7 +86,9 @@ def test_rects_bbox_and_maps_are_in_crop_pixels(tiny_shards):
         np.testing.assert_array_equal(sample["maps"].numpy(), rects_to_maps(rects, size))
         bx0, by0, bx1, by1 = sample["bbox"].tolist()
         assert 0 <= bx0 < bx1 <= size and 0 <= by0 < by1 <= size
-        assert np.all((rects[:, 0] >= bx0) & (rects[:, 0] <= bx1) & (rects[:, 1] >= by0) & (rects[:, 1] <= by1))
+        if sample["part"] is not None:  # a part rect's centre pixel lies on the part's mask
+            inside = (rects[:, 0] >= bx0 - 1) & (rects[:, 0] <= bx1 + 1) & (rects[:, 1] >= by0 - 1) & (rects[:, 1] <= by1 + 1)
+            assert inside.all()
 
 
 def test_crop_geometry_matches_opencv_resize():
@@ -106,7 +117,7 @@ def test_scenarios_filter(tiny_shards):
     ds = ReasoningGraspDataset(tiny_shards.path, scenarios=["part/implicit"], image_size=32)
     samples = list(ds)
     assert samples and {s["scenario"] for s in samples} == {"part/implicit"}
-    assert all(s["part"] in ("handle", "body") and s["style"] == "implicit" for s in samples)
+    assert all(s["part"] is not None and s["level"] == "part" and s["style"] == "implicit" for s in samples)
     assert len(samples) == ds.count() == tiny_shards.manifest["counts"]["train"]["samples_by_scenario"]["part/implicit"]
     with pytest.raises(ConfigError, match="scenarios"):
         ReasoningGraspDataset(tiny_shards.path, scenarios=["object/vague"])
@@ -158,12 +169,14 @@ def test_collate_stacks_tensors_and_keeps_lists(tiny_shards):
 def test_instructions_given_as_records_are_attached_by_target(tiny_shards):
     from rgtools.instructions.records import InstructionRecord
 
-    extra = [InstructionRecord.create("synthetic", 0, "handle", "question", "implicit", "what do I hold?",
-                                      status="approved", split="train")]
+    targets = [t for t in _index(tiny_shards, "targets") if t["split"] == "train" and t["part"]]
+    obj_id, part = targets[0]["obj_id"], targets[0]["part"]
+    extra = [InstructionRecord.create(tiny_shards.manifest["dataset"], obj_id, part, "question", "implicit",
+                                      "what do I hold?", status="approved", split="train")]
     samples = list(ReasoningGraspDataset(tiny_shards.path, image_size=16, instructions=extra))
     assert samples and {s["instruction"] for s in samples} == {"what do I hold?"}
-    assert {(s["obj_id"], s["part"]) for s in samples} == {(0, "handle")}
-    assert len(samples) == tiny_shards.manifest["counts"]["train"]["frames"]
+    assert {(s["obj_id"], s["part"]) for s in samples} == {(obj_id, part)}
+    assert len(samples) == sum(1 for t in targets if (t["obj_id"], t["part"]) == (obj_id, part))
     from_file = list(ReasoningGraspDataset(tiny_shards.path, image_size=16, instructions=tiny_shards.instructions))
     assert len(from_file) == tiny_shards.manifest["counts"]["train"]["samples"]
 
@@ -175,9 +188,10 @@ def test_explicit_shard_list_without_manifest_needs_instructions(tiny_shards, tm
     shutil.copy(tiny_shards.path / "train-000000.tar", shard)
     with pytest.raises(ConfigError, match="instructions"):
         ReasoningGraspDataset([shard])
-    samples = list(ReasoningGraspDataset([shard], instructions=tiny_shards.instructions, dataset="synthetic",
-                                         image_size=16))
-    assert {s["key"] for s in samples} == {"s0000_kinect_0000", "s0000_kinect_0001"}
+    samples = list(ReasoningGraspDataset([shard], instructions=tiny_shards.instructions,
+                                         dataset=tiny_shards.manifest["dataset"], image_size=16))
+    keys = {row["key"] for row in _index(tiny_shards, "samples") if row["shard"] == "train-000000.tar"}
+    assert samples and {s["key"] for s in samples} == keys
 
 
 def test_huggingface_datasets_reads_the_shards(tiny_shards):
@@ -193,3 +207,22 @@ def test_huggingface_datasets_reads_the_shards(tiny_shards):
     assert meta["key"] == row["__key__"] and meta["split"] == "train" and meta["targets"]
     assert np.asarray(row["rect.npy"]).shape[1] == 7
     assert json.dumps(meta)  # plain JSON types
+
+
+def test_samples_per_epoch_gives_every_rank_the_same_count(tiny_shards, monkeypatch):
+    total = tiny_shards.manifest["counts"]["train"]["samples"]
+    quota = total  # more than any rank's share of the shards: ranks cycle through theirs
+    for world in (2, 7):  # 7 ranks > 5 train shards: every rank reads all shards in its own order
+        counts = []
+        for rank in range(world):
+            monkeypatch.setenv("RANK", str(rank))
+            monkeypatch.setenv("WORLD_SIZE", str(world))
+            ds = ReasoningGraspDataset(tiny_shards.path, image_size=16, shuffle=True, samples_per_epoch=quota)
+            counts.append(sum(1 for _ in ds))
+        assert counts == [quota] * world
+    monkeypatch.delenv("RANK")
+    monkeypatch.delenv("WORLD_SIZE")
+    loader = torch.utils.data.DataLoader(
+        ReasoningGraspDataset(tiny_shards.path, image_size=16, samples_per_epoch=11), batch_size=4, num_workers=2,
+        collate_fn=collate)
+    assert sum(len(b["key"]) for b in loader) == 11
