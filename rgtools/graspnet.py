@@ -449,11 +449,11 @@ def png_header(path: PathLike) -> tuple[int, int, int, int]:
         with open(path, "rb") as f:
             head = f.read(33)
             size = os.fstat(f.fileno()).st_size
-            if size >= 12 + 33:
-                f.seek(size - 12)
-                tail = f.read(12)
-            else:
-                tail = b""
+            f.seek(max(size - 12, 0))
+            tail = f.read(12)
+            if tail != _PNG_IEND and size > 45:  # tolerate bytes after IEND (some writers append metadata)
+                f.seek(max(size - 65536, 33))
+                tail = _PNG_IEND if _PNG_IEND in f.read() else tail
     except OSError as exc:
         raise DataError(path, f"cannot read ({exc.strerror})") from exc
     if head[:8] != _PNG_SIGNATURE or head[12:16] != b"IHDR":
@@ -473,7 +473,7 @@ def _decode_png(path: Path, what: str) -> np.ndarray:
     data = _read_bytes(path, what)
     if data[:8] != _PNG_SIGNATURE:
         raise DataError(path, "not a PNG file (bad signature)")
-    if not data.endswith(_PNG_IEND):
+    if not data.endswith(_PNG_IEND) and _PNG_IEND not in data[-65536:]:
         raise DataError(path, f"truncated PNG ({len(data)} bytes, no IEND chunk at the end)")
     img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
     if img is None:

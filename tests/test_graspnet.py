@@ -419,6 +419,9 @@ def test_truncated_png_is_reported(tmp_path):
     assert_one_line(info.value, tmp_path / "cut.png")
     with pytest.raises(DataError, match="truncated PNG"):
         g.png_header(tmp_path / "cut.png")
+    (tmp_path / "trailer.png").write_bytes(data + b"extra bytes after IEND")
+    np.testing.assert_array_equal(g.read_depth(tmp_path / "trailer.png"), g.read_depth(tmp_path / "d.png"))
+    assert g.png_header(tmp_path / "trailer.png") == (20, 20, 16, 0)
     (tmp_path / "text.png").write_text("not an image")
     with pytest.raises(DataError, match="not a PNG"):
         g.read_rgb(tmp_path / "text.png")
