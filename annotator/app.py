@@ -56,6 +56,14 @@ Alt+drag on the object: brush · Ctrl+Alt+drag: lasso · click: click tool · Ct
 Ctrl+S save · V visible-only · L lock · H hide part · I isolate · Ctrl+K all commands"""
 
 
+def host_warning(host: str) -> str | None:
+    """The warning printed when binding anything but localhost (viser has no authentication)."""
+    if host in LOCAL_HOSTS:
+        return None
+    return (f"serving on {host}: viser has no authentication, so anyone who can reach this address can read "
+            "and change the labels; use --host 127.0.0.1 (the default) or an SSH tunnel")
+
+
 def part_color(k: int) -> tuple[int, int, int]:
     return UNLABELLED if k == 0 else PALETTE[(k - 1) % len(PALETTE)]
 
@@ -166,9 +174,9 @@ class AnnotatorApp:
     def start(self):
         """Start the viser server (non-blocking) and return it."""
         viser = require("viser")
-        if self.cfg.host not in LOCAL_HOSTS:
-            log.warning("binding %s: viser has no authentication, anyone who can reach this address can "
-                        "read and change the labels", self.cfg.host)
+        warning = host_warning(self.cfg.host)
+        if warning:
+            log.warning("%s", warning)
         self.server = viser.ViserServer(host=self.cfg.host, port=self.cfg.port, label="rgtools annotate",
                                         verbose=False)
         self.server.scene.set_up_direction("+z")

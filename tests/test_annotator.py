@@ -338,3 +338,45 @@ def test_sigkill_after_commit_loses_nothing(sample_root, tmp_path):
     stored = parts.load_object_parts(Workspace.for_root(sample_root, ws_path), 0)
     np.testing.assert_array_equal(stored.point_labels, np.load(tmp_path / "expect.npy"))
     assert stored.counts()["per_part"]["rim"] == 1000
+
+
+# ------------------------------------------------------------------------------------------ app (no browser)
+
+
+def test_host_warning_and_config(sample_root, tmp_path):
+    from annotator.app import AnnotateConfig, host_warning
+
+    assert host_warning("127.0.0.1") is None and host_warning("localhost") is None
+    assert "no authentication" in host_warning("0.0.0.0")
+    with pytest.raises(ConfigError, match="--root"):
+        AnnotateConfig(root=tmp_path / "nope").validate()
+    with pytest.raises(ConfigError, match="object id"):
+        AnnotateConfig(root=sample_root, objects=["../3"]).validate()
+
+
+def test_browser_choices_are_validated(sample_root, tmp_path):
+    from types import SimpleNamespace
+
+    from annotator.app import AnnotateConfig, AnnotatorApp
+
+    app = AnnotatorApp(AnnotateConfig(root=sample_root, workspace=tmp_path / "ws", objects=[0]))
+    state = SimpleNamespace(session=None, gui={"object": SimpleNamespace(value="../../etc/passwd 0"),
+                                               "object_map": {"000 mug": 0}})
+    with pytest.raises(ConfigError, match="unknown choice"):
+        app._open_from_dropdown(state)
+    with pytest.raises(ConfigError, match="not offered"):
+        app._open_object(SimpleNamespace(session=None), 1)  # exists on disk, but not in --objects
+    with pytest.raises(ConfigError):
+        app._open_object(SimpleNamespace(session=None), "0/../1")
+
+
+def test_edit_locks():
+    from annotator.app import EditLocks
+
+    locks = EditLocks()
+    assert locks.acquire(3, client_id=1) and locks.acquire(3, client_id=1)
+    assert not locks.acquire(3, client_id=2)
+    locks.release(3, client_id=2)  # not the holder: no effect
+    assert locks.holder(3) == 1
+    locks.release_all(1)
+    assert locks.acquire(3, client_id=2)

@@ -214,3 +214,45 @@ def test_workspace_stats(sample_root, ws):
     rows = {r["obj_id"]: r for r in parts.workspace_stats(sample_root, ws)}
     assert rows[0]["status"] == "auto" and rows[0]["labelled"] == 1.0
     assert rows[1]["status"] == "todo" and rows[1]["parts"] == {"top": 0, "bottom": 0}
+
+
+# ------------------------------------------------------------------------------------------ CLI
+
+
+def run_cli(args, capsys):
+    from rgtools.cli import main
+
+    try:
+        main(args)
+        code = 0
+    except SystemExit as exc:
+        code = exc.code or 0
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def test_cli_import_stats_export_status(sample_root, tmp_path, capsys):
+    ws = str(tmp_path / "ws")
+    code, out, _ = run_cli(["parts", "import-gt", "--root", str(sample_root), "--workspace", ws,
+                            "--num-points", "800"], capsys)
+    assert code == 0 and "1 object(s): 000" in out
+    code, out, _ = run_cli(["parts", "stats", "--root", str(sample_root), "--workspace", ws, "--json"], capsys)
+    rows = json.loads(out)
+    assert [r["status"] for r in rows] == ["auto", "todo"] and sum(rows[0]["parts"].values()) == 800
+    code, out, _ = run_cli(["parts", "export-ply", "--root", str(sample_root), "--workspace", ws,
+                            "--out", str(tmp_path / "ply")], capsys)
+    assert code == 0 and (tmp_path / "ply" / "000.ply").is_file()
+    code, out, _ = run_cli(["parts", "set-status", "--root", str(sample_root), "--workspace", ws,
+                            "--objects", "0", "--status", "rejected"], capsys)
+    assert code == 1 and "comment" in out + _
+    code, out, _ = run_cli(["parts", "set-status", "--root", str(sample_root), "--workspace", ws,
+                            "--objects", "0", "--status", "approved", "--user", "lead"], capsys)
+    assert code == 0
+    assert parts.load_object_parts(Workspace.for_root(sample_root, ws), 0).manifest["review"]["reviewer"] == "lead"
+
+
+def test_cli_errors_are_one_line(tmp_path, capsys):
+    code, out, err = run_cli(["annotate", "--root", str(tmp_path / "missing")], capsys)
+    assert code == 1 and "--root" in err and len(err.strip().splitlines()) == 1
+    code, out, err = run_cli(["parts", "import-gt", "--root", str(tmp_path), "--objects", "1-x"], capsys)
+    assert code == 1 and "--objects" in err and len(err.strip().splitlines()) == 1
