@@ -64,18 +64,35 @@ def random_pose(rng: np.random.Generator) -> np.ndarray:
     return pose
 
 
-def timed(fn: Callable[[], object], repeat: int) -> tuple[float, float]:
-    times = []
+@dataclass
+class Timing:
+    wall: list[float]
+    cpu: list[float]
+
+    def cells(self, unit: str = "ms") -> tuple[str, str, str]:
+        scale, fmt = (1e3, "{:.1f} ms") if unit == "ms" else (1.0, "{:.2f} s")
+        return (
+            fmt.format(min(self.wall) * scale),
+            fmt.format(statistics.median(self.wall) * scale),
+            fmt.format(min(self.cpu) * scale),
+        )
+
+
+def timed(fn: Callable[[], object], repeat: int) -> Timing:
+    """Wall-clock and process CPU time of ``repeat`` calls (CPU time is less sensitive to other load)."""
+    timing = Timing([], [])
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        w0, c0 = time.perf_counter(), time.process_time()
         fn()
-        times.append(time.perf_counter() - t0)
-    return min(times), statistics.median(times)
+        timing.wall.append(time.perf_counter() - w0)
+        timing.cpu.append(time.process_time() - c0)
+    return timing
 
 
 def top_down_grasps(n: int, rng: np.random.Generator) -> np.ndarray:
     """(n, 17) float32 grasps whose approach is within ~5° of the camera +z (all pass the 0.99 filter)."""
     towards = np.tile([0.0, 0.0, 1.0], (n, 1)) + rng.normal(scale=0.03, size=(n, 3))
+    towards[np.linalg.norm(towards[:, :2], axis=1) > 0.1] = [0.0, 0.0, 1.0]  # keep within ~5.7°
     rotations = G.viewpoint_to_matrix(towards, rng.uniform(0, np.pi, n))
     grasps = np.zeros((n, G.GRASP_ARRAY_LEN), dtype=np.float32)
     grasps[:, G.SCORE] = rng.choice(1.1 - G.FRICTION_LADDER, n)
@@ -97,56 +114,33 @@ def main() -> None:
     rng = np.random.default_rng(0)
     n = 10_000 if args.quick else 1_000_000
     num_points = 50 if args.quick else 2_000
-    rows: list[tuple[str, str, str, str]] = []
+    rows: list[tuple[str, ...]] = []
 
     # 1. view + angle → rotation
     towards = rng.normal(size=(n, 3)).astype(np.float32)
     angles = rng.uniform(0, np.pi, n).astype(np.float32)
-    best, med = timed(lambda: G.viewpoint_to_matrix(towards, angles), args.repeat)
-    rows.append(
-        (
-            f"viewpoint_to_matrix, {n:,} grasps (float32)",
-            f"{best * 1e3:.1f} ms",
-            f"{med * 1e3:.1f} ms",
-            "≤ 60 ms",
-        )
-    )
-    view_idx = rng.integers(0, G.NUM_VIEWS, n)
-    angle_idx = rng.integers(0, G.NUM_ANGLES, n)
+    t = timed(lambda: G.viewpoint_to_matrix(towards, angles), args.repeat)
+    rows.append((f"viewpoint_to_matrix, {n:,} grasps (float32)", *t.cells(), "≤ 60 ms"))
+    view_angle = rng.integers(0, G.NUM_VIEWS * G.NUM_ANGLES, n)
     templates = G.template_rotations().reshape(-1, 3, 3)
-    best, med = timed(lambda: np.take(templates, view_idx * G.NUM_ANGLES + angle_idx, axis=0), args.repeat)
-    rows.append(
-        (f"template_rotations lookup, {n:,} grasps", f"{best * 1e3:.1f} ms", f"{med * 1e3:.1f} ms", "≤ 60 ms")
-    )
+    t = timed(lambda: np.take(templates, view_angle, axis=0), args.repeat)
+    rows.append((f"template_rotations lookup, {n:,} grasps", *t.cells(), "≤ 60 ms"))
 
     # 2. 6D → rect, every grasp passing the approach filter
     grasps = top_down_grasps(n, rng)
-    assert (grasps[:, 10] > G.APPROACH_THRESH).all()
-    best, med = timed(lambda: G.grasps_to_rects(grasps, "kinect"), args.repeat)
-    rows.append(
-        (
-            f"grasps_to_rects, {n:,} grasps (all kept)",
-            f"{best * 1e3:.1f} ms",
-            f"{med * 1e3:.1f} ms",
-            "≤ 45 ms",
-        )
-    )
+    if not (grasps[:, 10] > G.APPROACH_THRESH).all():
+        raise RuntimeError("benchmark grasps must all pass the approach filter")
+    t = timed(lambda: G.grasps_to_rects(grasps, "kinect"), args.repeat)
+    rows.append((f"grasps_to_rects, {n:,} grasps (all kept)", *t.cells(), "≤ 45 ms"))
 
     # 3. NMS and rect IoU (no targets; for reference)
     nms_input = grasps[: min(n, 100_000)]
-    best, med = timed(lambda: G.nms_grasps(nms_input), max(1, args.repeat // 2))
     kept = len(G.nms_grasps(nms_input)[1])
-    rows.append(
-        (
-            f"nms_grasps, {len(nms_input):,} grasps → {kept:,}",
-            f"{best * 1e3:.0f} ms",
-            f"{med * 1e3:.0f} ms",
-            "-",
-        )
-    )
+    t = timed(lambda: G.nms_grasps(nms_input), max(1, args.repeat // 2))
+    rows.append((f"nms_grasps, {len(nms_input):,} grasps → {kept:,} kept", *t.cells(), "-"))
     rects = G.grasps_to_rects(grasps[:1000], "kinect")[0]
-    best, med = timed(lambda: G.rect_iou(rects[:, None], rects[None, :]), max(1, args.repeat // 2))
-    rows.append(("rect_iou, 1,000 × 1,000 pairs", f"{best * 1e3:.0f} ms", f"{med * 1e3:.0f} ms", "-"))
+    t = timed(lambda: G.rect_iou(rects[:, None], rects[None, :]), max(1, args.repeat // 2))
+    rows.append(("rect_iou, 1,000 × 1,000 pairs", *t.cells(), "-"))
 
     # 4. scene grasps of one frame: 9 objects streamed one at a time
     label = make_label(num_points, rng)
@@ -159,40 +153,35 @@ def main() -> None:
         for i in range(9):
             yield i, label, poses[i], collisions[i]
 
-    times = []
-    for _ in range(args.scene_repeat):
-        tracemalloc.start()
-        t0 = time.perf_counter()
-        group, index = G.scene_grasps(objects(), fric_coef_thresh=0.4, return_label_index=True)
-        times.append(time.perf_counter() - t0)
-        _, peak = tracemalloc.get_traced_memory()
-        tracemalloc.stop()
-        num = len(group)
-        out_bytes = group.array.nbytes + index.nbytes
-        del group, index
+    def run_scene():
+        return G.scene_grasps(objects(), fric_coef_thresh=0.4, return_label_index=True)
+
+    tracemalloc.start()  # a separate run for memory: tracemalloc slows allocation a little
+    group, index = run_scene()
+    _, peak = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    num, out_bytes = len(group), group.array.nbytes + index.nbytes
+    del group, index
+    t = timed(run_scene, args.scene_repeat)
+    name = f"scene_grasps, 9 × {num_points:,} points ({candidates / 1e6:.0f}M candidates → {num / 1e6:.1f}M)"
+    rows.append((name, *t.cells("s"), "≤ 4 s"))
     rows.append(
         (
-            f"scene_grasps, 9 × {num_points:,} points ({candidates / 1e6:.0f}M candidates → {num / 1e6:.1f}M)",
-            f"{min(times):.2f} s",
-            f"{statistics.median(times):.2f} s",
-            "≤ 4 s",
-        )
-    )
-    rows.append(
-        (
-            "  peak memory growth during the call (tracemalloc)",
+            "  memory growth during the call (tracemalloc peak)",
             f"{peak / 2**20:,.0f} MiB",
-            f"output {out_bytes / 2**20:,.0f} MiB",
-            f"+ one label {label_bytes / 2**20:,.0f} MiB",
+            "",
+            "",
+            f"output {out_bytes / 2**20:,.0f} MiB (grasps + label index); one object's labels {label_bytes / 2**20:,.0f} MiB",
         )
     )
 
-    widths = [max(len(r[i]) for r in rows + [("benchmark", "best", "median", "target")]) for i in range(4)]
-    header = ("benchmark", "best", "median", "target")
+    header = ("benchmark", "wall best", "wall median", "CPU best", "target")
+    widths = [max(len(r[i]) for r in [header, *rows[:-1]]) for i in range(5)]
+    print(f"rgtools.grasps benchmark (one core, OMP_NUM_THREADS={os.environ['OMP_NUM_THREADS']})")
     print(" | ".join(h.ljust(w) for h, w in zip(header, widths, strict=True)))
     print("-+-".join("-" * w for w in widths))
     for r in rows:
-        print(" | ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)))
+        print(" | ".join(c.ljust(w) for c, w in zip(r, widths, strict=False)))
 
 
 if __name__ == "__main__":

@@ -49,22 +49,23 @@ def nms_grasps(
     order = np.argsort(-g[:, SCORE].astype(np.float64), kind="stable")
     if len(g) == 0 or translation_thresh <= 0 or rotation_thresh <= 0:
         return g[order], order
-    t = g[order, TRANSLATION].astype(np.float64)
-    rot = g[order, ROTATION].astype(np.float64)
     num = len(g)
+    poses = np.empty((num, 12))  # translation, then rotation (row-major), in score order
+    poses[:, :3] = g[order, TRANSLATION]
+    poses[:, 3:] = g[order, ROTATION]
 
-    cells = np.floor(t / translation_thresh).astype(np.int64)
+    cells = np.floor(poses[:, :3] / translation_thresh).astype(np.int64)
     cells -= cells.min(axis=0) - 1  # ≥ 1, so neighbours (−1) stay ≥ 0
     dims = cells.max(axis=0) + 2
     keys = (cells[:, 0] * dims[1] + cells[:, 1]) * dims[2] + cells[:, 2]
-    by_cell = np.argsort(keys, kind="stable")  # positions in score order, grouped by cell, ascending
+    by_cell = np.argsort(keys, kind="stable")  # positions in score order, grouped by cell
     cell_keys, starts = np.unique(keys[by_cell], return_index=True)
     ends = np.append(starts[1:], num)
     d = np.array([-1, 0, 1])
     deltas = ((d[:, None, None] * dims[1] + d[None, :, None]) * dims[2] + d[None, None, :]).ravel()
 
     suppressed = np.zeros(num, dtype=bool)
-    neighbourhood: dict[int, np.ndarray] = {}  # cell key → remaining candidates of its 27 cells
+    neighbourhood: dict[int, np.ndarray] = {}  # cell key → sorted candidates of its 27 cells still to visit
     keep = []
     for i in range(num):
         if suppressed[i]:
@@ -76,15 +77,19 @@ def nms_grasps(
             wanted = key + deltas
             loc = np.minimum(np.searchsorted(cell_keys, wanted), len(cell_keys) - 1)
             loc = loc[cell_keys[loc] == wanted]
-            cand = np.concatenate([by_cell[starts[c] : ends[c]] for c in loc])
-        cand = cand[(cand > i) & ~suppressed[cand]]
-        neighbourhood[key] = cand  # later kept grasps only look at larger positions
+            cand = np.sort(np.concatenate([by_cell[starts[c] : ends[c]] for c in loc]))
+        cand = cand[np.searchsorted(cand, i, side="right") :]  # only later grasps
+        cand = cand[~suppressed[cand]]
+        neighbourhood[key] = cand
         if cand.size == 0:
             continue
-        dt = t[cand] - t[i]
-        near = np.sqrt(np.sum(dt * dt, axis=1)) < translation_thresh
-        trace = rot[cand] @ rot[i]
-        near &= np.arccos(np.clip((trace - 1.0) / 2.0, -1.0, 1.0)) < rotation_thresh
-        suppressed[cand[near]] = True
+        near = poses[cand]
+        dt = near[:, :3] - poses[i, :3]
+        close = np.flatnonzero(np.sqrt(np.einsum("ij,ij->i", dt, dt)) < translation_thresh)
+        if close.size == 0:
+            continue
+        trace = near[close, 3:] @ poses[i, 3:]  # tr(R_i R_jᵀ)
+        similar = np.arccos(np.clip((trace - 1.0) / 2.0, -1.0, 1.0)) < rotation_thresh
+        suppressed[cand[close[similar]]] = True
     kept = order[np.asarray(keep, dtype=np.int64)]
     return g[kept], kept

@@ -134,7 +134,9 @@ def _fill_rows(
     points = (np.asarray(label.points, dtype=np.float64) @ x_rot.T + x_t).astype(np.float32)
     offsets = np.ascontiguousarray(label.offsets).reshape(-1, 3)
     mu = np.ascontiguousarray(label.scores).reshape(-1)
-    grid_angles = (np.arange(num_angles) * (np.pi / num_angles)).astype(offsets.dtype)
+    grid_angles = np.tile(np.arange(num_angles) * (np.pi / num_angles), num_views).astype(
+        offsets.dtype
+    )  # per view·A + a
     num_view_angles = num_views * num_angles
     views = None
     for start in range(0, len(flat), _FILL_CHUNK):
@@ -152,7 +154,7 @@ def _fill_rows(
         # The rotation uses the offsets' angle. Labels store k·π/A there, which the template has; any other
         # angle is computed directly.
         angle = off[:, 0]
-        angle -= np.take(grid_angles, view_angle % num_angles)
+        angle -= np.take(grid_angles, view_angle)
         off_grid = np.flatnonzero(np.abs(angle) > ANGLE_TOLERANCE)
         if off_grid.size:
             if views is None:
