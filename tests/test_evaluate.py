@@ -1,0 +1,157 @@
+"""Tests of rgtools.evaluate (the rectangle metric, R@k tables, predictions files) and rgtools.predict."""
+
+import json
+
+import cv2
+import numpy as np
+import pytest
+
+from rgtools.errors import DataError
+from rgtools.evaluate import (
+    EvalConfig,
+    canonical_name,
+    evaluate,
+    match_matrix,
+    read_predictions,
+    recall_at_k,
+    table3_markdown,
+)
+from rgtools.grasps import rect_from_center_angle
+from rgtools.models import ModelConfig
+from rgtools.predict import PredictConfig, predict, rects_from_crop
+from rgtools.train import TrainConfig, train
+
+
+def rect(cx, cy, deg, w=40.0, h=16.0):
+    return rect_from_center_angle(cx, cy, np.deg2rad(deg), w, h)[0]
+
+
+@pytest.fixture(scope="module")
+def tiny_ckpt(tiny_shards, tmp_path_factory):
+    out = tmp_path_factory.mktemp("run") / "grconvnet"
+    train(TrainConfig(data=str(tiny_shards.path), model=ModelConfig(name="grconvnet", image_size=32, channels=4),
+                      out=str(out), epochs=1, batch_size=8))
+    return out
+
+
+def test_rectangle_metric_angle_gate_is_pi_periodic():
+    gt = rect(50, 50, 10)[None]
+    cases = {0: True, 35: True, 39.9: True, 40.1: False, 190: True, -15: True, 100: False}
+    for deg, expected in cases.items():
+        assert match_matrix(rect(50, 50, deg)[None], gt)[0, 0] == expected, deg
+    assert match_matrix(rect(50, 50, 10)[None], gt, angle_threshold_deg=5)[0, 0]
+
+
+def test_rectangle_metric_iou_threshold():
+    gt = rect(50, 50, 0)[None]  # 40 × 16, area 640
+    # Shifted along the opening axis by d: IoU = (40 − d) / (40 + d); > 0.25 iff d < 24.
+    assert match_matrix(rect(73, 50, 0)[None], gt)[0, 0]
+    assert not match_matrix(rect(75, 50, 0)[None], gt)[0, 0]
+    assert match_matrix(rect(50, 50, 0)[None], gt, iou_threshold=0.99)[0, 0]  # identical: IoU 1
+    assert match_matrix(np.zeros((0, 7)), gt).shape == (0, 1)
+
+
+def test_recall_at_k_uses_any_of_the_top_k_and_any_gt():
+    gt = np.stack([rect(20, 20, 0), rect(80, 80, 90)])
+    pred = np.stack([rect(50, 50, 0), rect(80, 80, 88), rect(20, 20, 0)])
+    assert recall_at_k(pred, gt) == {1: False, 3: True}
+    assert recall_at_k(pred[1:], gt) == {1: True, 3: True}
+    assert recall_at_k(np.zeros((0, 7)), gt) == {1: False, 3: False}
+
+
+def test_canonical_name():
+    assert canonical_name("  Mug  Handle ") == "mug handle"
+    assert canonical_name("t - shirt") == canonical_name("T-shirt")
+
+
+def _gt_predictions(tiny_shards, path, size=32, shift=0.0):
+    from rgtools.data import ReasoningGraspDataset
+
+    lines = []
+    for s in ReasoningGraspDataset(tiny_shards.path, split="test", image_size=size):
+        rects = s["rects"].numpy().copy()
+        rects[:, [0, 2]] += shift
+        lines.append(json.dumps({"key": s["key"], "instruction_id": s["instruction_id"], "image_size": size,
+                                 "rects": rects[:3].tolist(), "text": s["target_name"]}))
+    path.write_text("\n".join(lines) + "\n")
+    return len(lines)
+
+
+def test_perfect_predictions_score_one_and_far_ones_zero(tiny_shards, tmp_path):
+    n = _gt_predictions(tiny_shards, tmp_path / "perfect.jsonl", size=64)
+    _gt_predictions(tiny_shards, tmp_path / "far.jsonl", size=32, shift=100.0)
+    result = evaluate(EvalConfig(data=str(tiny_shards.path), predictions=[str(tmp_path / "perfect.jsonl"),
+                                                                          str(tmp_path / "far.jsonl")],
+                                 image_size=32, out=str(tmp_path / "eval"), num_overlays=2))
+    perfect, far = result.metrics["rows"]
+    assert perfect["samples"] == n and perfect["missing"] == 0
+    assert perfect["scenarios"]["all"]["r1"] == 1.0  # rescaled from 64 px to 32 px
+    assert far["scenarios"]["all"]["r3"] == 0.0
+    assert perfect["text_accuracy"]["all"] == 1.0
+    assert len(result.overlays) == 4 and all(p.is_file() for p in result.overlays)
+    assert (tmp_path / "eval" / "metrics.json").is_file()
+
+
+def test_evaluate_checkpoint_tables_and_predictions_round_trip(tiny_shards, tiny_ckpt, tmp_path):
+    out = tmp_path / "eval"
+    result = evaluate(EvalConfig(data=str(tiny_shards.path), ckpts=[str(tiny_ckpt)], out=str(out), num_overlays=4))
+    row = result.metrics["rows"][0]
+    assert row["label"].startswith("GR-ConvNet") and row["samples"] > 0 and row["seconds_per_1000"] > 0
+    for scen in ("object/explicit", "object/implicit", "part/explicit", "part/implicit"):
+        assert 0.0 <= row["scenarios"][scen]["r1"] <= row["scenarios"][scen]["r3"] <= 1.0
+    table = result.table_md.read_text()
+    assert "Implicit Instruction<br>Part Grasping" in table and row["label"] in table
+    assert result.text_md is None  # no reasoning model
+    preds = read_predictions(row["predictions"])
+    assert len(preds) == row["samples"] and all(r["rects"].shape[1] == 7 for r in preds.values())
+    again = evaluate(EvalConfig(data=str(tiny_shards.path), predictions=[row["predictions"]], image_size=32,
+                                out=str(tmp_path / "again"), num_overlays=0))
+    assert again.metrics["rows"][0]["scenarios"] == row["scenarios"]
+
+
+def test_bad_predictions_file(tmp_path):
+    (tmp_path / "bad.jsonl").write_text('{"key": "a", "rects": [[1, 2, 3]]}\n')
+    with pytest.raises(DataError):
+        read_predictions(tmp_path / "bad.jsonl")
+
+
+def test_table3_layout():
+    scen = {s: {"n": 2, "r1": 0.5, "r3": 1.0} for s in ("object/explicit", "object/implicit", "part/explicit",
+                                                       "part/implicit")}
+    md = table3_markdown([{"label": "B (with depth)", "depth": True, "scenarios": scen},
+                          {"label": "A", "depth": False, "scenarios": scen}])
+    rows = [line for line in md.splitlines() if line.startswith("| A") or line.startswith("| B")]
+    assert rows[0].startswith("| A |") and rows[1].count("50.00%") == 4 and rows[1].count("100.00%") == 4
+
+
+def test_predict_image_with_depth_and_camera(tiny_ckpt, tmp_path):
+    rng = np.random.default_rng(0)
+    cv2.imwrite(str(tmp_path / "rgb.png"), rng.integers(0, 255, (48, 64, 3), dtype=np.uint8))
+    cv2.imwrite(str(tmp_path / "depth.png"), np.full((48, 64), 700, np.uint16))
+    (tmp_path / "K.json").write_text(json.dumps({"fx": 60.0, "fy": 60.0, "cx": 32.0, "cy": 24.0}))
+    result = predict(PredictConfig(ckpt=str(tiny_ckpt), rgb=str(tmp_path / "rgb.png"), depth=str(tmp_path / "depth.png"),
+                                   camera=str(tmp_path / "K.json"), instruction="pick up the mug", k=2,
+                                   out=str(tmp_path / "pred")))
+    assert 1 <= len(result.rects) <= 2 and result.text is None
+    assert np.all((result.rects[:, 0] >= 8) & (result.rects[:, 0] <= 56))  # inside the centred 48 px crop
+    assert result.grasps is not None and result.grasps.shape[1] == 17
+    assert np.allclose(result.grasps[:, 15], 0.7)  # height from the depth at the grasp point (metres)
+    doc = json.loads(result.json_path.read_text())
+    assert len(doc["rects"]) == len(result.rects) and result.overlay_path.is_file()
+    back = rects_from_crop(result.rects_crop, tuple(doc["crop"]))
+    assert np.allclose(back, result.rects, atol=1e-3)
+
+
+def test_cli_eval_and_predict(tiny_shards, tiny_ckpt, tmp_path, capsys):
+    from rgtools.cli import main
+
+    main(["eval", "--ckpt", str(tiny_ckpt), "--data", str(tiny_shards.path), "--out", str(tmp_path / "e"),
+          "--overlays", "0", "--json"])
+    rows = json.loads(capsys.readouterr().out)
+    assert rows[0]["samples"] > 0
+    cv2.imwrite(str(tmp_path / "x.png"), np.zeros((40, 40, 3), np.uint8))
+    main(["predict", "--ckpt", str(tiny_ckpt), "--rgb", str(tmp_path / "x.png"), "--instruction", "grab it",
+          "--out", str(tmp_path / "p")])
+    assert "overlay" in capsys.readouterr().out
+    with pytest.raises(SystemExit):
+        main(["eval", "--data", str(tiny_shards.path)])  # neither --ckpt nor --predictions
