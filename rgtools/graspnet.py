@@ -633,18 +633,18 @@ def read_meta(path: PathLike) -> Meta:
     poses = np.asarray(mat["poses"])
     if poses.ndim == 2 and n == 1:
         poses = poses[:, :, None]
-    if poses.shape != (3, 4, n):
-        raise DataError(path, f"poses has shape {poses.shape}, expected (3, 4, {n}) for {n} objects")
-    K = np.asarray(mat["intrinsic_matrix"], dtype=np.float64)
-    if K.shape != (3, 3):
-        raise DataError(path, f"intrinsic_matrix has shape {K.shape}, expected (3, 3)")
+    if poses.shape != (3, 4, n) or not np.issubdtype(poses.dtype, np.number):
+        raise DataError(path, f"poses is {_describe(poses)}, expected float (3, 4, {n}) for {n} objects")
+    K = np.asarray(mat["intrinsic_matrix"])
+    if K.shape != (3, 3) or not np.issubdtype(K.dtype, np.number):
+        raise DataError(path, f"intrinsic_matrix is {_describe(K)}, expected float (3, 3)")
     fd = np.asarray(mat["factor_depth"]).reshape(-1)
-    if fd.size != 1:
-        raise DataError(path, f"factor_depth has {fd.size} values, expected 1")
+    if fd.size != 1 or not np.issubdtype(fd.dtype, np.number):
+        raise DataError(path, f"factor_depth is {_describe(fd)}, expected one number")
     return Meta(
         poses=_homogeneous(np.moveaxis(poses.astype(np.float64), 2, 0)),
         obj_ids=cls.astype(np.int64) - 1,
-        intrinsics=K,
+        intrinsics=K.astype(np.float64),
         factor_depth=float(fd[0]),
     )
 

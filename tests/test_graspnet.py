@@ -489,8 +489,12 @@ def test_bad_meta(tmp_path):
         g.read_meta(tmp_path / "nokey.mat")
     scipy.io.savemat(tmp_path / "shape.mat", {"poses": np.zeros((3, 4, 2)), "cls_indexes": np.array([[1, 2, 3]]),
                                               "intrinsic_matrix": np.eye(3), "factor_depth": np.array([[1000.0]])})
-    with pytest.raises(DataError, match=r"poses has shape \(3, 4, 2\), expected \(3, 4, 3\)"):
+    with pytest.raises(DataError, match=r"poses is float64 \(3, 4, 2\), expected float \(3, 4, 3\)"):
         g.read_meta(tmp_path / "shape.mat")
+    scipy.io.savemat(tmp_path / "text.mat", {"poses": np.zeros((3, 4, 1)), "cls_indexes": np.array([[1]]),
+                                             "intrinsic_matrix": "K", "factor_depth": np.array([[1000.0]])})
+    with pytest.raises(DataError, match="intrinsic_matrix is <U1"):
+        g.read_meta(tmp_path / "text.mat")
 
 
 def test_truncated_and_malformed_npz(tiny_graspnet_root, tmp_path):
