@@ -753,12 +753,16 @@ def read_annotation_objects(path: PathLike) -> tuple[np.ndarray, np.ndarray, lis
         names.append((obj[1].text or "").strip())
         paths.append((obj[2].text or "").strip())
     q = np.array(quats, dtype=np.float64).reshape(-1, 4)
+    t = np.array(positions, dtype=np.float64).reshape(-1, 3)
+    finite = np.isfinite(q).all(axis=1) & np.isfinite(t).all(axis=1)
+    if not finite.all():
+        raise DataError(path, f"object {int(np.argmin(finite))}: NaN or inf in pos_in_world / ori_in_world")
     norms = np.linalg.norm(q, axis=1)
     if np.any(norms < 1e-6):
         raise DataError(path, f"object {int(np.argmax(norms < 1e-6))}: zero quaternion in ori_in_world")
     poses = np.tile(np.eye(4), (len(ids), 1, 1))
     poses[:, :3, :3] = quat_wxyz_to_matrix(q)
-    poses[:, :3, 3] = np.array(positions, dtype=np.float64).reshape(-1, 3)
+    poses[:, :3, 3] = t
     return np.array(ids, dtype=np.int64), poses, names, paths
 
 

@@ -475,6 +475,9 @@ def test_truncated_and_malformed_xml(tmp_path):
     (tmp_path / "zero.xml").write_text("<scene><obj><a>1</a><b/><c/><d>0 0 0</d><e>0 0 0 0</e></obj></scene>")
     with pytest.raises(DataError, match="zero quaternion"):
         g.read_annotation(tmp_path / "zero.xml")
+    (tmp_path / "nan2.xml").write_text("<scene><obj><a>1</a><b/><c/><d>0 nan 0</d><e>1 0 0 0</e></obj></scene>")
+    with pytest.raises(DataError, match="NaN"):
+        g.read_annotation(tmp_path / "nan2.xml")
 
 
 def test_bad_meta(tmp_path):
