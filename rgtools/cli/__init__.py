@@ -28,6 +28,7 @@ STAGES: list[str] = [
     "rgtools.cli.instructions",
     "rgtools.cli.export",
     "rgtools.cli.model",
+    "rgtools.cli.demo",
 ]
 
 app = typer.Typer(
