@@ -152,14 +152,24 @@ def collate_fn():
 
 
 def open_dataset(path: str, *, split: str, image_size: int, scenarios: list[str] | None = None,
-                 shuffle: bool = False, seed: int = 0):
-    """The export's ``split`` as a ``rgtools.data.ReasoningGraspDataset``."""
+                 shuffle: bool = False, seed: int = 0, world: int = 1):
+    """The export's ``split`` as a ``rgtools.data.ReasoningGraspDataset``.
+
+    Under DDP (``world`` > 1) every rank yields the same number of samples per epoch
+    (``samples_per_epoch`` = the split's size / world, rounded up), so all ranks run the same steps.
+    """
     from rgtools import data
 
     if not Path(path).exists():
         raise DataError(path, "shard folder not found (expected the output of `rgtools export`)")
-    return data.ReasoningGraspDataset(path, split=split, scenarios=scenarios, image_size=image_size,
-                                      shuffle=shuffle, seed=seed)
+    ds = data.ReasoningGraspDataset(path, split=split, scenarios=scenarios, image_size=image_size,
+                                    shuffle=shuffle, seed=seed)
+    if world > 1:
+        total = ds.count()
+        if total:
+            ds = data.ReasoningGraspDataset(path, split=split, scenarios=scenarios, image_size=image_size,
+                                            shuffle=shuffle, seed=seed, samples_per_epoch=math.ceil(total / world))
+    return ds
 
 
 class RankSlice(torch.utils.data.IterableDataset):
@@ -327,7 +337,7 @@ def train(cfg: TrainConfig, *, dataset=None, collate=None) -> TrainResult:
     # -- data ---------------------------------------------------------------------------------------
     if dataset is None:
         dataset = open_dataset(cfg.data, split=cfg.split, image_size=cfg.model.image_size,
-                               scenarios=cfg.scenarios, shuffle=True, seed=cfg.seed)
+                               scenarios=cfg.scenarios, shuffle=True, seed=cfg.seed, world=world)
         collate = collate or collate_fn()
     if collate is None:
         collate = collate_fn()
@@ -436,6 +446,9 @@ class _nullcontext:
 
 def _known_len(dataset, batch_size: int, world: int) -> int:
     """Optimiser steps per epoch and process, when the dataset knows its size (else 0)."""
+    n = getattr(dataset, "samples_per_epoch", None)
+    if n is not None:
+        return math.ceil(n / batch_size)
     n = dataset.count() if hasattr(dataset, "count") else None
     if n is None:
         try:
