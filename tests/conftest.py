@@ -65,24 +65,39 @@ def tiny_graspnet_root(tmp_path_factory):
 
 
 @pytest.fixture(scope="session")
-def tiny_shards(tmp_path_factory):
-    """Exported training shards (treat as read-only): 4 scenes × 3 frames of 64×48 px from the export
-    tests' in-memory source (objects 0 "mug" with parts handle/body and 3 "box"), paper split (scenes
-    0–2 train, 3 test), 2 frames per shard, approved train and test instructions for every target × style.
-    ``path`` is the export folder (pass it to ``rgtools.data.ReasoningGraspDataset``)."""
+def tiny_shards(tiny_dataset, tmp_path_factory):
+    """Training shards of ``tiny_dataset`` made by the real pipeline (treat as read-only): part ground
+    truth imported, ``assign`` and ``project`` run with their defaults, then ``rgtools export`` with the
+    bundled synthetic instructions, the paper split (scene 0 train, scene 1 test), both cameras, 2 frames
+    per shard (3 train and 3 test shards of 1280×720 frames).
+
+    Attributes: ``path`` (the export folder, for ``rgtools.data.ReasoningGraspDataset``), ``manifest``,
+    ``root`` (a private copy of the dataset root), ``instructions`` (the instruction files used) and
+    ``source`` (``rgtools.export.source.DatasetSource``: ``source.load(FrameId)`` gives a frame's arrays).
+    """
+    import shutil
     from types import SimpleNamespace
 
-    from test_export_support import FakeSource, write_instruction_file
-
+    from rgtools.assign import AssignConfig, run_assign
     from rgtools.export import ExportConfig, export
+    from rgtools.export.source import DatasetSource
+    from rgtools.instructions.records import bundled_instruction_files
+    from rgtools.parts import import_ground_truth
+    from rgtools.project import ProjectConfig, run_project
+    from rgtools.workspace import Workspace
 
-    base = tmp_path_factory.mktemp("shards")
-    (base / "root").mkdir()
-    instructions = write_instruction_file(base)
-    config = ExportConfig(root=base / "root", out=base / "shards", instructions=[instructions],
-                          executor="serial", frames_per_shard=2)
-    manifest = export(config, source=FakeSource())
-    return SimpleNamespace(path=config.out, manifest=manifest, instructions=instructions, source=FakeSource())
+    base = tmp_path_factory.mktemp("tiny_shards")
+    root = base / "synth"
+    shutil.copytree(tiny_dataset, root)
+    import_ground_truth(root, Workspace.for_root(root))
+    run_assign(AssignConfig(root=root))
+    run_project(ProjectConfig(root=root))
+    instructions = bundled_instruction_files("synthetic")
+    config = ExportConfig(root=root, out=base / "shards", instructions=instructions, executor="serial",
+                          frames_per_shard=2)
+    manifest = export(config)
+    return SimpleNamespace(path=config.out, manifest=manifest, root=root, instructions=instructions,
+                           source=DatasetSource.for_root(root))
 
 
 #: Objects of ``tiny_dataset``: mug, knife, shampoo bottle, banana (with parts), soup can, ball (part-less).
@@ -122,9 +137,10 @@ def tiny_dataset(tmp_path_factory, request):
     base = tmp_path_factory.mktemp("tiny_dataset")
     cfg = SynthConfig(out=base / "build", scenes=2, frames=3, object_ids=TINY_DATASET_OBJECTS,
                       grasp_points=12, min_objects=4, max_objects=6, seed=0)
-    if os.environ.get("RGTOOLS_TINY_DATASET_NOCACHE"):
+    store = getattr(request.config, "cache", None)  # None under -p no:cacheprovider
+    if os.environ.get("RGTOOLS_TINY_DATASET_NOCACHE") or store is None:
         return synthesize(cfg).root
-    cache = request.config.cache.mkdir("rgtools_tiny_dataset") / _tiny_dataset_key(cfg.to_json())
+    cache = store.mkdir("rgtools_tiny_dataset") / _tiny_dataset_key(cfg.to_json())
     if not (cache / "config.json").is_file():
         synthesize(cfg)
         try:
