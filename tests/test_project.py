@@ -410,3 +410,51 @@ def test_cli_runs_the_pipeline(mini_root, tmp_path, capsys):
         main(["project", "--root", str(root), "--workspace", str(wsp), "--drop-objects", "x"])
     assert exc.value.code == 1
     assert "--drop-objects" in capsys.readouterr().err
+
+
+def test_synthetic_dataset_part_masks_match_ground_truth(tiny_dataset, tmp_path):
+    """GT parts imported as "auto" → assign → project; every visible part's mask has IoU ≥ 0.9 with the GT
+    part mask ray-cast here from the ground-truth face labels."""
+    from rgtools import assign as assign_mod
+    from rgtools import graspnet, parts
+    from rgtools.catalog import catalog_for_root
+    from rgtools.workspace import Workspace
+
+    root = tiny_dataset
+    ws = Workspace.for_root(root, tmp_path / "ws")
+    parts.import_ground_truth(root, ws)
+    assign_mod.run_assign(assign_mod.AssignConfig(root=root, workspace=ws.path))
+    project.run_project(project.ProjectConfig(root=root, workspace=ws.path, min_mask_area=0, min_part_area=0,
+                                              workers=2))
+    catalog = catalog_for_root(root)
+    gt_ids = graspnet.list_part_ground_truth(root)
+    assert gt_ids, "the synthetic dataset has part ground truth"
+    meshes = {o: graspnet.read_model_mesh(root, o) for o in graspnet.list_models(root)}
+    gt_parts = {o: graspnet.read_part_ground_truth(root, o) for o in gt_ids}
+    checked = 0
+    for scene_id, camera, ann_id in project.list_frame_tasks(root):
+        label = graspnet.read_label(graspnet.frame_path(root, scene_id, camera, "label", ann_id))
+        meta = graspnet.read_meta(graspnet.frame_path(root, scene_id, camera, "meta", ann_id))
+        K = graspnet.read_camK(graspnet.camera_file(root, scene_id, camera, "camK"))
+        obj_ids = [int(o) for o in meta.obj_ids]
+        rendered, _, gt = render_gt([meshes[o] for o in obj_ids],
+                                    [gt_parts[o][0] if o in gt_parts else None for o in obj_ids],
+                                    meta.poses, K, label.shape)
+        rendered_ids = np.where(rendered > 0, np.asarray(obj_ids)[np.maximum(rendered - 1, 0)] + 1, 0)
+        fl = project.load_frame_labels(ws.frame(scene_id, camera, ann_id))
+        for o in obj_ids:
+            if o not in gt_parts:
+                assert not fl.part_mask[label == o + 1].any()
+                continue
+            face_labels, names = gt_parts[o]
+            for k, name in enumerate(names, start=1):
+                gt_mask = (label == o + 1) & (rendered_ids == o + 1) & (gt == k)
+                if gt_mask.sum() < 20:
+                    continue
+                row = (fl.part_obj_ids == o) & (fl.part_names == name)
+                assert row.sum() == 1, (o, name, fl.part_names)
+                mask = fl.part_pixels(label, o, int(fl.part_indices[row][0]))
+                iou = (mask & gt_mask).sum() / (mask | gt_mask).sum()
+                assert iou >= 0.9, (scene_id, camera, ann_id, catalog[o].name, name, iou)
+                checked += 1
+    assert checked >= 10
