@@ -191,3 +191,10 @@ def test_cli_exit_codes_and_json(root, tiny_graspnet_root, capsys):
     assert run_cli(["check", "--root", str(root / "missing")]) == 1
     err = capsys.readouterr().err
     assert "--root" in err and "Traceback" not in err
+
+
+def test_synthetic_dataset_passes_deep_and_pose_checks(tiny_dataset):
+    report = check(tiny_dataset, deep=True, poses=True)
+    assert report.problems == [], [str(p) for p in report.problems]
+    assert report.counts["scenes"] == len(g.list_scenes(tiny_dataset)) > 0
+    assert report.counts["part_ground_truth"] == report.counts["models"] > 0
