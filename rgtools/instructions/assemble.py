@@ -85,7 +85,7 @@ class AssembleConfig:
             raise ConfigError(f"--texts: {self.texts} does not exist")
 
 
-def read_texts(path: Path, targets_for=load_targets, catalog: Path | None = None) -> list[InstructionRecord]:
+def read_texts(path: Path, catalog: Path | None = None) -> list[InstructionRecord]:
     """Implicit records of an authoring file (see module docstring), with split ``train``."""
     try:
         doc = yaml.safe_load(path.read_text(encoding="utf-8"))
@@ -93,9 +93,11 @@ def read_texts(path: Path, targets_for=load_targets, catalog: Path | None = None
         fields = {"status": "approved", "reviewer": str(doc["reviewer"]), "time": str(doc["time"]),
                   "note": str(doc.get("note", ""))}
         entries = doc["targets"]
+        if not isinstance(entries, dict):
+            raise TypeError(f"'targets' must be a mapping, found {type(entries).__name__}")
     except (yaml.YAMLError, KeyError, TypeError) as exc:
         raise DataError(path, f"malformed authoring file ({' '.join(str(exc).split())})") from exc
-    targets = targets_for(dataset, catalog)
+    targets = load_targets(dataset, catalog)
     out = []
     for key, body in entries.items():
         obj_text, _, part = str(key).partition("/")
