@@ -155,7 +155,9 @@ def frame_path(root: PathLike, scene_id: int, camera: str, kind: str, ann_id: in
     """Path of one per-frame file; ``kind`` is a key of :data:`FRAME_KINDS`."""
     if kind not in FRAME_KINDS:
         raise ConfigError(f"unknown frame file kind {kind!r}; expected one of {', '.join(FRAME_KINDS)}")
-    return camera_dir(root, scene_id, camera) / kind / f"{int(ann_id):04d}{FRAME_KINDS[kind]}"
+    _check_camera(camera)
+    # one Path construction: this is called for every file of every frame
+    return Path(root, "scenes", f"scene_{int(scene_id):04d}", camera, kind, f"{int(ann_id):04d}{FRAME_KINDS[kind]}")
 
 
 def camera_file(root: PathLike, scene_id: int, camera: str, kind: str) -> Path:
@@ -1273,7 +1275,8 @@ class CheckConfig:
     pose_tolerance: float = 2e-3
     """Absolute tolerance of the pose invariants (matrix entries; metres for translations)."""
     workers: int = 0
-    """Threads that check frames in parallel (image decoding releases the GIL); 0 = one per CPU, up to 8."""
+    """Threads that check frames in parallel; 0 = auto: one per CPU (up to 8) with ``deep`` (image decoding
+    releases the GIL), else 1 (header reads are GIL-bound: threads only help on slow network disks)."""
 
     def validate(self) -> None:
         if not Path(self.root).is_dir():
@@ -1727,7 +1730,7 @@ def check_root(cfg: CheckConfig) -> CheckReport:
     present_scenes = list_scenes(root)
     scene_ids = list(cfg.scenes) if cfg.scenes is not None else present_scenes
     used: set[int] = set()
-    workers = cfg.workers or min(8, os.cpu_count() or 1)
+    workers = cfg.workers or (min(8, os.cpu_count() or 1) if cfg.deep else 1)
     with ThreadPoolExecutor(workers) if workers > 1 else contextlib.nullcontext() as pool:
         checker.pool = pool
         for scene_id in scene_ids:

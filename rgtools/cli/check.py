@@ -35,7 +35,7 @@ def check(
     poses: Annotated[bool, typer.Option(
         "--poses", help="Check pose invariants: C_0 = I, meta = XML poses, cls_indexes = ids + 1, static scene.")] = False,
     as_json: Annotated[bool, typer.Option("--json", help="Print the report as JSON on stdout.")] = False,
-    workers: Annotated[int, typer.Option("--workers", help="Threads checking frames in parallel; 0 = one per CPU.")] = 0,
+    workers: Annotated[int, typer.Option("--workers", help="Threads checking frames in parallel; 0 = one per CPU with --deep, else 1.")] = 0,
 ) -> None:
     from rgtools.graspnet import CheckConfig, check_root, parse_scene_ids
 
