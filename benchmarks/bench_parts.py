@@ -157,15 +157,15 @@ def bench_assign_real_size() -> None:
 
 
 def bench_dataset(workers: int) -> None:
+    """The default ``rgtools synth`` dataset, end to end (synthesis itself is not counted)."""
     from rgtools import parts
+    from rgtools.synth import SynthConfig, synthesize
     from rgtools.workspace import Workspace
 
     with tempfile.TemporaryDirectory() as tmp:
         root = Path(tmp) / "synthetic"
         t0 = time.perf_counter()
-        from rgtools.synth import SynthConfig, run_synth
-
-        run_synth(SynthConfig(out=root, workers=workers))
+        synthesize(SynthConfig(out=root, workers=workers))
         t_synth = time.perf_counter() - t0
         ws = Workspace.for_root(root)
         t0 = time.perf_counter()
@@ -190,10 +190,12 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--dataset", action="store_true", help="Also run the whole default synthetic dataset.")
+    parser.add_argument("--no-frame", action="store_true", help="Skip the single-frame and assign benchmarks.")
     parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args()
-    bench_frame(args.repeats)
-    bench_assign_real_size()
+    if not args.no_frame:
+        bench_frame(args.repeats)
+        bench_assign_real_size()
     if args.dataset:
         bench_dataset(args.workers)
 
