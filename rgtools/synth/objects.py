@@ -440,10 +440,12 @@ def load_user_object(path: str | Path, obj_id: int, seed: int) -> SynthObject:
     if not mesh.is_watertight:
         raise DataError(path, "mesh is not watertight (every edge must be shared by exactly two faces); "
                         "repair it, e.g. with trimesh.repair.fill_holes or manifold3d")
-    if not mesh.is_winding_consistent or abs(mesh.volume) < 1e-9:
-        raise DataError(path, f"degenerate mesh: volume {mesh.volume:.3g} m^3 with "
+    with np.errstate(invalid="ignore", divide="ignore"):  # trimesh divides by a zero volume
+        volume = float(mesh.volume)
+    if not mesh.is_winding_consistent or not abs(volume) >= 1e-9:
+        raise DataError(path, f"degenerate mesh: volume {volume:.3g} m^3 with "
                         f"{'consistent' if mesh.is_winding_consistent else 'inconsistent'} winding")
-    if mesh.volume < 0:
+    if volume < 0:
         mesh.invert()
     extent = float(np.max(mesh.extents))
     if not 0.005 <= extent <= 0.5:

@@ -1,0 +1,111 @@
+"""Benchmark of ``rgtools synth``: the default dataset's time and size, frame rendering, grasp labelling.
+
+Run on demand (not part of the tests)::
+
+    .venv/bin/python benchmarks/bench_synth.py                 # default dataset, 2 workers
+    .venv/bin/python benchmarks/bench_synth.py --scenes 2 --frames 4 --workers 1
+
+Prints: total wall time and disk size of the dataset (targets: ≤ 5 min on 2 cores, ≤ 1 GB), the
+per-object grasp-labelling time, and the time to render one 1280×720 frame (RGB, depth, labels) with
+one ray-casting thread (target ≤ 0.25 s per core).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from rgtools import progress
+from rgtools.catalog import bundled_catalog
+from rgtools.grasps import camera_matrix
+from rgtools.synth import SynthConfig, synthesize
+from rgtools.synth.antipodal import label_object
+from rgtools.synth.objects import build_object
+from rgtools.synth.render import SceneRenderer
+from rgtools.synth.scenes import camera_trajectory, footprint, place_objects
+
+
+def folder_size(path: Path) -> int:
+    return sum(f.stat().st_size for f in path.rglob("*") if f.is_file())
+
+
+def bench_render(num_frames: int = 8) -> None:
+    """One scene of 10 objects, one thread, kinect and realsense frames."""
+    objects = [build_object(e, 0) for e in bundled_catalog("synthetic")]
+    rng = np.random.default_rng(0)
+    ids = rng.permutation(len(objects))[:10]
+    layout = place_objects(ids, {i: footprint(objects[i].vertices) for i in ids}, rng)
+    meshes = [(objects[i].vertices.astype(float) @ P[:3, :3].T + P[:3, 3], objects[i].faces)
+              for i, P in zip(layout.obj_ids, layout.poses, strict=True)]
+    t0 = time.perf_counter()
+    renderer = SceneRenderer(meshes, layout.obj_ids, [objects[i].face_colors for i in layout.obj_ids],
+                             np.array([160, 140, 120], np.uint8), nthreads=1)
+    build = time.perf_counter() - t0
+    for camera in ("kinect", "realsense"):
+        K = camera_matrix(camera)
+        poses = camera_trajectory(num_frames, rng)
+        renderer.render(K, np.linalg.inv(poses[0]), 1280, 720)  # warm-up
+        times = []
+        for pose in poses:
+            t0 = time.perf_counter()
+            renderer.render(K, np.linalg.inv(pose), 1280, 720)
+            times.append(time.perf_counter() - t0)
+        print(f"render {camera} 1280x720, {len(layout.obj_ids)} objects, 1 thread: "
+              f"median {np.median(times):.3f} s, max {np.max(times):.3f} s per frame (scene build {build:.3f} s)")
+
+
+def bench_labelling(num_points: int, categories: list[str]) -> None:
+    catalog = {o.category: o for o in bundled_catalog("synthetic")}
+    for category in categories:
+        obj = build_object(catalog[category], 0)
+        t0 = time.perf_counter()
+        labels = label_object(obj.vertices, obj.faces, num_points, np.random.default_rng(0), nthreads=1)
+        seconds = time.perf_counter() - t0
+        good = (labels.scores > 0) & ~labels.collision
+        print(f"label {category:<15} {len(obj.faces):5d} faces, {num_points} points x 14400: {seconds:.2f} s, "
+              f"{good.sum()} collision-free force-closure grasps")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--scenes", type=int, default=SynthConfig.scenes)
+    parser.add_argument("--frames", type=int, default=SynthConfig.frames)
+    parser.add_argument("--grasp-points", type=int, default=SynthConfig.grasp_points)
+    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--out", type=Path, default=None, help="keep the dataset here (default: a temp folder)")
+    parser.add_argument("--skip-dataset", action="store_true")
+    args = parser.parse_args()
+    progress.set_enabled(False)
+    print(f"cpus: {os.cpu_count()}, load average: {os.getloadavg()[0]:.1f}")
+    bench_render()
+    bench_labelling(args.grasp_points, ["mug", "knife", "cracker_box", "ball"])
+    if args.skip_dataset:
+        return
+    tmp = Path(tempfile.mkdtemp(prefix="bench_synth_"))
+    out = args.out or tmp / "synth"
+    try:
+        cfg = SynthConfig(out=out, scenes=args.scenes, frames=args.frames, grasp_points=args.grasp_points,
+                          workers=args.workers, overwrite=args.out is not None)
+        result = synthesize(cfg)
+        size = folder_size(out)
+        obj = np.array(list(result.object_seconds.values()))
+        print(f"dataset: {result.num_objects} objects x {cfg.grasp_points} grasp points, {cfg.scenes} scenes, "
+              f"{result.num_frames} frames, {cfg.workers} workers: {result.total_seconds:.1f} s, "
+              f"{size / 1e6:.0f} MB on disk")
+        print(f"  per object (build + label + write, inside a worker): median {np.median(obj):.2f} s, "
+              f"max {obj.max():.2f} s")
+        print(f"  per frame render (inside a worker): median {np.median(result.render_seconds):.3f} s")
+        for sub in ("grasp_label", "collision_label", "models", "scenes"):
+            print(f"  {sub:<16} {folder_size(out / sub) / 1e6:7.1f} MB")
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
