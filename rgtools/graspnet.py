@@ -1341,6 +1341,16 @@ class CheckReport:
         }
 
 
+def _read_head(path: Path, num_bytes: int) -> bytes:
+    with open(path, "rb") as f:
+        return f.read(num_bytes)
+
+
+#: What graspnetAPI hard-codes (its loaders and ``checkDataCompleteness`` assume these).
+_GRASPNET_API_FRAMES = 256
+_GRASPNET_API_OBJECTS = 88
+
+
 class _Checker:
     """Collects problems while walking a root; one method per file kind."""
 
@@ -1371,12 +1381,14 @@ class _Checker:
         return list(progress.track(self.pool.map(fn, items), desc=desc, total=len(items), unit="frame"))
 
     def guard(self, fn, *args, severity: Severity = "error"):
-        """Run ``fn(*args)``; a DataError becomes a problem and the result is None."""
+        """Run ``fn(*args)``; a DataError (or an unreadable file) becomes a problem and the result is None."""
         try:
             return fn(*args)
         except DataError as exc:
             self.add(severity, exc.path, exc.problem)
-            return None
+        except OSError as exc:
+            self.add(severity, Path(exc.filename or self.root), f"cannot read ({exc.strerror or exc})")
+        return None
 
     # -- objects ---------------------------------------------------------------------------------------
     def check_model(self, obj_id: int) -> None:
@@ -1388,9 +1400,8 @@ class _Checker:
             if mesh is not None:
                 self.model_faces[obj_id] = len(mesh.faces)
         else:
-            with open(ply, "rb") as f:
-                head = f.read(4)
-            if head != b"ply\n" and head[:3] != b"ply":
+            head = self.guard(_read_head, ply, 4)
+            if head is not None and head[:3] != b"ply":
                 self.add("error", ply, "not a PLY file (no 'ply' magic line)")
         obj = model_obj_path(self.root, obj_id)
         if not obj.is_file():
@@ -1685,6 +1696,25 @@ class _Checker:
             self.add("note", path, "legacy 6-column rect labels (converted on read)")
 
 
+def _compatibility_notes(checker: _Checker, root: Path, scene_ids: list[int], present_scenes: list[int]) -> None:
+    """Notes (not errors) where a root is valid but graspnetAPI's hard-coded assumptions do not hold."""
+    short = sorted({(s, c) for s in scene_ids if s in present_scenes for c in CAMERAS
+                    if camera_dir(root, s, c).is_dir()
+                    and len(list_frames(root, s, c)) != _GRASPNET_API_FRAMES})
+    if short:
+        counts = sorted({len(list_frames(root, s, c)) for s, c in short})
+        checker.add("note", scenes_dir(root), f"{len(short)} scene camera(s) have {', '.join(map(str, counts))} "
+                                              f"frames; graspnetAPI hard-codes {_GRASPNET_API_FRAMES}")
+    models = list_models(root)
+    if models and models != list(range(_GRASPNET_API_OBJECTS)):
+        checker.add("note", models_dir(root), f"{len(models)} models (ids {models[0]}..{models[-1]}); graspnetAPI's "
+                                              f"completeness check expects ids 0..{_GRASPNET_API_OBJECTS - 1}")
+    no_sdf = [i for i in models if not (model_dir(root, i) / "textured.sdf").is_file()]
+    if no_sdf:
+        checker.add("note", models_dir(root), f"{len(no_sdf)} model(s) have no textured.sdf (only graspnetAPI's "
+                                              "dex-net evaluation needs it)")
+
+
 def parse_scene_ids(spec: str) -> tuple[int, ...]:
     """Parse ``"0-3,7"`` (ranges inclusive) or a split name (``"test_seen"``) into scene ids."""
     if spec.strip() in SPLITS:
@@ -1760,5 +1790,6 @@ def check_root(cfg: CheckConfig) -> CheckReport:
     counts["models"] = len([i for i in model_ids if i in set(models)])
     counts["grasp_labels"] = len([i for i in label_ids if i in set(labels)])
     counts["part_ground_truth"] = len(gt_ids)
+    _compatibility_notes(checker, root, scene_ids, present_scenes)
     log.debug("checked %s: %d problem(s)", root, len(checker.problems))
     return CheckReport(root=root, counts=counts, problems=checker.problems)

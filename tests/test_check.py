@@ -41,8 +41,14 @@ def test_clean_root_passes_with_counts(tiny_graspnet_root):
     t = tiny_graspnet_root
     for kw in ({}, {"deep": True, "poses": True}):
         report = check(t.root, **kw)
-        assert report.problems == [], [str(p) for p in report.problems]
+        assert report.errors == report.warnings == [], [str(p) for p in report.problems]
         assert report.ok
+        # graspnetAPI's hard-coded counts do not hold for a tiny root: said once each, as notes
+        notes = [(p.path, p.message) for p in report.problems]
+        assert notes == [
+            ("scenes", "4 scene camera(s) have 3 frames; graspnetAPI hard-codes 256"),
+            ("models", "2 models (ids 0..2); graspnetAPI's completeness check expects ids 0..87"),
+            ("models", "2 model(s) have no textured.sdf (only graspnetAPI's dex-net evaluation needs it)")]
         frames = len(t.scene_ids) * t.num_frames
         assert report.counts == {
             "scenes": len(t.scene_ids), "frames": {"kinect": frames, "realsense": frames},
@@ -184,7 +190,7 @@ def test_cli_exit_codes_and_json(root, tiny_graspnet_root, capsys):
     assert run_cli(["check", "--root", str(root), "--json"]) == 1
     doc = json.loads(capsys.readouterr().out)
     assert doc["ok"] is False and doc["num_errors"] == 1
-    assert doc["problems"] == [{"severity": "error", "path": "scenes/scene_0001/kinect/meta/0000.mat",
+    assert [p for p in doc["problems"] if p["severity"] != "note"] == [{"severity": "error", "path": "scenes/scene_0001/kinect/meta/0000.mat",
                                 "message": "missing file (frame 0 of kinect)"}]
     assert run_cli(["check", "--root", str(root), "--scenes", "0", "--deep", "--poses"]) == 0
     capsys.readouterr()
@@ -195,6 +201,6 @@ def test_cli_exit_codes_and_json(root, tiny_graspnet_root, capsys):
 
 def test_synthetic_dataset_passes_deep_and_pose_checks(tiny_dataset):
     report = check(tiny_dataset, deep=True, poses=True)
-    assert report.problems == [], [str(p) for p in report.problems]
+    assert [p for p in report.problems if p.severity != "note"] == [], [str(p) for p in report.problems]
     assert report.counts["scenes"] == len(g.list_scenes(tiny_dataset)) > 0
     assert report.counts["part_ground_truth"] == report.counts["models"] > 0
