@@ -1752,10 +1752,11 @@ def check_root(cfg: CheckConfig) -> CheckReport:
     for folder in ("scenes", "models", "grasp_label", "collision_label"):
         if not (root / folder).is_dir():
             checker.add("error", root / folder, "missing folder")
+    catalog = None
     if catalog_path(root).is_file():
         from rgtools.catalog import read_catalog
 
-        checker.guard(read_catalog, catalog_path(root))
+        catalog = checker.guard(read_catalog, catalog_path(root))
 
     present_scenes = list_scenes(root)
     scene_ids = list(cfg.scenes) if cfg.scenes is not None else present_scenes
@@ -1790,6 +1791,10 @@ def check_root(cfg: CheckConfig) -> CheckReport:
     counts["models"] = len([i for i in model_ids if i in set(models)])
     counts["grasp_labels"] = len([i for i in label_ids if i in set(labels)])
     counts["part_ground_truth"] = len(gt_ids)
+    if catalog is not None:
+        unnamed = sorted(i for i in model_ids if i not in catalog)
+        if unnamed:
+            checker.add("warning", catalog_path(root), f"no entry for object(s) {unnamed[:10]} (models without a name)")
     _compatibility_notes(checker, root, scene_ids, present_scenes)
     log.debug("checked %s: %d problem(s)", root, len(checker.problems))
     return CheckReport(root=root, counts=counts, problems=checker.problems)

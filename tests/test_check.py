@@ -8,6 +8,7 @@ import shutil
 import numpy as np
 import pytest
 
+from rgtools import fileio
 from rgtools import graspnet as g
 from rgtools.cli import main
 from rgtools.errors import ConfigError
@@ -158,7 +159,9 @@ def test_optional_and_compatibility_findings(root):
     g.frame_path(root, 0, "kinect", "rect", 2).unlink()
     np.save(g.frame_path(root, 0, "kinect", "rect", 0), np.ones((2, 6), np.float32))
     g.rs_wrt_kn_path(root, 1).unlink()
+    fileio.write_json(g.catalog_path(root), {"dataset": "t", "objects": [{"id": 0, "name": "box", "category": "box"}]})
     report = check(root)
+    assert problems_at(report, "catalog.json", "warning") == ["no entry for object(s) [2] (models without a name)"]
     assert report.ok  # warnings and notes only
     assert problems_at(report, "scenes/scene_0000/kinect/rect/0002.npy", "warning")
     assert problems_at(report, "scenes/scene_0000/kinect/rect/0000.npy", "note")
@@ -187,11 +190,15 @@ def test_cli_exit_codes_and_json(root, tiny_graspnet_root, capsys):
     out = capsys.readouterr().out
     assert "0 error(s)" in out and "scenes 2" in out
     g.frame_path(root, 1, "kinect", "meta", 0).unlink()
+    g.catalog_path(root).write_text("{not json")
     assert run_cli(["check", "--root", str(root), "--json"]) == 1
     doc = json.loads(capsys.readouterr().out)
-    assert doc["ok"] is False and doc["num_errors"] == 1
-    assert [p for p in doc["problems"] if p["severity"] != "note"] == [{"severity": "error", "path": "scenes/scene_0001/kinect/meta/0000.mat",
-                                "message": "missing file (frame 0 of kinect)"}]
+    assert doc["ok"] is False and doc["num_errors"] == 2
+    errors = [p for p in doc["problems"] if p["severity"] == "error"]
+    assert errors[0]["path"] == "catalog.json" and errors[0]["message"].startswith("malformed catalog")
+    assert errors[1] == {"severity": "error", "path": "scenes/scene_0001/kinect/meta/0000.mat",
+                         "message": "missing file (frame 0 of kinect)"}
+    g.catalog_path(root).unlink()
     assert run_cli(["check", "--root", str(root), "--scenes", "0", "--deep", "--poses"]) == 0
     capsys.readouterr()
     assert run_cli(["check", "--root", str(root / "missing")]) == 1
