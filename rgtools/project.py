@@ -41,7 +41,7 @@ from scipy.spatial import cKDTree
 
 from rgtools import fileio, graspnet, parts
 from rgtools.assign import labels_hash, load_assignment
-from rgtools.errors import ConfigError, DataError
+from rgtools.errors import ConfigError, DataError, RgtoolsError
 from rgtools.graspnet import CAMERAS, read_grasp_label
 from rgtools.grasps import OBJECT_ID, grasps_to_rects, object_grasps
 from rgtools.progress import bar
@@ -706,8 +706,18 @@ def _frame_seed(scene_id: int, camera: str, ann_id: int) -> int:
     return int.from_bytes(hashlib.sha256(f"{scene_id}/{camera}/{ann_id}".encode()).digest()[:8], "little")
 
 
-def _run_frame(task: tuple[int, str, int, str]) -> bool:
-    """Project one frame in a worker; returns False when it was up to date."""
+def _run_frame_safely(task: tuple[int, str, int, str]) -> str | None:
+    """Worker entry point: the one-line message of a user error instead of the exception (``DataError``
+    does not survive pickling back to the parent), None on success."""
+    try:
+        _run_frame(task)
+    except RgtoolsError as exc:
+        return str(exc)
+    return None
+
+
+def _run_frame(task: tuple[int, str, int, str]) -> None:
+    """Project one frame in a worker and write its file."""
     scene_id, camera, ann_id, out = task
     inputs: _Inputs = _worker["inputs"]
     root = inputs.root
@@ -731,7 +741,6 @@ def _run_frame(task: tuple[int, str, int, str]) -> bool:
                            scene_id=scene_id, camera=camera, ann_id=ann_id,
                            seed=_frame_seed(scene_id, camera, ann_id))
     save_frame_labels(out, FrameLabels(**{**result.__dict__, "settings_hash": inputs.settings_hash}))
-    return True
 
 
 def load_part_models(root: str | Path, ws: Workspace, obj_ids: Sequence[int]) -> dict[int, PartModel]:
@@ -830,7 +839,10 @@ def run_project(cfg: ProjectConfig) -> ProjectReport:
                 progress.update()
         else:
             method = "fork" if "fork" in mp.get_all_start_methods() and os.name == "posix" else "spawn"
+            chunksize = max(1, len(tasks) // (8 * cfg.workers))
             with mp.get_context(method).Pool(cfg.workers, initializer=_init_worker, initargs=(inputs,)) as pool:
-                for _ in pool.imap_unordered(_run_frame, tasks, chunksize=max(1, len(tasks) // (8 * cfg.workers))):
+                for error in pool.imap_unordered(_run_frame_safely, tasks, chunksize=chunksize):
+                    if error is not None:
+                        raise RgtoolsError(error)
                     progress.update()
     return ProjectReport(len(tasks), skipped, sorted(models), without, settings_hash)

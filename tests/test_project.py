@@ -458,3 +458,19 @@ def test_synthetic_dataset_part_masks_match_ground_truth(tiny_dataset, tmp_path)
                 assert iou >= 0.9, (scene_id, camera, ann_id, catalog[o].name, name, iou)
                 checked += 1
     assert checked >= 10
+
+
+def test_bad_frame_in_a_worker_is_a_one_line_error(mini_root, tmp_path):
+    import shutil
+
+    from rgtools import graspnet
+    from rgtools.errors import RgtoolsError
+
+    root = tmp_path / "copy"
+    shutil.copytree(mini_root.root, root)
+    bad = graspnet.frame_path(root, 0, "kinect", "label", 1)
+    bad.write_bytes(bad.read_bytes()[:40])
+    cfg = project.ProjectConfig(root=root, workspace=tmp_path / "ws", workers=2)
+    with pytest.raises(RgtoolsError, match="label/0001.png"):
+        project.run_project(cfg)
+    assert not (cfg.workspace / "frames/scene_0000/kinect/0001.npz").exists()
