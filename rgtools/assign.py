@@ -416,7 +416,7 @@ def run_assign(cfg: AssignConfig) -> AssignReport:
         label_path = graspnet.grasp_label_path(cfg.root, obj_id)
         source_hash = _source_hash(settings, obj_parts.points, obj_parts.point_labels, label_path)
         out_path = ws.assign(obj_id)
-        label = graspnet.read_grasp_label(cfg.root, obj_id)
+        label = graspnet.read_grasp_label(cfg.root, obj_id, collision=False)
         scores = np.asarray(label.scores)
         if not cfg.force and out_path.is_file() and _stored_hash(out_path) == source_hash:
             assignment = load_assignment(out_path)
