@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from types import SimpleNamespace
 
 import numpy as np
@@ -400,6 +401,11 @@ def test_cli_runs_the_pipeline(mini_root, tmp_path, capsys):
     main(["assign", "--root", str(root), "--workspace", str(wsp)])
     out = capsys.readouterr().out
     assert "twobox" in out and "without usable part labels" in out and "2" in out.splitlines()[-1]
+    assert "up to date" not in out
+    main(["assign", "--root", str(root), "--workspace", str(wsp)])
+    assert capsys.readouterr().out.count("(up to date)") == 2
+    report = json.loads((wsp / "assign" / "report.json").read_text())
+    assert report["objects_without_parts"] == [2] and report["settings"]["margin"] == 0.005
     main(["project", "--root", str(root), "--workspace", str(wsp), "--workers", "2", "--drop-objects", "2"])
     assert "3 frame(s) written" in capsys.readouterr().out
     fl = project.load_frame_labels(Workspace.for_root(root, wsp).frame(0, "kinect", 0))
