@@ -63,19 +63,24 @@ def tfidf(train_texts: list[str], test_texts: list[str]) -> tuple[np.ndarray, np
     return encode(train_texts), encode(test_texts)
 
 
-def centroid_accuracy(train_x: np.ndarray, train_y: np.ndarray, test_x: np.ndarray, test_y: np.ndarray) -> float:
-    """Accuracy of cosine nearest-centroid classification; labels are (n,) int arrays."""
+def centroid_predict(train_x: np.ndarray, train_y: np.ndarray, test_x: np.ndarray) -> np.ndarray:
+    """(m,) int labels of cosine nearest-centroid classification; ``train_y`` is (n,) int."""
     labels = np.unique(train_y)
     centroids = np.stack([train_x[train_y == lab].mean(axis=0) for lab in labels])
     centroids /= np.maximum(np.linalg.norm(centroids, axis=1, keepdims=True), 1e-9)
-    pred = labels[np.argmax(test_x @ centroids.T, axis=1)]
-    return float((pred == test_y).mean())
+    return labels[np.argmax(test_x @ centroids.T, axis=1)]
+
+
+def scores(pred: np.ndarray, test_y: np.ndarray, object_of: np.ndarray) -> str:
+    """Target accuracy, plus for parts the share whose object is right."""
+    return f"{(pred == test_y).mean():.3f} (object right {(object_of[pred] == object_of[test_y]).mean():.3f})"
 
 
 def answerability(dataset: str, use_encoder: bool) -> None:
     records = [r for r in load_approved(None, dataset) if r.style == "implicit"]
     keys = sorted({(r.object_id, r.part or "") for r in records})
     index = {k: i for i, k in enumerate(keys)}
+    object_of = np.array([k[0] for k in keys])
     for level in ("object", "part"):
         subset = [r for r in records if (r.part is None) == (level == "object")]
         train = [r for r in subset if r.split == "train"]
@@ -84,9 +89,9 @@ def answerability(dataset: str, use_encoder: bool) -> None:
         ey = np.array([index[(r.object_id, r.part or "")] for r in test])
         num_targets = len(set(ty.tolist()))
         trx, tex = tfidf([r.text for r in train], [r.text for r in test])
-        acc = centroid_accuracy(trx, ty, tex, ey)
+        acc = scores(centroid_predict(trx, ty, tex), ey, object_of)
         print(f"{dataset} {level}-level: {num_targets} targets, {len(train)} train / {len(test)} test implicit texts; "
-              f"chance {1 / num_targets:.3f}; TF-IDF nearest-centroid accuracy {acc:.3f}")
+              f"chance {1 / num_targets:.3f}; TF-IDF nearest-centroid accuracy {acc}")
         if use_encoder:
             from rgtools.models.text import MiniLMEncoder
 
@@ -94,8 +99,8 @@ def answerability(dataset: str, use_encoder: bool) -> None:
             start = time.perf_counter()
             trx = encoder([r.text for r in train]).numpy()
             tex = encoder([r.text for r in test]).numpy()
-            acc = centroid_accuracy(trx, ty, tex, ey)
-            print(f"{dataset} {level}-level: MiniLM nearest-centroid accuracy {acc:.3f} "
+            acc = scores(centroid_predict(trx, ty, tex), ey, object_of)
+            print(f"{dataset} {level}-level: MiniLM nearest-centroid accuracy {acc} "
                   f"(encoding {len(train) + len(test)} texts took {time.perf_counter() - start:.1f} s)")
 
 

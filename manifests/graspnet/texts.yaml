@@ -236,21 +236,21 @@ targets:
   "11":  # strawberry
     questions:
       - Which small red fruit has seeds on the outside?
-      - What fruit would go with whipped cream for dessert?
+      - Which red berry would go with whipped cream for dessert?
       - Which berry is heart-shaped and sweet?
-      - What should I dip in melted chocolate?
+      - Which red berry should I dip in melted chocolate?
       - Which fruit has a green leafy top and red skin?
     instructions:
       - I want a sweet red berry.
       - Bring me the fruit with seeds on its skin.
-      - Hand me something to put on top of my cake.
+      - Hand me the little red berry to put on top of my cake.
       - Give me the little heart-shaped fruit.
-      - Pass me a fruit to dip in chocolate.
+      - Pass me a red berry to dip in chocolate.
   "14":  # peach
     questions:
       - Which fruit has fuzzy skin and a big pit?
       - What soft, juicy stone fruit could I eat now?
-      - Which fruit here would be good in a cobbler?
+      - Which fuzzy-skinned fruit here would be good in a cobbler?
       - What fuzzy round fruit is sweet in summer?
       - Which fruit has velvety skin and a hard stone in the middle?
     instructions:
@@ -388,7 +388,7 @@ targets:
       - Bring me something round that bounces.
       - Hand me the rubber sphere for the game.
       - Give me something to throw against the wall.
-      - Pass me the toy I can roll across the floor.
+      - Pass me the round toy I can roll across the floor.
   "22":  # blue cup
     questions:
       - What can I pour cold water into to drink?
