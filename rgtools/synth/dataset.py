@@ -129,10 +129,10 @@ class SynthConfig:
 
     def to_json(self) -> dict:
         doc = asdict(self)
-        doc["out"] = Path(self.out).name  # the root's own name: the file does not depend on where it lives
+        doc.pop("out")  # the files do not depend on where the root lives or how it is named
         doc["cameras"] = list(self.cameras)
         doc["object_ids"] = None if self.object_ids is None else list(self.object_ids)
-        doc.pop("workers")
+        doc.pop("workers")  # never changes the output
         doc.pop("overwrite")
         return doc
 
