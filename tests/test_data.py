@@ -71,8 +71,9 @@ def test_depth_is_metres_from_16_bit_png(tiny_shards):
 
 def test_rects_bbox_and_maps_are_in_crop_pixels(tiny_shards):
     size = 48
-    for sample in ReasoningGraspDataset(tiny_shards.path, image_size=size):
-        frame = _frame_of(tiny_shards, sample["key"])
+    frames: dict = {}
+    for sample in ReasoningGraspDataset(tiny_shards.path, image_size=size, instructions_per_target=1):
+        frame = frames.get(sample["key"]) or frames.setdefault(sample["key"], _frame_of(tiny_shards, sample["key"]))
         x0, y0, scale = sample["crop"].tolist()
         rects = sample["rects"].numpy()
         select = frame.rects[:, 6] == sample["obj_id"]
@@ -154,8 +155,9 @@ def test_ddp_ranks_and_workers_split_the_shards(tiny_shards, monkeypatch):
 
 @pytest.mark.filterwarnings("ignore:This DataLoader will create")
 def test_more_workers_than_shards_is_not_an_error(tiny_shards):
+    num_shards = tiny_shards.manifest["counts"]["test"]["shards"]
     loader = torch.utils.data.DataLoader(ReasoningGraspDataset(tiny_shards.path, split="test", image_size=16),
-                                         batch_size=4, num_workers=3, collate_fn=collate)  # 2 test shards
+                                         batch_size=4, num_workers=num_shards + 1, collate_fn=collate)
     assert sum(len(b["key"]) for b in loader) == tiny_shards.manifest["counts"]["test"]["samples"]
 
 
@@ -210,9 +212,9 @@ def test_huggingface_datasets_reads_the_shards(tiny_shards):
 
 
 def test_samples_per_epoch_gives_every_rank_the_same_count(tiny_shards, monkeypatch):
-    total = tiny_shards.manifest["counts"]["train"]["samples"]
-    quota = total  # more than any rank's share of the shards: ranks cycle through theirs
-    for world in (2, 7):  # 7 ranks > 5 train shards: every rank reads all shards in its own order
+    num_shards = tiny_shards.manifest["counts"]["train"]["shards"]
+    quota = 60  # more than a rank's share of the shards gives: ranks cycle through theirs
+    for world in (2, num_shards + 1):  # more ranks than shards: every rank reads all shards in its own order
         counts = []
         for rank in range(world):
             monkeypatch.setenv("RANK", str(rank))
