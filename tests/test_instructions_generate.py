@@ -189,3 +189,19 @@ def test_unknown_target_is_a_config_error(tmp_path):
 
     with pytest.raises(ConfigError, match="mug/spout"):
         generate_instructions(_cfg(tmp_path, "http://127.0.0.1:1/v1", targets=("mug/spout",)))
+
+
+def test_part_prompt_carries_descriptions_and_banned_terms():
+    from rgtools.instructions.client import prompt_variables
+    from rgtools.instructions.prompts import DEFAULT_GENERATION_PROMPT
+    from rgtools.instructions.targets import load_targets
+
+    targets = load_targets("synthetic")
+    variables = prompt_variables(targets, 12, "battery pack")
+    assert variables["target_name"] == "power drill battery pack"
+    assert {"battery pack", "battery", "drill", "power drill"} <= set(variables["banned"])
+    assert "power drill" not in variables["distractors"] and "mug" in variables["distractors"]
+    user = load_prompt(DEFAULT_GENERATION_PROMPT).messages(variables)[1]["content"]
+    assert "Part description: The removable rechargeable block" in user
+    assert "Other parts of this object: handle, chuck, body" in user
+    assert "exactly 5 indirect questions" in user
