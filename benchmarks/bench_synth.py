@@ -7,13 +7,16 @@ Run on demand (not part of the tests)::
 
 Prints: total wall time and disk size of the dataset (targets: ≤ 5 min on 2 cores, ≤ 1 GB), the
 per-object grasp-labelling time, and the time to render one 1280×720 frame (RGB, depth, labels) with
-one ray-casting thread (target ≤ 0.25 s per core).
+one ray-casting thread (target ≤ 0.25 s per core). Every figure comes with its CPU time (this process
+plus its workers), which does not grow when other jobs share the machine: on an idle 2-core machine the
+wall time is about CPU time / 2 for the parallel dataset build.
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+import resource
 import shutil
 import tempfile
 import time
@@ -51,25 +54,27 @@ def bench_render(num_frames: int = 8) -> None:
         K = camera_matrix(camera)
         poses = camera_trajectory(num_frames, rng)
         renderer.render(K, np.linalg.inv(poses[0]), 1280, 720)  # warm-up
-        times = []
+        times, cpu = [], []
         for pose in poses:
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             renderer.render(K, np.linalg.inv(pose), 1280, 720)
             times.append(time.perf_counter() - t0)
+            cpu.append(time.process_time() - c0)
         print(f"render {camera} 1280x720, {len(layout.obj_ids)} objects, 1 thread: "
-              f"median {np.median(times):.3f} s, max {np.max(times):.3f} s per frame (scene build {build:.3f} s)")
+              f"median {np.median(times):.3f} s wall, {np.median(cpu):.3f} s CPU per frame "
+              f"(scene build {build:.3f} s)")
 
 
 def bench_labelling(num_points: int, categories: list[str]) -> None:
     catalog = {o.category: o for o in bundled_catalog("synthetic")}
     for category in categories:
         obj = build_object(catalog[category], 0)
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         labels = label_object(obj.vertices, obj.faces, num_points, np.random.default_rng(0), nthreads=1)
-        seconds = time.perf_counter() - t0
+        seconds, cpu = time.perf_counter() - t0, time.process_time() - c0
         good = (labels.scores > 0) & ~labels.collision
-        print(f"label {category:<15} {len(obj.faces):5d} faces, {num_points} points x 14400: {seconds:.2f} s, "
-              f"{good.sum()} collision-free force-closure grasps")
+        print(f"label {category:<15} {len(obj.faces):5d} faces, {num_points} points x 14400: {seconds:.2f} s wall, "
+              f"{cpu:.2f} s CPU, {good.sum()} collision-free force-closure grasps")
 
 
 def main() -> None:
@@ -92,12 +97,15 @@ def main() -> None:
     try:
         cfg = SynthConfig(out=out, scenes=args.scenes, frames=args.frames, grasp_points=args.grasp_points,
                           workers=args.workers, overwrite=args.out is not None)
+        before = [resource.getrusage(who) for who in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)]
         result = synthesize(cfg)
+        after = [resource.getrusage(who) for who in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)]
+        cpu = sum(a.ru_utime + a.ru_stime - b.ru_utime - b.ru_stime for a, b in zip(after, before, strict=True))
         size = folder_size(out)
         obj = np.array(list(result.object_seconds.values()))
         print(f"dataset: {result.num_objects} objects x {cfg.grasp_points} grasp points, {cfg.scenes} scenes, "
-              f"{result.num_frames} frames, {cfg.workers} workers: {result.total_seconds:.1f} s, "
-              f"{size / 1e6:.0f} MB on disk")
+              f"{result.num_frames} frames, {cfg.workers} workers: {result.total_seconds:.1f} s wall, "
+              f"{cpu:.1f} s CPU, {size / 1e6:.0f} MB on disk (load average now {os.getloadavg()[0]:.1f})")
         print(f"  per object (build + label + write, inside a worker): median {np.median(obj):.2f} s, "
               f"max {obj.max():.2f} s")
         print(f"  per frame render (inside a worker): median {np.median(result.render_seconds):.3f} s")
