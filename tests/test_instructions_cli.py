@@ -39,7 +39,7 @@ def test_assemble_rejects_unknown_target(tmp_path):
     texts = tmp_path / "texts.yaml"
     texts.write_text('dataset: synthetic\nreviewer: a\ntime: "2026-01-01T00:00:00+00:00"\n'
                      'targets:\n  "0/spout":\n    questions: ["Where does it pour from?"]\n')
-    with pytest.raises(DataError, match="0/spout"):
+    with pytest.raises(DataError, match=r"texts\.yaml:5: target '0/spout': unknown"):
         assemble(AssembleConfig(texts=texts, out=tmp_path / "o.jsonl"))
     assert not (tmp_path / "o.jsonl").exists()
     texts.write_text("targets: [unclosed\n")

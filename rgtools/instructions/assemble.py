@@ -85,33 +85,52 @@ class AssembleConfig:
             raise ConfigError(f"--texts: {self.texts} does not exist")
 
 
+def _key_lines(text: str) -> dict[str, int]:
+    """1-based line of each key under ``targets:`` in an authoring file (for ``file:line`` messages)."""
+    lines: dict[str, int] = {}
+    root = yaml.compose(text)
+    if isinstance(root, yaml.MappingNode):
+        for key, value in root.value:
+            if key.value == "targets" and isinstance(value, yaml.MappingNode):
+                lines.update({k.value: k.start_mark.line + 1 for k, _ in value.value})
+    return lines
+
+
 def read_texts(path: Path, catalog: Path | None = None) -> list[InstructionRecord]:
-    """Implicit records of an authoring file (see module docstring), with split ``train``."""
+    """Implicit records of an authoring file (see module docstring), with split ``train``.
+
+    A bad target key, an unknown object or part, or a text that is not a string raises ``file:line`` errors.
+    """
+    text = path.read_text(encoding="utf-8")
     try:
-        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
+        doc = yaml.safe_load(text)
         dataset = str(doc["dataset"])
         fields = {"status": "approved", "reviewer": str(doc["reviewer"]), "time": str(doc["time"]),
                   "note": str(doc.get("note", ""))}
         entries = doc["targets"]
         if not isinstance(entries, dict):
             raise TypeError(f"'targets' must be a mapping, found {type(entries).__name__}")
+        key_lines = _key_lines(text)
     except (yaml.YAMLError, KeyError, TypeError) as exc:
         raise DataError(path, f"malformed authoring file ({' '.join(str(exc).split())})") from exc
     targets = load_targets(dataset, catalog)
     out = []
     for key, body in entries.items():
+        where = f"{path}:{key_lines.get(str(key), 0)}"
         obj_text, _, part = str(key).partition("/")
-        try:
-            object_id = int(obj_text)
-        except ValueError as exc:
-            raise DataError(path, f"target {key!r}: expected '<object id>' or '<object id>/<part>'") from exc
-        part_or_none = part or None
+        if not obj_text.isdigit():
+            raise DataError(where, f"target {key!r}: expected '<object id>' or '<object id>/<part>'")
+        object_id, part_or_none = int(obj_text), part or None
         if not targets.has_target(object_id, part_or_none):
-            raise DataError(path, f"target {key!r}: unknown {targets.describe(object_id, part_or_none)}")
+            raise DataError(where, f"target {key!r}: unknown {targets.describe(object_id, part_or_none)}")
+        if body is not None and not isinstance(body, dict):
+            raise DataError(where, f"target {key!r}: expected questions: [...] and instructions: [...]")
         for kind, plural in (("question", "questions"), ("instruction", "instructions")):
-            for text in (body or {}).get(plural, []) or []:
-                out.append(InstructionRecord.create(dataset, object_id, part_or_none, kind, "implicit", str(text),
-                                                    **fields))
+            texts = (body or {}).get(plural) or []
+            if not isinstance(texts, list) or not all(isinstance(t, str) for t in texts):
+                raise DataError(where, f"target {key!r}: {plural} must be a list of strings")
+            out.extend(InstructionRecord.create(dataset, object_id, part_or_none, kind, "implicit", t, **fields)
+                       for t in texts)
     return out
 
 
