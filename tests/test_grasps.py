@@ -543,6 +543,7 @@ def test_group_npy_round_trip_and_bad_files(tmp_path):
     group = G.GraspGroup(make_grasps(10, rng, top_down=True))
     group.save_npy(tmp_path / "g.npy")
     np.testing.assert_array_equal(G.GraspGroup.from_npy(tmp_path / "g.npy").array, group.array)
+    np.testing.assert_array_equal(G.GraspGroup(str(tmp_path / "g.npy")).array, group.array)
     assert np.load(tmp_path / "g.npy").shape == (10, 17)  # plain np.save, as graspnetAPI writes
     rects = group.to_rect("kinect")
     rects.save_npy(tmp_path / "r.npy")

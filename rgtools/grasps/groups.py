@@ -43,7 +43,10 @@ class _ArrayGroup:
     score_column: int = 0
     __slots__ = ("array",)
 
-    def __init__(self, array: ArrayLike | None = None):
+    def __init__(self, array: ArrayLike | str | Path | None = None):
+        """Wrap an (N, columns) float array (not copied), or read an ``.npy`` path like graspnetAPI."""
+        if isinstance(array, str | Path):
+            array = self.from_npy(array).array
         arr = np.zeros((0, self.columns), dtype=np.float32) if array is None else np.asarray(array)
         if arr.ndim != 2 or arr.shape[1] != self.columns:
             raise ValueError(
