@@ -213,6 +213,16 @@ def test_export_ray_matches_serial(tmp_path, ray_cluster):
     assert ray_cluster.is_initialized()  # an instance the caller started is left running
 
 
+@pytest.mark.slow
+def test_real_dataset_process_and_ray_match_the_serial_shards(tiny_shards, tmp_path, ray_cluster):
+    """The default DatasetSource (a GraspNet-layout root with projected labels) through every executor."""
+    for executor in ("process", "ray"):
+        config = ExportConfig(root=tiny_shards.root, out=tmp_path / executor, instructions=tiny_shards.instructions,
+                              executor=executor, workers=2, frames_per_shard=2)
+        assert export(config) == tiny_shards.manifest
+        assert _shard_bytes(tmp_path / executor) == _shard_bytes(tiny_shards.path)
+
+
 def test_resume_skips_complete_shards_and_rewrites_corrupt_ones(tmp_path):
     config = _config(tmp_path, "out")
     export(config, source=FakeSource())

@@ -276,6 +276,11 @@ def export(config: ExportConfig, source: FrameSource | None = None) -> dict[str,
             pbar.update()
     records.sort(key=lambda r: (SPLITS.index(r["split"]), r["index"]))
     log.info("%d shards written, %d already complete", len(records) - skipped, skipped)
+    names = {r["name"] for r in records}
+    stale = sorted(p.name for name in config.splits for p in config.out.glob(f"{name}-*.tar") if p.name not in names)
+    if stale:
+        log.warning("%s: %d shard(s) from an earlier export are not in this manifest (e.g. %s); the reader "
+                    "ignores them, delete them to save space", config.out, len(stale), stale[0])
 
     fileio.write_text(config.out / INDEX_DIR / "samples.jsonl", _jsonl([s for r in records for s in r["samples"]]))
     fileio.write_text(config.out / INDEX_DIR / "targets.jsonl", _jsonl([t for r in records for t in r["targets"]]))
