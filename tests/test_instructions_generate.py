@@ -39,6 +39,15 @@ class FakeServer:
             def do_POST(self):  # noqa: N802 (http.server API)
                 body = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
                 server.requests.append(body)
+                if body["model"] == "missing":
+                    payload = json.dumps({"error": {"message": "model 'missing' not found\n(try another)",
+                                                    "type": "invalid_request_error"}}).encode()
+                    self.send_response(404)
+                    self.send_header("Content-Type", "application/json")
+                    self.send_header("Content-Length", str(len(payload)))
+                    self.end_headers()
+                    self.wfile.write(payload)
+                    return
                 content = server.reply(body["messages"], body)
                 payload = json.dumps({
                     "id": "cmpl-1", "object": "chat.completion", "created": 0, "model": body["model"],
@@ -205,3 +214,12 @@ def test_part_prompt_carries_descriptions_and_banned_terms():
     assert "Part description: The removable rechargeable block" in user
     assert "Other parts of this object: handle, chuck, body" in user
     assert "exactly 5 indirect questions" in user
+
+
+def test_refused_request_is_one_line(tmp_path):
+    with FakeServer(lambda m, b: good_answer(m)) as server:
+        cfg = GenerateConfig(base_url=server.base_url, model="missing", targets=("mug",), out=tmp_path / "d.jsonl")
+        with pytest.raises(EndpointError) as info:
+            generate_instructions(cfg)
+    message = str(info.value)
+    assert "\n" not in message and "HTTP 404" in message and "'missing'" in message
