@@ -420,6 +420,15 @@ def test_nms_matches_brute_force(seed):
         assert np.all(np.diff(kept_grasps[:, 0]) <= 0)
 
 
+def test_nms_handles_non_finite_and_far_apart_grasps():
+    rng = np.random.default_rng(9)
+    g = make_grasps(60, rng)
+    g[:20, G.TRANSLATION] = rng.uniform(0, 0.05, (20, 3))
+    g[20:40, G.TRANSLATION] = rng.uniform(1e7, 1e7 + 0.05, (20, 3))  # huge extent: wider cells
+    g[40:45, 13] = np.nan
+    np.testing.assert_array_equal(G.nms_grasps(g, 0.03, np.pi)[1], brute_force_nms(g, 0.03, np.pi))
+
+
 def test_nms_comparisons_are_strict():
     g = np.zeros((2, 17), np.float32)
     g[:, G.ROTATION] = np.eye(3).ravel()

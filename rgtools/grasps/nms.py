@@ -54,8 +54,15 @@ def nms_grasps(
     poses[:, :3] = g[order, TRANSLATION]
     poses[:, 3:] = g[order, ROTATION]
 
-    cells = np.floor(poses[:, :3] / translation_thresh).astype(np.int64)
-    cells -= cells.min(axis=0) - 1  # ≥ 1, so neighbours (−1) stay ≥ 0
+    # Grid cells at least translation_thresh wide (wider only for huge extents, to keep keys in int64);
+    # non-finite points (never within any distance) get a cell of their own.
+    finite = np.isfinite(poses[:, :3]).all(axis=1)
+    lo = poses[finite, :3].min(axis=0) if finite.any() else np.zeros(3)
+    extent = float((poses[finite, :3].max(axis=0) - lo).max()) if finite.any() else 0.0
+    cell_size = max(translation_thresh, extent / 2**20)
+    cells = np.zeros((num, 3), dtype=np.int64)
+    cells[finite] = np.floor((poses[finite, :3] - lo) / cell_size).astype(np.int64) + 1  # ≥ 1: neighbours ≥ 0
+    cells[~finite] = cells.max(axis=0) + 2
     dims = cells.max(axis=0) + 2
     keys = (cells[:, 0] * dims[1] + cells[:, 1]) * dims[2] + cells[:, 2]
     by_cell = np.argsort(keys, kind="stable")  # positions in score order, grouped by cell

@@ -134,9 +134,8 @@ def _fill_rows(
     points = (np.asarray(label.points, dtype=np.float64) @ x_rot.T + x_t).astype(np.float32)
     offsets = np.ascontiguousarray(label.offsets).reshape(-1, 3)
     mu = np.ascontiguousarray(label.scores).reshape(-1)
-    grid_angles = np.tile(np.arange(num_angles) * (np.pi / num_angles), num_views).astype(
-        offsets.dtype
-    )  # per view·A + a
+    grid_angle = np.arange(num_angles) * (np.pi / num_angles)
+    grid_angles = np.tile(grid_angle, num_views).astype(offsets.dtype)  # indexed by view·A + angle
     num_view_angles = num_views * num_angles
     views = None
     for start in range(0, len(flat), _FILL_CHUNK):
