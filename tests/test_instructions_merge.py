@@ -134,3 +134,41 @@ def test_load_approved_merges_files(tmp_path, review_files):
 def test_token_jaccard():
     assert token_jaccard("a b c", "a b c") == 1.0
     assert token_jaccard("a b", "c d") == 0.0
+
+
+def test_merge_is_order_independent_for_random_reviews(tmp_path_factory):
+    from hypothesis import HealthCheck, given, settings
+    from hypothesis import strategies as st
+
+    texts = [f"Which thing would help me with errand {i}?" for i in range(6)]
+    review = st.tuples(st.sampled_from(texts), st.sampled_from(["approved", "rejected", "draft"]),
+                       st.sampled_from(["ann", "bob", "cy"]), st.sampled_from(["train", "test"]),
+                       st.integers(0, 3))
+
+    @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+    @given(st.lists(review, min_size=1, max_size=12), st.randoms(use_true_random=False))
+    def check(reviews, rnd):
+        records = [rec(t, status=s, reviewer=r, split=sp, time=f"2026-12-13T1{h}:00:00+00:00")
+                   for t, s, r, sp, h in reviews]
+        outputs = set()
+        for attempt in range(3):
+            shuffled = list(records)
+            rnd.shuffle(shuffled)
+            tmp = tmp_path_factory.mktemp("m")
+            paths = []
+            for k in range(2):
+                path = tmp / f"r{k}.jsonl"
+                path.write_text("".join(record_line(x) + "\n" for x in shuffled[k::2]))
+                paths.append(path)
+            if attempt % 2:
+                paths.reverse()
+            merge_files(MergeConfig(inputs=tuple(paths), out=tmp / "out.jsonl"))
+            outputs.add((tmp / "out.jsonl").read_bytes() + (tmp / "out.report.json").read_bytes()
+                        .replace(b"r0.jsonl", b"").replace(b"r1.jsonl", b""))
+        assert len(outputs) == 1
+        merged = read_records(tmp / "out.jsonl")
+        for r in merged:
+            statuses = {s for t, s, *_ in reviews if rec(t).id == r.id}
+            assert "rejected" not in statuses and "approved" in statuses
+
+    check()
