@@ -31,7 +31,7 @@ import numpy as np
 
 from rgtools import __version__, fileio, graspnet, progress
 from rgtools.catalog import Catalog, CatalogObject, bundled_catalog
-from rgtools.errors import ConfigError
+from rgtools.errors import ConfigError, RgtoolsError
 from rgtools.grasps import camera_matrix, grasps_to_rects, scene_grasps
 from rgtools.grasps.camera import IMAGE_HEIGHT, IMAGE_WIDTH
 from rgtools.grasps.columns import DEPTHS, NUM_ANGLES, NUM_VIEWS
@@ -321,6 +321,14 @@ def _git_sha() -> str | None:
         return None
 
 
+def _call(fn, cfg: SynthConfig, root: Path, task):
+    """Run one task in a worker; user errors come back as a plain (picklable) one-line RgtoolsError."""
+    try:
+        return fn(cfg, root, task)
+    except RgtoolsError as exc:
+        raise RgtoolsError(str(exc)) from None
+
+
 def _run(tasks: list, fn, cfg: SynthConfig, root: Path, desc: str, unit: str) -> list:
     """Run ``fn(cfg, root, task)`` for every task, in this process or on a pool; results in task order."""
     if cfg.workers == 1 or len(tasks) == 1:
@@ -330,7 +338,7 @@ def _run(tasks: list, fn, cfg: SynthConfig, root: Path, desc: str, unit: str) ->
     # spawn: Open3D's thread pools do not survive fork
     with ProcessPoolExecutor(max_workers=min(cfg.workers, len(tasks)),
                              mp_context=multiprocessing.get_context("spawn")) as pool:
-        futures = [pool.submit(fn, cfg, root, t) for t in tasks]
+        futures = [pool.submit(_call, fn, cfg, root, t) for t in tasks]
         return [f.result() for f in progress.track(futures, desc, unit=unit)]
 
 
