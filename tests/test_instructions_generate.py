@@ -223,3 +223,25 @@ def test_refused_request_is_one_line(tmp_path):
             generate_instructions(cfg)
     message = str(info.value)
     assert "\n" not in message and "HTTP 404" in message and "'missing'" in message
+
+
+def test_generate_review_merge_validate_loop(tmp_path):
+    from rgtools.instructions import write_records
+    from rgtools.instructions.merge import MergeConfig, merge_files
+    from rgtools.instructions.validate import ValidateConfig, run_validation
+
+    with FakeServer(lambda messages, body: good_answer(messages)) as server:
+        cfg = _cfg(tmp_path, server.base_url, targets=("mug/handle",))
+        generate_instructions(cfg)
+    drafts = read_records(cfg.out)
+    # Two reviewers: ann approves everything, bob rejects one question.
+    ann = [r.with_(status="approved", reviewer="ann", time="2026-12-14T09:00:00+00:00") for r in drafts]
+    bob = [r.with_(status="rejected" if i == 0 else "approved", reviewer="bob", time="2026-12-14T10:00:00+00:00")
+           for i, r in enumerate(drafts)]
+    write_records(tmp_path / "ann.jsonl", ann)
+    write_records(tmp_path / "bob.jsonl", bob)
+    result = merge_files(MergeConfig(inputs=(tmp_path / "ann.jsonl", tmp_path / "bob.jsonl"),
+                                     out=tmp_path / "merged.jsonl"))
+    assert len(result.records) == len(drafts) - 1 and len(result.status_conflicts) == 1
+    report = run_validation(ValidateConfig(files=(tmp_path / "merged.jsonl",), coverage=False))
+    assert report.ok, report.errors
