@@ -125,6 +125,7 @@ def main() -> None:
     parser.add_argument("--frames-per-shard", type=int, default=4)
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--reader-samples", type=int, default=200)
+    parser.add_argument("--repeat", type=int, default=2, help="export runs per executor (the best is kept)")
     args = parser.parse_args()
 
     os.environ.setdefault("RGTOOLS_NO_PROGRESS", "1")
@@ -139,29 +140,37 @@ def main() -> None:
         num_frames = args.scenes * args.frames
         results = {}
         for executor, workers in (("serial", 1), ("process", args.workers)):
-            cfg = ExportConfig(root=root, out=base / f"out-{executor}", instructions=[instructions],
-                               executor=executor, workers=workers, frames_per_shard=args.frames_per_shard,
-                               max_grasps=args.max_grasps, scenes=f"0-{args.scenes - 1}",
-                               test_scenes=str(args.scenes - 1))
-            t0 = time.perf_counter()
-            manifest = export(cfg)
-            dt = time.perf_counter() - t0
-            results[executor] = (dt, manifest)
+            times, cpu = [], []
+            for rep in range(args.repeat):
+                cfg = ExportConfig(root=root, out=base / f"out-{executor}", instructions=[instructions],
+                                   executor=executor, workers=workers, frames_per_shard=args.frames_per_shard,
+                                   max_grasps=args.max_grasps, scenes=f"0-{args.scenes - 1}",
+                                   test_scenes=str(args.scenes - 1), overwrite=True)
+                load = os.getloadavg()[0]
+                t0, c0 = time.perf_counter(), time.process_time()
+                manifest = export(cfg)
+                times.append(time.perf_counter() - t0)
+                cpu.append(time.process_time() - c0)
+                print(f"  {executor} run {rep + 1}: {times[-1]:.2f} s (load average {load:.1f})")
+            dt = min(times)
+            results[executor] = (dt, manifest, min(cpu))
             size = sum(s["bytes"] for s in manifest["shards"]) / num_frames / 1e6
-            print(f"export {executor:7s} workers={workers}: {dt:6.2f} s, {num_frames / dt:6.2f} frames/s, "
+            print(f"export {executor:7s} workers={workers}: best {dt:6.2f} s, {num_frames / dt:6.2f} frames/s, "
                   f"{size:.2f} MB/frame")
-        serial_dt, serial_manifest = results["serial"]
-        process_dt, process_manifest = results["process"]
+        serial_dt, serial_manifest, serial_cpu = results["serial"]
+        process_dt, process_manifest, _ = results["process"]
         same = [s["sha256"] for s in serial_manifest["shards"]] == [s["sha256"] for s in process_manifest["shards"]]
         speedup = serial_dt / process_dt
-        per_core = num_frames / serial_dt
         efficiency = speedup / args.workers
         print(f"speed-up process/serial on {args.workers} workers: {speedup:.2f}× (target ≥ 1.7×); "
               f"identical shards: {same}")
-        ideal_h = GRASPNET_FRAMES / (per_core * 16) / 3600
-        print(f"per-core rate {per_core:.2f} frames/s → GraspNet-1Billion ({GRASPNET_FRAMES} frames) on 16 cores: "
-              f"{ideal_h:.2f} h ideal, {ideal_h / max(efficiency, 1e-9):.2f} h at the measured efficiency "
-              f"{efficiency:.0%} (goal ≤ 2 h)")
+        print(f"serial CPU time {1000 * serial_cpu / num_frames:.0f} ms/frame "
+              f"(wall {1000 * serial_dt / num_frames:.0f} ms/frame; the gap is time spent waiting for the CPU/disk)")
+        for label, per_core in (("wall-clock", num_frames / serial_dt), ("CPU-time", num_frames / serial_cpu)):
+            ideal_h = GRASPNET_FRAMES / (per_core * 16) / 3600
+            print(f"per-core rate ({label}) {per_core:.2f} frames/s → GraspNet-1Billion ({GRASPNET_FRAMES} frames) "
+                  f"on 16 cores: {ideal_h:.2f} h at 100 % efficiency, {ideal_h / min(max(efficiency, 1e-9), 1):.2f} h "
+                  f"at the measured {min(efficiency, 1):.0%} (goal ≤ 2 h)")
 
         import torch
 

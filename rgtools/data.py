@@ -211,6 +211,10 @@ def _instruction_rows(instructions: Any, folder: Path | None, dataset: str | Non
     rows = []
     for r in instructions:
         rec = r if isinstance(r, dict) else r.to_json()
+        if rec.get("status", "approved") != "approved":
+            continue  # drafts and rejected records never reach training
+        if dataset is not None and rec.get("dataset", dataset) != dataset:
+            continue
         rows.append({k: rec.get(k) for k in ("id", "object_id", "part", "kind", "style", "text", "split")})
     return rows, True
 
@@ -276,7 +280,8 @@ class ReasoningGraspDataset(_torch_dataset_base()):  # type: ignore[misc]
     instructions : None, path(s) or records, optional
         None: the instructions recorded by the export (``index/instructions.jsonl``, attached by id).
         Files or :class:`~rgtools.instructions.records.InstructionRecord` / dict records: attached by
-        target (object id, part) and split, e.g. to train with a newer instruction set.
+        target (object id, part) and split, e.g. to train with a newer instruction set. Only approved
+        records (files: merged with ``load_approved``) of the dataset are used.
     dataset : str, optional
         Dataset name for instruction files (default: the manifest's).
     crop_pad : float

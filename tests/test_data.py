@@ -173,8 +173,12 @@ def test_instructions_given_as_records_are_attached_by_target(tiny_shards):
 
     targets = [t for t in _index(tiny_shards, "targets") if t["split"] == "train" and t["part"]]
     obj_id, part = targets[0]["obj_id"], targets[0]["part"]
-    extra = [InstructionRecord.create(tiny_shards.manifest["dataset"], obj_id, part, "question", "implicit",
-                                      "what do I hold?", status="approved", split="train")]
+    dataset = tiny_shards.manifest["dataset"]
+    extra = [InstructionRecord.create(dataset, obj_id, part, "question", "implicit", "what do I hold?",
+                                      status="approved", split="train"),
+             InstructionRecord.create(dataset, obj_id, part, "question", "implicit", "a draft", split="train"),
+             InstructionRecord.create(dataset, obj_id, part, "question", "implicit", "held out", status="approved",
+                                      split="test")]
     samples = list(ReasoningGraspDataset(tiny_shards.path, image_size=16, instructions=extra))
     assert samples and {s["instruction"] for s in samples} == {"what do I hold?"}
     assert {(s["obj_id"], s["part"]) for s in samples} == {(obj_id, part)}
