@@ -296,6 +296,8 @@ def test_config_errors_name_the_option(tmp_path):
         export(_config(tmp_path, "out", executor="dask"), source=FakeSource())
     with pytest.raises(ConfigError, match="--test-scenes"):
         export(_config(tmp_path, "out", test_scenes="9"), source=FakeSource())
+    with pytest.raises(ConfigError, match="--address"):
+        export(_config(tmp_path, "out", address="auto"), source=FakeSource())
     with pytest.raises(ConfigError, match="--rgb-format"):
         export(_config(tmp_path, "out", rgb_format="webp"), source=FakeSource())
 

@@ -28,7 +28,7 @@ import logging
 import re
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import cv2
 import numpy as np
@@ -38,6 +38,9 @@ from rgtools.export.encode import encode_json, encode_png
 from rgtools.export.executors import run_jobs
 from rgtools.export.sample import frame_targets
 from rgtools.export.units import SPLITS, ShardPlan
+
+if TYPE_CHECKING:
+    from rgtools.export.pipeline import ExportConfig, FrameSource
 
 log = logging.getLogger(__name__)
 
@@ -122,7 +125,7 @@ def run_cornell_job(job: CornellJob) -> list[dict[str, Any]]:
     return rows
 
 
-def export_cornell(config, source=None) -> dict[str, Any]:
+def export_cornell(config: ExportConfig, source: FrameSource | None = None) -> dict[str, Any]:
     """Write Cornell-style files for ``config`` (an :class:`~rgtools.export.pipeline.ExportConfig`)."""
     from rgtools.export.pipeline import plan_export
 

@@ -121,6 +121,8 @@ class ExportConfig:
             raise ConfigError(f"--split: expected train and/or test, found {', '.join(bad) or 'nothing'}")
         if self.executor not in EXECUTORS:
             raise ConfigError(f"--executor: expected one of {', '.join(EXECUTORS)}, found {self.executor!r}")
+        if self.address is not None and self.executor != "ray":
+            raise ConfigError(f"--address {self.address}: only used with --executor ray, found --executor {self.executor}")
         if self.workers is not None and self.workers < 1:
             raise ConfigError(f"--workers: expected a positive integer, found {self.workers}")
         if self.rgb_format not in ("jpg", "png"):
