@@ -156,6 +156,14 @@ def bench_assign_real_size() -> None:
           f"{dt:.2f} s; centre part differs from point part for {100 * moved:.1f} % of (point, view, depth)")
 
 
+def _cpu_seconds() -> float:
+    """User + system CPU seconds of this process and its finished children (the pool workers)."""
+    import resource
+
+    own, children = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
+
+
 def bench_dataset(workers: int) -> None:
     """The default ``rgtools synth`` dataset, end to end (synthesis itself is not counted)."""
     from rgtools import parts
@@ -171,16 +179,20 @@ def bench_dataset(workers: int) -> None:
         t0 = time.perf_counter()
         parts.import_ground_truth(root, ws)
         t_import = time.perf_counter() - t0
-        t0 = time.perf_counter()
+        load = os.getloadavg()[0]
+        t0, c0 = time.perf_counter(), _cpu_seconds()
         assign.run_assign(assign.AssignConfig(root=root, workers=workers))
-        t_assign = time.perf_counter() - t0
-        t0 = time.perf_counter()
+        t_assign, c_assign = time.perf_counter() - t0, _cpu_seconds() - c0
+        t0, c0 = time.perf_counter(), _cpu_seconds()
         report = project.run_project(project.ProjectConfig(root=root, workers=workers))
-        t_project = time.perf_counter() - t0
+        t_project, c_project = time.perf_counter() - t0, _cpu_seconds() - c0
         print(f"default synthetic dataset ({report.frames_written} frames, {len(report.objects_with_parts)} objects "
-              f"with parts), {workers} workers: synth {t_synth:.1f} s (not counted), import GT {t_import:.1f} s, "
-              f"assign {t_assign:.1f} s, project {t_project:.1f} s; assign + project "
-              f"{t_assign + t_project:.1f} s (target <= 120 s)")
+              f"with parts), {workers} workers, load average {load:.1f} at start: synth {t_synth:.1f} s "
+              f"(not counted), import GT {t_import:.1f} s")
+        print(f"  assign {t_assign:.1f} s wall ({c_assign:.1f} s CPU), project {t_project:.1f} s wall "
+              f"({c_project:.1f} s CPU, {1000 * c_project / max(1, report.frames_written):.0f} ms CPU per frame); "
+              f"assign + project {t_assign + t_project:.1f} s wall, {(c_assign + c_project) / workers:.1f} s "
+              f"CPU / {workers} cores (target <= 120 s)")
         t0 = time.perf_counter()
         project.run_project(project.ProjectConfig(root=root, workers=workers))
         print(f"  resume with nothing to do: {time.perf_counter() - t0:.2f} s")

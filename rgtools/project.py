@@ -630,14 +630,25 @@ def _init_worker(inputs: _Inputs) -> None:
     _worker.update(inputs=inputs, labels=OrderedDict(), assignments={}, collisions=(None, None))
 
 
+#: Bytes of grasp labels a worker keeps in memory (memory-mapped arrays are not counted).
+LABEL_CACHE_BYTES = 1 << 30
+
+
+def _resident_bytes(label) -> int:
+    """Bytes of a label's arrays held in memory (memory-mapped ones cost page cache only)."""
+    return sum(a.nbytes for a in (label.points, label.offsets, label.scores) if not isinstance(a, np.memmap))
+
+
 def _grasp_label(obj_id: int):
+    """The grasp label of an object, from a per-worker LRU cache bounded by :data:`LABEL_CACHE_BYTES`."""
     cache: OrderedDict = _worker["labels"]
     if obj_id not in cache:
-        cache[obj_id] = read_grasp_label(_worker["inputs"].root, obj_id, collision=False)
-        while len(cache) > 16:  # real labels are large: keep a few objects only
+        label = read_grasp_label(_worker["inputs"].root, obj_id, collision=False)
+        cache[obj_id] = (label, _resident_bytes(label))
+        while len(cache) > 1 and sum(size for _, size in cache.values()) > LABEL_CACHE_BYTES:
             cache.popitem(last=False)
     cache.move_to_end(obj_id)
-    return cache[obj_id]
+    return cache[obj_id][0]
 
 
 def _assignment(obj_id: int):
