@@ -8,6 +8,7 @@
 
     .venv/bin/python benchmarks/bench_parts.py             # the frame benchmark
     .venv/bin/python benchmarks/bench_parts.py --dataset   # also the whole synthetic dataset
+    .venv/bin/python benchmarks/bench_parts.py --dataset --no-frame --root data/synthetic   # reuse a root
 """
 
 from __future__ import annotations
@@ -164,27 +165,34 @@ def _cpu_seconds() -> float:
     return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
 
 
-def bench_dataset(workers: int) -> None:
-    """The default ``rgtools synth`` dataset, end to end (synthesis itself is not counted)."""
+def bench_dataset(workers: int, existing_root: Path | None) -> None:
+    """The default ``rgtools synth`` dataset, end to end (synthesis itself is not counted).
+
+    With ``existing_root`` (a root written by ``rgtools synth`` with default options) synthesis is
+    skipped; the workspace always goes to a temporary folder.
+    """
     from rgtools import parts
     from rgtools.synth import SynthConfig, synthesize
     from rgtools.workspace import Workspace
 
     with tempfile.TemporaryDirectory() as tmp:
-        root = Path(tmp) / "synthetic"
         t0 = time.perf_counter()
-        synthesize(SynthConfig(out=root, workers=workers))
+        if existing_root is None:
+            root = Path(tmp) / "synthetic"
+            synthesize(SynthConfig(out=root, workers=workers))
+        else:
+            root = existing_root
         t_synth = time.perf_counter() - t0
-        ws = Workspace.for_root(root)
+        ws = Workspace.for_root(root, Path(tmp) / "ws")
         t0 = time.perf_counter()
         parts.import_ground_truth(root, ws)
         t_import = time.perf_counter() - t0
         load = os.getloadavg()[0]
         t0, c0 = time.perf_counter(), _cpu_seconds()
-        assign.run_assign(assign.AssignConfig(root=root, workers=workers))
+        assign.run_assign(assign.AssignConfig(root=root, workspace=ws.path, workers=workers))
         t_assign, c_assign = time.perf_counter() - t0, _cpu_seconds() - c0
         t0, c0 = time.perf_counter(), _cpu_seconds()
-        report = project.run_project(project.ProjectConfig(root=root, workers=workers))
+        report = project.run_project(project.ProjectConfig(root=root, workspace=ws.path, workers=workers))
         t_project, c_project = time.perf_counter() - t0, _cpu_seconds() - c0
         print(f"default synthetic dataset ({report.frames_written} frames, {len(report.objects_with_parts)} objects "
               f"with parts), {workers} workers, load average {load:.1f} at start: synth {t_synth:.1f} s "
@@ -194,7 +202,7 @@ def bench_dataset(workers: int) -> None:
               f"assign + project {t_assign + t_project:.1f} s wall, {(c_assign + c_project) / workers:.1f} s "
               f"CPU / {workers} cores (target <= 120 s)")
         t0 = time.perf_counter()
-        project.run_project(project.ProjectConfig(root=root, workers=workers))
+        project.run_project(project.ProjectConfig(root=root, workspace=ws.path, workers=workers))
         print(f"  resume with nothing to do: {time.perf_counter() - t0:.2f} s")
 
 
@@ -204,12 +212,13 @@ def main() -> None:
     parser.add_argument("--dataset", action="store_true", help="Also run the whole default synthetic dataset.")
     parser.add_argument("--no-frame", action="store_true", help="Skip the single-frame and assign benchmarks.")
     parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--root", type=Path, help="Use this default synthetic root instead of synthesising one.")
     args = parser.parse_args()
     if not args.no_frame:
         bench_frame(args.repeats)
         bench_assign_real_size()
     if args.dataset:
-        bench_dataset(args.workers)
+        bench_dataset(args.workers, args.root)
 
 
 if __name__ == "__main__":
