@@ -137,6 +137,7 @@ def _check_camera(camera: str) -> None:
 
 
 def scenes_dir(root: PathLike) -> Path:
+    """``<root>/scenes``."""
     return Path(root) / "scenes"
 
 
@@ -168,14 +169,17 @@ def camera_file(root: PathLike, scene_id: int, camera: str, kind: str) -> Path:
 
 
 def object_id_list_path(root: PathLike, scene_id: int) -> Path:
+    """``<root>/scenes/scene_%04d/object_id_list.txt``."""
     return scene_dir(root, scene_id) / "object_id_list.txt"
 
 
 def rs_wrt_kn_path(root: PathLike, scene_id: int) -> Path:
+    """``<root>/scenes/scene_%04d/rs_wrt_kn.npy``."""
     return scene_dir(root, scene_id) / "rs_wrt_kn.npy"
 
 
 def models_dir(root: PathLike) -> Path:
+    """``<root>/models``."""
     return Path(root) / "models"
 
 
@@ -195,6 +199,7 @@ def model_obj_path(root: PathLike, obj_id: int) -> Path:
 
 
 def grasp_labels_dir(root: PathLike) -> Path:
+    """``<root>/grasp_label``."""
     return Path(root) / "grasp_label"
 
 
@@ -214,6 +219,7 @@ def catalog_path(root: PathLike) -> Path:
 
 
 def parts_gt_dir(root: PathLike) -> Path:
+    """``<root>/parts_gt`` (rgtools extension)."""
     return Path(root) / "parts_gt"
 
 
