@@ -44,12 +44,15 @@ from collections.abc import Iterable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
 from rgtools import fileio, progress
 from rgtools.errors import ConfigError, DataError
+
+if TYPE_CHECKING:
+    import trimesh
 
 log = logging.getLogger(__name__)
 
@@ -956,7 +959,7 @@ def write_rect_labels(path: PathLike, rects: np.ndarray) -> None:
 # ---------------------------------------------------------------------------------------------------
 
 
-def read_model_mesh(root: PathLike, obj_id: int):
+def read_model_mesh(root: PathLike, obj_id: int) -> trimesh.Trimesh:
     """Read ``models/%03d/nontextured.ply`` as a :class:`trimesh.Trimesh` (``process=False``: vertex and
     face order are those of the file, so per-face part labels stay aligned)."""
     import trimesh
@@ -977,7 +980,7 @@ def read_model_points(root: PathLike, obj_id: int) -> np.ndarray:
     return np.asarray(read_model_mesh(root, obj_id).vertices, dtype=np.float32)
 
 
-def write_model(root: PathLike, obj_id: int, mesh: Any) -> None:
+def write_model(root: PathLike, obj_id: int, mesh: trimesh.Trimesh) -> None:
     """Write ``models/%03d/nontextured.ply`` (binary PLY) and ``textured.obj``.
 
     ``mesh`` is a :class:`trimesh.Trimesh` in metres, model frame. It is exported without processing,
