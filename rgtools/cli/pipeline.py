@@ -25,6 +25,14 @@ def _ids(text: str | None, option: str) -> list[int] | None:
         raise ConfigError(f"{option}: expected object ids like '0,3,5-7', found {text!r}") from None
 
 
+def _named(root: Path, obj_ids: list[int]) -> str:
+    """``"16 soup can, 17 ball"``: ids with their catalog names."""
+    from rgtools.catalog import catalog_for_root
+
+    catalog = catalog_for_root(root)
+    return ", ".join(f"{i} {catalog[i].name}" if i in catalog else str(i) for i in obj_ids)
+
+
 def register(app: typer.Typer) -> None:
     app.command(
         "assign",
@@ -79,7 +87,7 @@ def assign(
             typer.echo(f"    parts without grasps: {', '.join(o.parts_without_grasps)}")
     if report.objects_without_parts:
         typer.echo("objects without usable part labels (object level only): "
-                   + ", ".join(map(str, report.objects_without_parts)))
+                   + _named(root, report.objects_without_parts))
 
 
 def project(
@@ -116,7 +124,7 @@ def project(
                f"objects with parts: {len(report.objects_with_parts)}")
     if report.objects_without_parts:
         typer.echo("objects without usable part labels (object level only): "
-                   + ", ".join(map(str, report.objects_without_parts)))
+                   + _named(root, report.objects_without_parts))
 
 
 def stats(
