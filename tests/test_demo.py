@@ -1,0 +1,66 @@
+"""``rgtools demo`` end to end on a GraspNet-layout root whose parts come from the annotator's storage."""
+
+import json
+import shutil
+
+import pytest
+
+from rgtools import parts
+from rgtools.cli import main
+from rgtools.demo import DemoConfig, run_demo
+from rgtools.workspace import Workspace
+
+
+@pytest.fixture(scope="module")
+def annotated_root(tiny_dataset, tmp_path_factory):
+    """A copy of the tiny dataset as a user's download would be: no ``parts_gt/``; part labels approved
+    in the workspace, as a reviewer leaves them after annotating in the browser."""
+    root = tmp_path_factory.mktemp("demo") / "graspnet"
+    shutil.copytree(tiny_dataset, root)
+    ws = Workspace.for_root(root)
+    for obj_id in parts.import_ground_truth(root, ws, num_points=2000):
+        obj = parts.load_object_parts(ws, obj_id)
+        parts.set_status(obj, "submitted", user="ana")
+        parts.set_status(obj, "approved", user="lead")
+        parts.save_object_parts(ws, obj, event={"op": "review", "status": "approved"})
+    shutil.rmtree(root / "parts_gt")
+    return root
+
+
+def test_demo_on_a_graspnet_layout_root(annotated_root, tmp_path):
+    out = tmp_path / "demo"
+    cfg = DemoConfig(out=out, root=annotated_root, models=("grconvnet", "reasoning-grconvnet"), epochs=1,
+                     image_size=64, channels=8, batch_size=4, max_steps_per_epoch=2, workers=1)
+    result = run_demo(cfg)
+
+    # every stage ran, on the user's root (nothing synthesised), and each took measurable time
+    assert not (out / "dataset").exists()
+    assert list(result.stage_seconds) == ["parts", "assign", "project", "instructions", "stats", "export",
+                                          "train grconvnet", "train reasoning-grconvnet", "eval", "report"]
+    assert all(s >= 0 for s in result.stage_seconds.values())
+    # the approved annotations reached the frames: part masks exist
+    frames = sorted((result.workspace / "frames").rglob("*.npz"))
+    assert frames
+    manifest = json.loads((result.shards / "manifest.json").read_text())
+    assert manifest["counts"]
+    # both models were evaluated in the four scenarios; the reasoning model reports text accuracy
+    rows = {r["label"]: r for r in result.metrics["rows"]}
+    assert len(rows) == 2
+    assert any(r.get("text_accuracy") for r in rows.values())
+    for r in rows.values():
+        for s in ("object/explicit", "object/implicit", "part/explicit", "part/implicit"):
+            assert s in r["scenarios"]
+    html = result.report.read_text()
+    for heading in ("Dataset statistics", "Sample frames", "Grasp prediction accuracy", "Text generation accuracy",
+                    "Prediction overlays", "Stage times"):
+        assert heading in html
+    assert "<img" in html
+    images = list((result.report.parent / "index_files").iterdir())
+    assert any(p.name.endswith(".png") for p in images)
+
+
+def test_demo_rejects_a_missing_root(tmp_path, capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(["demo", "--root", str(tmp_path / "nope"), "--out", str(tmp_path / "o")])
+    assert exc.value.code == 1
+    assert "expected a GraspNet-1Billion-layout folder" in capsys.readouterr().err
