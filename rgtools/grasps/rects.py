@@ -111,11 +111,16 @@ def _grasps_to_rects_into(rects: np.ndarray, g: np.ndarray, intrinsics: tuple, d
     x1, y1, z1 = x0 - half_w * bx, y0 - half_w * by, z0 - half_w * bz  # k1
     rects[:, 2] = x1 / z1 * fx + cx
     rects[:, 3] = y1 / z1 * fy + cy
-    dx, dy, dz = half_h * hx, half_h * hy, half_h * hz  # k2 = k1 + d, k3 = k1 − d
-    z2, z3 = z1 + dz, z1 - dz
-    du = ((x1 + dx) / z2 - (x1 - dx) / z3) * fx
-    dv = ((y1 + dy) / z2 - (y1 - dy) / z3) * fy
-    rects[:, RECT_HEIGHT] = np.sqrt(du * du + dv * dv)
+    # height = |π(k1 + d) − π(k1 − d)|, d = 0.01·ẑ, in closed form (fewer operations, less float32 rounding):
+    # x2/z2 − x3/z3 = 2(d_x·z1 − x1·d_z)/(z1² − d_z²), the same for y
+    dz = half_h * hz
+    du = (half_h * hx) * z1 - x1 * dz
+    du *= fx
+    dv = (half_h * hy) * z1 - y1 * dz
+    dv *= fy
+    height = np.sqrt(du * du + dv * dv)
+    height *= 2 / np.abs(z1 * z1 - dz * dz)
+    rects[:, RECT_HEIGHT] = height
     rects[:, RECT_SCORE] = g[:, SCORE]
     rects[:, RECT_OBJECT_ID] = g[:, OBJECT_ID]
 
