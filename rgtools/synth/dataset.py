@@ -53,7 +53,7 @@ class SynthConfig:
     """Options of :func:`synthesize` (``rgtools synth``)."""
 
     out: Path
-    """Dataset root to create (must not exist unless ``overwrite``)."""
+    """Dataset root to create (must not exist or be empty, unless ``overwrite``)."""
     scenes: int = 10
     """Number of scenes (``scene_0000`` ...)."""
     frames: int = 12
@@ -105,9 +105,12 @@ class SynthConfig:
         if self.objects is not None and not self.mesh_paths():
             raise ConfigError(f"--objects {self.objects!r}: no file matches")
         out = Path(self.out)
-        if out.exists() and not self.overwrite:
+        if out.exists() and not out.is_dir():
+            raise ConfigError(f"--out {out}: is a file, expected a folder to create")
+        filled = out.is_dir() and any(out.iterdir())
+        if filled and not self.overwrite:
             raise ConfigError(f"--out {out}: already exists; choose a new folder or pass --overwrite")
-        if out.exists() and not (out / "config.json").is_file() and any(out.iterdir()):
+        if filled and not (out / "config.json").is_file():
             raise ConfigError(f"--out {out}: exists and is not a dataset written by rgtools synth; "
                               "refusing to overwrite it")
 
