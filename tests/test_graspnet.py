@@ -540,3 +540,19 @@ def test_failed_write_keeps_previous_file(tmp_path):
         g.write_rgb(tmp_path / "camK.npy", np.zeros((2, 2), np.uint8))
     assert (tmp_path / "camK.npy").read_bytes() == before
     assert sorted(p.name for p in tmp_path.iterdir()) == ["camK.npy"]
+
+
+def test_malformed_mesh_and_object_list(tmp_path):
+    ply = g.model_mesh_path(tmp_path, 3)
+    ply.parent.mkdir(parents=True)
+    ply.write_bytes(b"ply\nformat binary_little_endian 1.0\nelement vertex 10\n")  # header cut short
+    with pytest.raises(DataError) as info:
+        g.read_model_mesh(tmp_path, 3)
+    assert_one_line(info.value, ply)
+    (tmp_path / "ids.txt").write_text("1\ntwo\n")
+    with pytest.raises(DataError, match="line 2: expected an integer object id, found 'two'"):
+        g.read_object_id_list(tmp_path / "ids.txt")
+    g.write_part_ground_truth(tmp_path, 4, np.array([0, 1]), ["a"])
+    np.savez(g.part_ground_truth_path(tmp_path, 4), face_labels=np.array([0, 5]), parts=np.array(["a"]))
+    with pytest.raises(DataError, match=r"face_labels must lie in \[0, 1\]"):
+        g.read_part_ground_truth(tmp_path, 4)
