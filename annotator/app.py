@@ -56,6 +56,15 @@ Alt+drag on the object: brush · Ctrl+Alt+drag: lasso · click: click tool · Ct
 Ctrl+S save · V visible-only · L lock · H hide part · I isolate · Ctrl+K all commands"""
 
 
+def _has_camera(client) -> bool:
+    """Whether the browser has sent its camera yet (viser asserts on camera reads before that)."""
+    try:
+        client.camera.update_timestamp  # noqa: B018 (the read is the test)
+    except (AssertionError, AttributeError):
+        return False
+    return True
+
+
 def host_warning(host: str) -> str | None:
     """The warning printed when binding anything but localhost (viser has no authentication)."""
     if host in LOCAL_HOSTS:
@@ -183,7 +192,7 @@ class AnnotatorApp:
         self.server.initial_camera.position = (0.0, -0.3, 0.2)  # object models are ~0.1 m, at the origin
         self.server.initial_camera.look_at = (0.0, 0.0, 0.04)
         self.server.initial_camera.up = (0.0, 0.0, 1.0)
-        self.server.initial_camera.near = 0.005
+        # self.server.initial_camera.near = 0.005
         self.server.gui.configure_theme(control_width="large", dark_mode=False, show_share_button=False)
         self.server.on_client_connect(self._on_connect)
         self.server.on_client_disconnect(self._on_disconnect)
@@ -289,9 +298,8 @@ class AnnotatorApp:
     # ------------------------------------------------------------------ GUI
 
     def _object_label(self, obj_id: int) -> str:
-        obj = P.load_object_parts(self.ws, obj_id) if (self.ws.parts(obj_id) / P.MANIFEST).is_file() else None
-        status = "todo" if obj is None else obj.status
-        pct = 0 if obj is None else int(round(100 * obj.labelled_fraction()))
+        status, fraction = P.read_status(self.ws, obj_id)
+        pct = int(round(100 * fraction))
         return f"{obj_id:03d} {self._names[obj_id]}  {GLYPHS[status]} {status} {pct}%"
 
     def _object_options(self) -> tuple[list[str], dict[str, int]]:
@@ -459,17 +467,19 @@ class AnnotatorApp:
         state.session = AnnotationSession.open(self.root, self.ws, obj_id, user=self.cfg.user, read_only=read_only,
                                                num_points=self.cfg.num_points)
         s = state.session
-        if not (self.ws.parts(obj_id) / P.MANIFEST).is_file() and not read_only:
-            s.save("create")  # the points are fixed from the first open on
         s.point_size = default_point_size(s.obj.points)
         state.shading = lambert(s.normals())
         state.stroke.clear()
         state.lasso_world.clear()
+        if not state.framed and _has_camera(state.client):  # the first camera message came while loading
+            state.framed = True
         with state.client.atomic():
             self._draw_object(state)
             if state.framed:
                 self._frame_camera(state)
             self._refresh_status(state)
+        if not (self.ws.parts(obj_id) / P.MANIFEST).is_file() and not read_only:
+            s.save("create")  # after drawing (first view is faster); the points are fixed from now on
         if read_only and not self.cfg.reviewer:
             self._notify(state, "Read-only", f"object {obj_id} is being edited in another browser")
 
@@ -567,9 +577,9 @@ class AnnotatorApp:
         direction = {"Front": (0.0, -1.0, 0.45), "Top": (0.0, -0.01, 1.0), "Side": (1.0, 0.0, 0.3)}[view]
         d = np.asarray(direction) / np.linalg.norm(direction)
         cam = state.client.camera
-        cam.look_at = tuple(centre)
-        cam.position = tuple(centre + d * radius * 3.2)
         cam.up_direction = (0.0, 0.0, 1.0)
+        cam.position = tuple(centre + d * radius * 2.6)  # position first: it drags look_at along
+        cam.look_at = tuple(centre)
 
     def _canonical_view(self, state: ClientState, view: str) -> None:
         self._frame_camera(state, view)
@@ -826,12 +836,12 @@ class AnnotatorApp:
         self._notify(state, title, f"object {state.session.obj.obj_id:03d}: {state.session.obj.status}")
 
 
-LIGHT = np.array([0.35, -0.6, 0.72]) / np.linalg.norm([0.35, -0.6, 0.72])
+LIGHT = np.array([0.5, -0.7, 0.5]) / np.linalg.norm([0.5, -0.7, 0.5])
 
 
 def lambert(normals: np.ndarray) -> np.ndarray:
-    """(N,) float32 brightness in [0.45, 1] from a fixed light (two-sided, so unoriented normals work)."""
-    return (0.45 + 0.55 * np.abs(np.asarray(normals, dtype=np.float32) @ LIGHT.astype(np.float32))).astype(np.float32)
+    """(N,) float32 brightness in [0.35, 1] from a fixed light (two-sided, so unoriented normals work)."""
+    return (0.35 + 0.65 * np.abs(np.asarray(normals, dtype=np.float32) @ LIGHT.astype(np.float32))).astype(np.float32)
 
 
 def shade(color: tuple[int, int, int], brightness: np.ndarray) -> np.ndarray:

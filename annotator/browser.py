@@ -60,6 +60,22 @@ def open_app(page, app, timeout_s: float = 60.0):
     return state
 
 
+def settled_camera(state, timeout_s: float = 30.0, quiet_s: float = 0.6):
+    """The browser camera once the app framed the object and the view stopped changing for ``quiet_s``."""
+    wait_for(lambda: state.framed, timeout_s, what="the first camera framing")
+    last, since = None, time.monotonic()
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        cam = _camera_or_none(state)
+        if cam is not None and cam == last:
+            if time.monotonic() - since > quiet_s:
+                return cam
+        else:
+            last, since = cam, time.monotonic()
+        time.sleep(0.1)
+    raise TimeoutError(f"the browser camera did not settle within {timeout_s:.0f} s")
+
+
 def screenshot(path: str | Path, width: int = 1280, height: int = 800) -> Path:
     """Serve the sample data (mug with imported ground truth), open it headless, write a PNG."""
     from annotator.app import AnnotateConfig, AnnotatorApp
@@ -77,16 +93,18 @@ def screenshot(path: str | Path, width: int = 1280, height: int = 800) -> Path:
         try:
             with chromium_page(width, height) as page:
                 state = open_app(page, app)
-                # show a live selection too: a rectangle over the middle of the mug
-                from annotator.selection import Camera
-
-                camera = wait_for(lambda: _camera_or_none(state), what="the browser camera")
-                state.session.select_rect(camera, (0.42, 0.30), (0.58, 0.45))
+                # show a live selection too: a rectangle over the front of the mug
+                camera = settled_camera(state)
+                state.session.select_rect(camera, (0.40, 0.40), (0.47, 0.58))
                 app._draw_selection(state)
-                time.sleep(2.5)
+                time.sleep(1.0)
+                state.client.get_render(height=240, width=320)  # returns once the browser has drawn frames
+                close = page.locator(".mantine-Notification-closeButton")
+                for i in range(close.count()):  # the "software WebGL" notice
+                    close.nth(i).click()
+                time.sleep(1.0)
                 path.parent.mkdir(parents=True, exist_ok=True)
                 page.screenshot(path=str(path))
-                assert isinstance(camera, Camera)
         finally:
             app.stop()
     return path

@@ -121,15 +121,39 @@ def project(points: np.ndarray, camera: Camera) -> tuple[np.ndarray, np.ndarray]
     depth : (N,) float32
         Camera-frame z, metres (> 0 in front of the camera).
     """
+    pts = np.asarray(points, dtype=np.float32)
+    return project_columns((pts[:, 0], pts[:, 1], pts[:, 2]), camera)
+
+
+def project_columns(columns: tuple[np.ndarray, np.ndarray, np.ndarray], camera: Camera) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`project` for points given as three (N,) float32 coordinate arrays (contiguous is fastest).
+
+    Written per column with in-place updates: no BLAS call (tiny inner dimension; BLAS threads hurt on
+    busy CPUs) and few temporaries, so a million points take a few tens of milliseconds.
+    """
+    xs, ys, zs = columns
     r = camera.rotation.astype(np.float32)
-    pc = (np.asarray(points, dtype=np.float32) - np.asarray(camera.position, dtype=np.float32)) @ r
-    depth = pc[:, 2]
+    offset = np.asarray(camera.position, dtype=np.float32) @ r  # R^T t, so pc = R^T p - R^T t
+
+    def row(j: int) -> np.ndarray:
+        out = xs * r[0, j]
+        out += ys * r[1, j]
+        out += zs * r[2, j]
+        out -= offset[j]
+        return out
+
+    x, y, depth = row(0), row(1), row(2)
     k = np.float32(np.tan(camera.fov / 2.0))
+    uv = np.empty((len(depth), 2), dtype=np.float32)
     with np.errstate(divide="ignore", invalid="ignore"):
-        inv = np.float32(0.5) / (depth * k)
-        uv = np.empty((len(pc), 2), dtype=np.float32)
-        uv[:, 0] = 0.5 + pc[:, 0] * inv / np.float32(camera.aspect)
-        uv[:, 1] = 0.5 + pc[:, 1] * inv
+        inv = np.float32(0.5 / k) / depth
+        x *= inv
+        x *= np.float32(1.0 / camera.aspect)
+        x += np.float32(0.5)
+        y *= inv
+        y += np.float32(0.5)
+    uv[:, 0] = x
+    uv[:, 1] = y
     return uv, depth
 
 
@@ -229,32 +253,34 @@ def visible_mask(
     from scipy.ndimage import minimum_filter
 
     n = len(depth)
-    front = depth > 0
-    on_screen = front & np.all(uv >= 0.0, axis=1) & np.all(uv <= 1.0, axis=1)
-    cand = on_screen if candidates is None else (np.asarray(candidates, dtype=bool) & on_screen)
     out = np.zeros(n, dtype=bool)
-    idx = np.flatnonzero(cand)
+    idx = np.flatnonzero(depth > 0) if candidates is None else np.flatnonzero(candidates)
+    u, v, zc = uv[idx, 0], uv[idx, 1], depth[idx]
+    keep = (zc > 0) & (u >= 0) & (u <= 1) & (v >= 0) & (v <= 1)  # off-screen points are never visible
+    idx, u, v, zc = idx[keep], u[keep], v[keep], zc[keep]
     if idx.size == 0:
         return out
     pix = camera.pixel_angle
-    zc = depth[idx]
     splat_px = 2.0 if point_size is None else float(point_size) / (float(np.median(zc)) * pix)
     cell_px = max(float(cell_px), min(splat_px, 16.0))  # a cell about one splat wide is covered by the surface
     radius_cells = 1
     gw = int(np.ceil(camera.image_width / cell_px))
     gh = int(np.ceil(camera.image_height / cell_px))
-    # grid window covering the candidates plus the filter margin
-    cx = np.floor(uv[idx, 0] * gw).astype(np.int64)
-    cy = np.floor(uv[idx, 1] * gh).astype(np.int64)
-    x0, x1 = cx.min() - radius_cells, cx.max() + radius_cells + 1
-    y0, y1 = cy.min() - radius_cells, cy.max() + radius_cells + 1
-    occ = front if occluders is None else (np.asarray(occluders, dtype=bool) & front)
-    ocx = np.floor(uv[:, 0] * gw)
-    ocy = np.floor(uv[:, 1] * gh)
-    occ_idx = np.flatnonzero(occ & (ocx >= x0) & (ocx < x1) & (ocy >= y0) & (ocy < y1))
+    # grid window covering the candidates plus the filter margin; occluders are looked for only there
+    cx = np.floor(u * gw).astype(np.int64)
+    cy = np.floor(v * gh).astype(np.int64)
+    x0, x1 = int(cx.min()) - radius_cells, int(cx.max()) + radius_cells + 1
+    y0, y1 = int(cy.min()) - radius_cells, int(cy.max()) + radius_cells + 1
+    in_window = ((depth > 0) & (uv[:, 0] >= x0 / gw) & (uv[:, 0] < x1 / gw)
+                 & (uv[:, 1] >= y0 / gh) & (uv[:, 1] < y1 / gh))
+    if occluders is not None:
+        in_window &= np.asarray(occluders, dtype=bool)
+    occ_idx = np.flatnonzero(in_window)
+    ocx = np.clip(np.floor(uv[occ_idx, 0] * gw).astype(np.int64), x0, x1 - 1)
+    ocy = np.clip(np.floor(uv[occ_idx, 1] * gh).astype(np.int64), y0, y1 - 1)
     w, h = int(x1 - x0), int(y1 - y0)
     zbuf = np.full(w * h, np.inf, dtype=np.float32)
-    cells = (ocy[occ_idx].astype(np.int64) - y0) * w + (ocx[occ_idx].astype(np.int64) - x0)
+    cells = (ocy - y0) * w + (ocx - x0)
     np.minimum.at(zbuf, cells, depth[occ_idx])
     zbuf = zbuf.reshape(h, w)
     near = minimum_filter(zbuf, size=2 * radius_cells + 1, mode="constant", cval=np.inf)

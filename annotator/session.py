@@ -80,6 +80,7 @@ class AnnotationSession:
         self.dirty = False
         self._mesh = None
         self._knn_normals: np.ndarray | None = None
+        self._columns: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         self._lock = threading.RLock()
         self._opened = time.monotonic()
 
@@ -116,6 +117,12 @@ class AnnotationSession:
             self._knn_normals = assists.estimate_normals(self.obj.points)
         return self._knn_normals
 
+    def project(self, camera: sel.Camera) -> tuple[np.ndarray, np.ndarray]:
+        """``(uv (N, 2), depth (N,))`` of the annotation points in ``camera`` (see :func:`selection.project`)."""
+        if self._columns is None:  # contiguous x / y / z columns project about twice as fast
+            self._columns = tuple(np.ascontiguousarray(self.obj.points[:, j], dtype=np.float32) for j in range(3))
+        return sel.project_columns(self._columns, camera)
+
     def _check_writable(self) -> None:
         if self.read_only:
             raise ReadOnlyError(f"object {self.obj.obj_id} is open read-only")
@@ -141,8 +148,8 @@ class AnnotationSession:
         return ~np.isin(self.obj.point_labels, list(self.hidden))
 
     def _visible(self, camera: sel.Camera, uv: np.ndarray, depth: np.ndarray, candidates: np.ndarray) -> np.ndarray:
-        drawn = self.selectable()
-        cand = candidates & drawn
+        drawn = self.selectable() if self.hidden else None
+        cand = candidates if drawn is None else candidates & drawn
         if not self.visible_only:
             return cand
         vis = sel.visible_mask(uv, depth, camera, cand, occluders=drawn, point_size=self.point_size)
@@ -163,25 +170,25 @@ class AnnotationSession:
 
     def rect_mask(self, camera: sel.Camera, screen_min, screen_max) -> np.ndarray:
         """(N,) bool the rectangle tool would select (visible-only and hidden parts applied)."""
-        uv, depth = sel.project(self.obj.points, camera)
+        uv, depth = self.project(camera)
         return self._visible(camera, uv, depth, sel.rect_mask(uv, depth, screen_min, screen_max))
 
     def select_rect(self, camera: sel.Camera, screen_min, screen_max, mode: str = "add") -> int:
         return self.set_selection(self.rect_mask(camera, screen_min, screen_max), mode)
 
     def select_lasso(self, camera: sel.Camera, polygon, mode: str = "add") -> int:
-        uv, depth = sel.project(self.obj.points, camera)
+        uv, depth = self.project(camera)
         mask = self._visible(camera, uv, depth, sel.lasso_mask(uv, depth, np.asarray(polygon), camera))
         return self.set_selection(mask, mode)
 
     def select_brush(self, camera: sel.Camera, stroke, radius_px: float, mode: str = "add") -> int:
-        uv, depth = sel.project(self.obj.points, camera)
+        uv, depth = self.project(camera)
         mask = self._visible(camera, uv, depth, sel.brush_mask(uv, depth, np.asarray(stroke), radius_px, camera))
         return self.set_selection(mask, mode)
 
     def pick(self, camera: sel.Camera, screen_pos, radius_px: float = 8.0) -> int | None:
         """Index of the front-most drawn point under ``screen_pos``, or None."""
-        uv, depth = sel.project(self.obj.points, camera)
+        uv, depth = self.project(camera)
         return sel.pick(uv, depth, screen_pos, camera, radius_px, eligible=self.selectable())
 
     def select_segment(self, index: int, mode: str = "add") -> int:

@@ -301,8 +301,9 @@ def sample_mesh_points(mesh, num_points: int, seed: int = 0) -> tuple[np.ndarray
     if len(mesh.faces) == 0:
         raise ConfigError("cannot sample points from a mesh without faces")
     points, faces = trimesh.sample.sample_surface(mesh, int(num_points), seed=int(seed))
-    normals = np.asarray(mesh.face_normals, dtype=np.float32)[faces]
-    return points.astype(np.float32), faces.astype(np.int32), normals
+    normals = np.array(mesh.face_normals, dtype=np.float32)[faces]
+    # plain ndarrays (trimesh returns TrackedArray, which hashes itself on every change)
+    return np.array(points, dtype=np.float32), np.array(faces, dtype=np.int32), normals
 
 
 def new_object_parts(
@@ -391,9 +392,8 @@ def face_labels_from_points(
     if labels.size == 0:
         return out
     k = int(labels.max()) + 1
-    votes = np.zeros((num_faces, k), dtype=np.int32)
-    np.add.at(votes, (faces, labels), 1)
-    has = votes.sum(axis=1) > 0
+    votes = np.bincount(faces * k + labels, minlength=num_faces * k).reshape(num_faces, k)
+    has = votes.any(axis=1)
     out[has] = votes[has].argmax(axis=1).astype(np.int16)
     return out
 
@@ -531,7 +531,8 @@ def save_object_parts(ws: Workspace, obj: ObjectParts, event: dict[str, Any] | N
     """Write ``obj`` under ``ws.parts(obj.obj_id)`` atomically and append ``event`` to the event log.
 
     Arrays first, ``manifest.json`` last. ``points.npy`` / ``point_faces.npy`` / ``normals.npy`` are
-    written only when missing (they never change). An existing manifest that is corrupt is not overwritten:
+    written only when the folder lacks them or ``obj.manifest`` has no ``points_sha256`` yet (points never
+    change after the first save). An existing manifest that is corrupt is not overwritten:
     the save raises :class:`DataError` instead. Returns the folder.
     """
     folder = _dir(ws, obj.obj_id)
@@ -544,10 +545,13 @@ def save_object_parts(ws: Workspace, obj: ObjectParts, event: dict[str, Any] | N
     if labels.shape != (obj.num_points,):
         raise ConfigError(f"point_labels: expected ({obj.num_points},), found {labels.shape}")
     obj.point_labels = labels
-    points_sha = sha256_array(np.ascontiguousarray(obj.points, dtype=np.float32))
     folder.mkdir(parents=True, exist_ok=True)
-    if not (folder / "points.npy").is_file() or obj.manifest.get("points_sha256") != points_sha:
-        _write_npy(folder / "points.npy", np.ascontiguousarray(obj.points, dtype=np.float32))
+    points_sha = obj.manifest.get("points_sha256")
+    if points_sha is None or not (folder / "points.npy").is_file():
+        # points never change once written (import_ground_truth drops them to resample)
+        points = np.ascontiguousarray(obj.points, dtype=np.float32)
+        points_sha = sha256_array(points)
+        _write_npy(folder / "points.npy", points)
         if obj.point_faces is not None:
             _write_npy(folder / "point_faces.npy", np.ascontiguousarray(obj.point_faces, dtype=np.int32))
         if obj.normals is not None:
@@ -616,6 +620,18 @@ def read_events(ws: Workspace, obj_id: int) -> list[dict[str, Any]]:
                 break
             raise DataError(path, f"line {i + 1} is not JSON ({exc})") from exc
     return events
+
+
+def read_status(ws: Workspace, obj_id: int) -> tuple[str, float]:
+    """``(status, labelled fraction)`` from the manifest alone (cheap: for object lists); ``("todo", 0)``
+    when never annotated. A corrupt manifest raises :class:`DataError`."""
+    mpath = _dir(ws, obj_id) / MANIFEST
+    if not mpath.is_file():
+        return "todo", 0.0
+    doc = read_manifest(mpath)
+    counts = doc["counts"]
+    total = max(int(counts["points"]), 1)
+    return doc["status"], 1.0 - int(counts["unlabelled"]) / total
 
 
 def list_annotated(ws: Workspace) -> list[int]:
@@ -687,20 +703,10 @@ def import_ground_truth(
         obj.manifest["annotator"] = "ground-truth import"
         if existing is not None:
             obj.manifest["created"] = existing.manifest.get("created", obj.manifest["created"])
-        _replace_points(ws, obj_id)
         save_object_parts(ws, obj, event={"op": "import_gt", "user": "rgtools", "parts": names,
                                           "n_points": obj.num_points})
         done.append(obj_id)
     return done
-
-
-def _replace_points(ws: Workspace, obj_id: int) -> None:
-    """Drop the stored point arrays so a re-import can write new samples (labels follow in the same save)."""
-    folder = _dir(ws, obj_id)
-    for name in ("points.npy", "point_faces.npy", "normals.npy"):
-        p = folder / name
-        if p.is_file():
-            p.unlink()
 
 
 # --------------------------------------------------------------------------------------------------------

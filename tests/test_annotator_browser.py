@@ -3,7 +3,6 @@ save; the saved labels equal what the server-side maths selects. A second tab on
 read-only (edit lock)."""
 
 import shutil
-import time
 
 import numpy as np
 import pytest
@@ -20,7 +19,7 @@ if shutil.which("chromium") is None and not __import__("os").path.exists("/usr/b
     pytest.skip("Debian chromium is not installed", allow_module_level=True)
 
 from annotator.app import AnnotateConfig, AnnotatorApp  # noqa: E402
-from annotator.browser import _camera_or_none, chromium_page, open_app, wait_for  # noqa: E402
+from annotator.browser import chromium_page, open_app, settled_camera, wait_for  # noqa: E402
 from annotator.selection import project  # noqa: E402
 
 
@@ -31,22 +30,6 @@ def app(tmp_path_factory):
     app.start()
     yield app
     app.stop()
-
-
-def settled_camera(state, timeout_s=20.0):
-    """Wait until the app has framed the object and the browser's camera stopped moving."""
-    wait_for(lambda: state.framed, timeout_s, what="the first camera framing")
-    last, stable_since = None, time.monotonic()
-    deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline:
-        cam = _camera_or_none(state)
-        if cam is not None and cam == last:
-            if time.monotonic() - stable_since > 0.6:
-                return cam
-        else:
-            last, stable_since = cam, time.monotonic()
-        time.sleep(0.1)
-    raise TimeoutError("camera did not settle")
 
 
 def test_rect_commit_undo_redo_save(app):

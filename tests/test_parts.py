@@ -256,3 +256,26 @@ def test_cli_errors_are_one_line(tmp_path, capsys):
     assert code == 1 and "--root" in err and len(err.strip().splitlines()) == 1
     code, out, err = run_cli(["parts", "import-gt", "--root", str(tmp_path), "--objects", "1-x"], capsys)
     assert code == 1 and "--objects" in err and len(err.strip().splitlines()) == 1
+
+
+def test_read_status_is_manifest_only(sample_root, ws):
+    assert parts.read_status(ws, 0) == ("todo", 0.0)
+    obj = parts.new_object_parts(sample_root, 0, num_points=400)
+    obj.point_labels[:100] = 1
+    parts.save_object_parts(ws, obj)
+    (ws.parts(0) / "points.npy").unlink()  # not read
+    assert parts.read_status(ws, 0) == ("todo", 0.25)
+
+
+def test_import_ground_truth_of_a_graspnet_root(tiny_graspnet_root, tmp_path):
+    from rgtools import graspnet
+
+    root = tiny_graspnet_root.root
+    ws = Workspace.for_root(root, tmp_path / "ws")
+    assert parts.import_ground_truth(root, ws, num_points=300) == tiny_graspnet_root.obj_ids
+    for obj_id in tiny_graspnet_root.obj_ids:
+        obj = parts.load_object_parts(ws, obj_id)
+        gt_labels, gt_names = graspnet.read_part_ground_truth(root, obj_id)
+        names = [obj.parts[k - 1] if k else None for k in obj.face_labels]
+        assert names == [gt_names[k - 1] if k else None for k in gt_labels]  # same part per face, by name
+        assert obj.status == "auto" and parts.is_usable(obj)
