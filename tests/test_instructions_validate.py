@@ -129,3 +129,13 @@ def test_shipped_files_cover_every_target_with_a_test_split(dataset):
         explicit = [r for r in records if r.style == "explicit" and (r.object_id, r.part) == (object_id, part)]
         assert explicit and {r.split for r in explicit} == {"train", "test"}
     assert all(r.reviewer for r in records)
+
+
+@pytest.mark.parametrize("dataset", ["synthetic", "graspnet"])
+def test_shipped_files_have_no_duplicates_or_ambiguous_texts(dataset):
+    from rgtools.instructions.merge import merge_records
+    from rgtools.instructions.records import read_records_with_lines
+
+    sources = [(p, read_records_with_lines(p)) for p in bundled_instruction_files(dataset)]
+    result = merge_records(sources)
+    assert result.exact_duplicates == [] and result.near_duplicates == [] and result.ambiguous == []

@@ -17,12 +17,18 @@ targets:
       - Is there something with a side loop that I can pour hot cocoa into?
       - What can I heat milk in inside the microwave and then drink from?
       - Which heavy ceramic vessel would keep my tea warm?
+      - Which drinking vessel would you fill with a hot latte for me?
+      - What do I hold by its loop when I sip cocoa by the fire?
+      - Which thick-walled vessel keeps a hot drink warm the longest?
     instructions:
       - I need something to drink my coffee from.
       - Bring me the ceramic vessel I use for my morning tea.
       - Get me something I can pour hot chocolate into and carry by its loop.
       - I'd like a warm drink; hand me what I usually sip it from.
       - Pass me the heavy drinking vessel with a handle on the side.
+      - Pour my morning coffee into the right vessel and bring it over.
+      - Give me the vessel with a loop on the side for my hot tea.
+      - Hand me what I drink steaming cocoa from.
   "0/handle":
     questions:
       - Where should I hold my hot coffee so I don't burn my fingers?
@@ -69,12 +75,18 @@ targets:
       - What would you give me to drink some lemonade from?
       - Which simple drinking vessel has no handle at all?
       - What could I fill with ice and soda?
+      - What should I drink cold juice from at breakfast?
+      - Which light vessel without a loop holds iced water?
+      - What would you fill at the tap so I can have a sip of water?
     instructions:
       - I'm thirsty; bring me something to pour water into.
       - Get me a handleless vessel for my apple juice.
       - Hand me something I can fill with cold milk.
       - Pass me the plain drinking vessel without a handle.
       - I want to share some soda; give me what I can pour it into.
+      - Fill something with cold water for me.
+      - Bring me the light vessel I drink juice from.
+      - Pass me a simple drinking vessel for some iced tea.
   "1/rim":
     questions:
       - Which edge of the handleless drinking vessel touches my lips?
@@ -108,12 +120,18 @@ targets:
       - What can I spread butter on my toast with?
       - Which utensil has a sharp edge for chopping vegetables?
       - What would I use to cut my steak at dinner?
+      - What do I need to cut this sandwich in half?
+      - Which utensil slices a cucumber into rounds?
+      - What should I use to peel and chop a potato?
     instructions:
       - I need to cut an apple into pieces.
       - Bring me something sharp to chop these onions.
       - Give me the kitchen tool for slicing cheese.
       - Hand me the utensil with a single sharp edge.
       - I want to trim the fat off this meat; pass me the right tool.
+      - Give me something to cut the cake into slices.
+      - Hand me the sharp kitchen utensil for the vegetables.
+      - I want to carve the roast chicken; pass me what cuts it.
   "2/handle":
     questions:
       - Where should you hold the slicing utensil so you don't get cut?
@@ -147,12 +165,18 @@ targets:
       - What should I use to trim this piece of ribbon?
       - Which tool has two crossing sharp edges joined at a pivot?
       - What do I need to cut coupons out of the newspaper?
+      - What can I use to trim my paper cut-outs for the school project?
+      - Which tool cuts the price tag off my new shirt?
+      - What would snip a length of string off the skein of yarn?
     instructions:
       - I need to cut some wrapping paper.
       - Bring me the tool for snipping fabric.
       - Hand me what I can use to cut out shapes from cardboard.
       - Give me something to trim the loose threads off my shirt.
       - Pass me the two-bladed cutting tool with finger loops.
+      - Cut this ribbon for the gift, please.
+      - Bring me something to cut the fabric along this line.
+      - Hand me the tool with two blades for snipping paper.
   "3/handle":
     questions:
       - Where do I put my fingers to work the paper-cutting tool?
@@ -186,12 +210,18 @@ targets:
       - What should I use to assemble this flat-pack shelf by hand?
       - Which tool would pry open the lid of a paint pot?
       - What can turn a slotted screw on the door hinge?
+      - What turns the screws that hold the battery lid of the remote shut?
+      - Which hand tool would tighten the loose handle on this drawer?
+      - What should I use to unscrew the cover of the light switch?
     instructions:
       - I need to loosen the screws on this panel.
       - Bring me the hand tool for turning screws.
       - Hand me something to fix the wobbly cabinet hinge.
       - Give me what I need to open the battery cover of this remote.
       - Pass me the tool with a long metal tip for screws.
+      - Tighten the screw on my glasses case with the right tool.
+      - Give me the tool for screwing the shelf bracket to the wall by hand.
+      - Pass me what I twist to turn screws.
   "4/handle":
     questions:
       - Where should I hold the screw-turning tool to twist it?
@@ -225,12 +255,18 @@ targets:
       - What can draw thick lines on a poster?
       - What should I use to sign my name on this package?
       - Which writing tool leaves bold ink that doesn't wash off easily?
+      - What should I use to write the date on this jar lid?
+      - Which writing tool is best for drawing a thick outline on cardboard?
+      - What can I color a sign with in bold ink?
     instructions:
       - I need to write a note on the whiteboard.
       - Give me something to draw a big arrow on this poster.
       - Bring me what I can use to label the moving boxes.
       - Hand me a writing tool with thick ink.
       - I want to color in this sign; pass me what draws bold lines.
+      - Give me something to write my name on this lunch box.
+      - Bring me the thick writing tool for the flip chart.
+      - Hand me what I need to mark the cutting line on this board.
   "5/cap":
     questions:
       - What keeps the ink of the whiteboard writer from drying out?
@@ -264,12 +300,18 @@ targets:
       - Which soft container holds the minty paste for my brush?
       - What helps freshen my breath when I brush in the morning?
       - What should I pack for cleaning my teeth on a trip?
+      - What goes on my brush every night before bed?
+      - Which squeezable container fights cavities?
+      - What should I take to the bathroom to clean my teeth?
     instructions:
       - I want to brush my teeth.
       - Bring me the minty paste for my brush.
       - Hand me the squeezable thing I use at the bathroom sink every morning.
       - Give me what I put on my brush to fight cavities.
       - Pass me the soft container of fluoride paste.
+      - Bring me the minty stuff I squeeze for brushing.
+      - I just ate garlic; give me what I brush my teeth with.
+      - Hand me the tube-shaped container of dental paste.
   "6/cap":
     questions:
       - What do I twist off before squeezing paste onto my brush?
@@ -303,12 +345,18 @@ targets:
       - What do I need to get the oil out of my hair?
       - Which product is for lathering my scalp?
       - What should I bring to the gym for washing my hair after the workout?
+      - Which bottle should I take to the shower for washing my hair?
+      - What makes a rich lather in my hair?
+      - Which product cleans my hair after swimming in the pool?
     instructions:
       - I want to wash my hair.
       - Bring me the hair wash for my shower.
       - Hand me what I lather into my scalp.
       - Give me the bottle of hair cleaning liquid.
       - My hair is greasy; pass me what cleans it.
+      - Bring me something to wash the chlorine out of my hair.
+      - Hand me the bottle I use on my hair in the shower.
+      - Give me the hair-washing liquid.
   "7/cap":
     questions:
       - What do I flip open before pouring hair wash into my palm?
@@ -342,12 +390,18 @@ targets:
       - What can I lather my hands with after using the bathroom?
       - What should I use to clean my dirty hands after gardening?
       - Which liquid makes bubbles when I scrub my hands?
+      - What should I use at the sink after changing the baby?
+      - Which bottle helps me scrub my hands clean after cooking raw meat?
+      - What foams up when I wash my hands?
     instructions:
       - My hands are dirty; bring me something to wash them.
       - Give me the liquid I use at the sink to clean my hands.
       - Hand me what I need to scrub my hands before cooking.
       - I need to wash the germs off my hands.
       - Pass me the bottle of hand-washing liquid.
+      - Bring me something to clean my greasy hands.
+      - Hand me the liquid I wash my hands with before eating.
+      - I touched something dirty; give me what I need at the sink.
   "8/cap":
     questions:
       - What do I open on the hand-washing liquid before using it?
@@ -381,12 +435,18 @@ targets:
       - What should I use to clean the bathroom tiles?
       - Which liquid cuts through the grime on the stove?
       - What can I add to the bucket to mop the floor?
+      - What should I use to wipe down the dirty stovetop?
+      - Which bottle gets rid of grime in the sink?
+      - What can I use to clean the sticky table?
     instructions:
       - I spilled sauce on the counter; bring me something to clean it.
       - Give me the cleaning liquid for the sink.
       - Hand me what I use to remove tough stains.
       - I need something to wash the dirty laundry with.
       - Pass me the bottle of household cleaning liquid.
+      - Bring me the household cleaning liquid for the floor.
+      - Hand me what I need to clean the greasy oven door.
+      - Give me the bottle I clean the kitchen counters with.
   "9/cap":
     questions:
       - What do I unscrew before pouring the household cleaning liquid?
@@ -420,12 +480,18 @@ targets:
       - What can I use to soften my dry skin after a shower?
       - Which container lets me get lotion out with one hand?
       - What should I put on my elbows when they feel rough?
+      - Which bottle gives a dose of lotion when I push it?
+      - What should I put on my hands after the washing-up so they don't dry out?
+      - What can I press on to get moisturizer for my legs?
     instructions:
       - My skin is dry; bring me the lotion I press out.
       - Give me the push-down bottle of moisturizer.
       - Hand me what I use to moisturize my hands.
       - I need some body lotion after my shower.
       - Pass me the bottle you press on top to get cream out.
+      - Bring me the moisturizer I press out of the bottle.
+      - Hand me the lotion for my dry skin.
+      - Give me the bottle you push down on to get cream.
   "10/pump":
     questions:
       - Which part of the lotion bottle do I press down to get some out?
@@ -459,12 +525,18 @@ targets:
       - What should I add to my smoothie to make it creamy and sweet?
       - Which fruit would a monkey love most?
       - What can I slice onto my breakfast cereal?
+      - Which fruit can I eat on the go without washing or cutting it?
+      - What yellow fruit turns brown and sweet when it gets very ripe?
+      - Which soft fruit would make a good snack for a toddler?
     instructions:
       - I want a sweet yellow fruit to eat.
       - Give me something rich in potassium to snack on.
       - Hand me the curved fruit that I peel before eating.
       - Bring me a fruit to mash into my baby's breakfast.
       - Pass me the long yellow fruit for my smoothie.
+      - Give me the fruit I can peel with my hands and eat on a hike.
+      - Bring me the sweet fruit for my breakfast oatmeal.
+      - Hand me the ripe yellow fruit so I can bake with it.
   "11/stem":
     questions:
       - Which end of the curved yellow fruit do I snap to start peeling it?
@@ -498,12 +570,18 @@ targets:
       - What should I use to bore holes in this wooden board?
       - Which battery-powered tool spins a bit really fast?
       - What do I need to hang a heavy picture frame on a concrete wall?
+      - Which tool makes holes for wall anchors?
+      - What can drive long screws into a wooden deck quickly?
+      - Which tool with a trigger should I use to put up the curtain rod?
     instructions:
       - I need to make holes in this plank.
       - Bring me the cordless tool that spins bits.
       - Hand me the electric tool for boring holes.
       - Give me what I need to put up these shelves quickly.
       - Pass me the heavy tool with a trigger and a chargeable battery.
+      - Give me the cordless tool to make a hole in this board.
+      - Bring me the power tool with the trigger and the bit.
+      - Hand me what I need to drive these screws without turning them by hand.
   "12/handle":
     questions:
       - Where do I hold the hole-making tool to pull its trigger?
@@ -563,12 +641,18 @@ targets:
       - What looks like a little four-legged pet that wags its tail?
       - What could a child who wants a pet that fetches sticks play with?
       - Which figurine here looks like a pet you walk on a leash?
+      - Which toy would a child who loves pets that bark want to cuddle?
+      - What figure looks like a pet that chases its tail?
+      - Which toy here could pretend to guard the house and bark?
     instructions:
       - Bring me the toy that looks like a barking pet.
       - Hand my child the figure of a pet that fetches.
       - Give me the plaything shaped like man's best friend.
       - Pass me the little four-legged pet figure with floppy ears.
       - Get the toy that looks like a pet you take for walks.
+      - Give my child the toy that looks like a pet that wags its tail.
+      - Bring me the little figure shaped like a pet that loves bones.
+      - Hand me the toy pet that would fetch a stick.
   "13/legs":
     questions:
       - What does the barking-pet toy stand on?
@@ -615,12 +699,18 @@ targets:
       - Which flat tableware holds my dinner?
       - What should the cookies go on for the guests?
       - Which round flat thing do I eat my pasta from?
+      - What should I put the slice of pizza on?
+      - Which flat piece of tableware goes under my dinner?
+      - What can I set the roast chicken on at the table?
     instructions:
       - Bring me something to put my food on.
       - I want to serve the salad; hand me something flat to put it on.
       - Give me the round tableware for my dinner.
       - Pass me what I eat my breakfast on.
       - Set out the flat ceramic piece for my toast.
+      - Give me something flat to serve the cookies on.
+      - Bring me the ceramic tableware for my steak.
+      - Hand me what I put my dinner on.
   "14/rim":
     questions:
       - Which outer edge of the tableware I eat from can you pinch?
@@ -654,12 +744,18 @@ targets:
       - What could I put out with a warm bowl of broth for a crunchy side?
       - Which box contains the salty biscuits?
       - What is there to munch on that comes in a rectangular carton?
+      - What goes with soup as a crunchy side?
+      - Which box of dry snacks can I open for the party?
+      - What salty snack could I put cheese on?
     instructions:
       - I want a crunchy snack.
       - Bring me the box of salty baked snacks.
       - Hand me something crisp to eat with my cheese.
       - Give me the cardboard carton of biscuits.
       - Pass me the snack box for the picnic.
+      - Bring me the salty snacks in the cardboard box.
+      - Give me something crunchy to eat with my cheese.
+      - Hand me the box of baked snacks for my lunch bag.
   "16":  # soup can
     questions:
       - What could I heat up for a quick warm lunch?
@@ -667,12 +763,18 @@ targets:
       - What should I open for a warm tomato meal on a cold day?
       - Which pantry item needs an opener before I eat it?
       - What can I pour into a pot to make a fast dinner?
+      - What could I heat in a saucepan for a warm tomato meal?
+      - Which pantry item holds a tomato meal I just need to heat?
+      - Which pantry item would give me a hot tomato lunch in five minutes?
     instructions:
       - I want something warm and savory for lunch.
       - Bring me the metal container of ready-made food.
       - Hand me something I can heat on the stove and eat with a spoon.
       - Give me the sealed metal cylinder from the pantry.
       - Pass me the metal container of tomato broth.
+      - Bring me the tomato meal in a metal container from the pantry.
+      - Give me something I can warm up in a pot for dinner.
+      - Hand me the tomato meal I only need to heat up.
   "17":  # ball
     questions:
       - What can I throw for the kids to catch?
@@ -680,12 +782,18 @@ targets:
       - What can I play catch with in the garden?
       - Which small rubber sphere would be fun to bounce against a wall?
       - What should I bring to the court to play a racquet game?
+      - What can the dog chase in the garden?
+      - Which round toy could I toss to my friend?
+      - What bounces high when you throw it at the floor?
     instructions:
       - I want to play catch.
       - Bring me something round that bounces.
       - Hand me the rubber sphere for the game.
       - Give me something to throw against the wall.
       - Pass me the round toy I can roll across the floor.
+      - Toss me something round to play catch.
+      - Give me the rubber toy that bounces.
+      - Bring me the small round toy for the game.
   "18":  # peach
     questions:
       - Which fruit has fuzzy skin and a big pit?
@@ -693,12 +801,18 @@ targets:
       - Which fuzzy-skinned fruit here would be good in a cobbler?
       - What fuzzy round fruit is sweet in summer?
       - Which fruit has velvety skin and a hard stone in the middle?
+      - Which fruit has velvety skin and sweet juice?
+      - What fuzzy fruit could I grill for dessert?
+      - Which fruit has a hard stone and soft, fuzzy skin?
     instructions:
       - I want a juicy fruit with fuzzy skin.
       - Bring me the soft stone fruit.
       - Hand me the velvety fruit for my yogurt.
       - Give me a sweet summer fruit with a pit.
       - Pass me the fuzzy fruit so I can slice it.
+      - Bring me the fuzzy fruit for the smoothie.
+      - Give me the velvety stone fruit.
+      - Hand me the soft fruit with fuzzy skin.
   "19":  # pear
     questions:
       - Which fruit is narrow at the top and round at the bottom?
@@ -706,12 +820,18 @@ targets:
       - Which bell-shaped fruit is picked in autumn?
       - What fruit would go well sliced with blue cheese?
       - Which juicy fruit has a teardrop shape?
+      - Which fruit has a long neck and a wide round bottom?
+      - What green fruit would be good poached in wine?
+      - Which fruit is sweet, juicy and shaped like a teardrop?
     instructions:
       - I want a crisp, teardrop-shaped fruit.
       - Bring me the green fruit with a narrow top.
       - Hand me the bell-shaped fruit for my salad.
       - Give me the fruit with grainy, juicy flesh.
       - Pass me the fruit that is wide at the bottom and narrow at the top.
+      - Bring me the teardrop-shaped fruit.
+      - Give me the green fruit that is narrow at the top.
+      - Hand me the grainy, juicy fruit for my salad.
   "20":  # orange
     questions:
       - Which fruit can I squeeze for fresh juice at breakfast?
@@ -719,12 +839,18 @@ targets:
       - What should I eat to get some vitamin C?
       - Which round fruit splits into segments?
       - What fruit has a dimpled peel and a tangy taste?
+      - Which citrus fruit can I peel by hand for a snack?
+      - What fruit would make my breakfast juice?
+      - Which fruit has a thick dimpled peel and sweet segments?
     instructions:
       - I want to make fresh juice for breakfast.
       - Bring me the citrus fruit.
       - Hand me a fruit I can peel and split into segments.
       - Give me something with lots of vitamin C.
       - Pass me the round fruit with a dimpled peel.
+      - Bring me a citrus fruit for juice.
+      - Give me the round citrus fruit with a dimpled peel.
+      - Hand me the fruit I can peel and share in segments.
   "21":  # strawberry
     questions:
       - Which small red fruit has seeds on the outside?
@@ -732,12 +858,18 @@ targets:
       - Which berry is heart-shaped and sweet?
       - Which red berry should I dip in melted chocolate?
       - Which fruit has a green leafy top and red skin?
+      - Which small red berry goes well on top of a cake?
+      - What fruit has tiny seeds on its red skin?
+      - Which berry has a green leafy cap?
     instructions:
       - I want a sweet red berry.
       - Bring me the fruit with seeds on its skin.
       - Hand me the little red berry to put on top of my cake.
       - Give me the little heart-shaped fruit.
       - Pass me a red berry to dip in chocolate.
+      - Bring me the red berry for my dessert.
+      - Give me the sweet red fruit with a leafy green top.
+      - Hand me the little red berry.
   "22":  # tape
     questions:
       - What can I use to seal this cardboard package?
@@ -745,12 +877,18 @@ targets:
       - Which roll can fix a torn page?
       - What can I wrap around the parcel to keep it closed?
       - What sticky roll should I use to wrap the gift?
+      - What sticky roll would close this cardboard package?
+      - What can I use to hang a drawing on the fridge?
+      - What should I use to fix the torn page of this book?
     instructions:
       - I need to seal this package shut.
       - Bring me the sticky roll.
       - Hand me something to stick this note to the door.
       - Give me what I need to mend the ripped paper.
       - Pass me the adhesive roll for the gift wrapping.
+      - Bring me the sticky roll for the package.
+      - Give me something to stick the poster to the wall.
+      - Hand me the roll of sticky strip.
   "23":  # computer mouse
     questions:
       - What do I use to move the cursor on my screen?
@@ -758,9 +896,15 @@ targets:
       - What do I need to scroll through this web page?
       - Which gadget fits under my palm at the desk and has a scroll wheel?
       - What should I plug into the laptop for easier pointing?
+      - What do I move on the desk to control the cursor?
+      - Which device has buttons for clicking and a wheel for scrolling?
+      - What can I use to drag a file on the computer?
     instructions:
       - I need to click on this icon.
       - Bring me the device that moves the pointer.
       - Hand me the gadget with the scroll wheel.
       - Give me what I use to select text on the computer.
       - Pass me the palm-sized device for my laptop.
+      - Bring me the device I point and click with.
+      - Give me the computer gadget with a scroll wheel.
+      - Hand me the device to move the pointer on my screen.
