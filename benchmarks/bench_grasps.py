@@ -105,11 +105,105 @@ def top_down_grasps(n: int, rng: np.random.Generator) -> np.ndarray:
     return grasps
 
 
+def memory_scene_rows(num_points: int, rng: np.random.Generator, repeat: int) -> list[tuple[str, ...]]:
+    """``scene_grasps`` on one in-memory label streamed as 9 objects (poses and collisions differ)."""
+    rows: list[tuple[str, ...]] = []
+    label = make_label(num_points, rng)
+    poses = [random_pose(rng) for _ in range(9)]
+    collisions = [rng.random(label.scores.shape, dtype=np.float32) < 0.3 for _ in range(9)]
+    label_bytes = label.points.nbytes + label.offsets.nbytes + label.scores.nbytes + collisions[0].nbytes
+    candidates = 9 * label.scores.size
+
+    def objects():
+        for i in range(9):
+            yield i, label, poses[i], collisions[i]
+
+    def run_scene():
+        return G.scene_grasps(objects(), fric_coef_thresh=0.4, return_label_index=True)
+
+    tracemalloc.start()  # a separate run for memory: tracemalloc slows allocation a little
+    group, index = run_scene()
+    _, peak = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    num, out_bytes = len(group), group.array.nbytes + index.nbytes
+    del group, index
+    t = timed(run_scene, repeat)
+    name = f"scene_grasps, 9 × {num_points:,} points ({candidates / 1e6:.0f}M candidates → {num / 1e6:.1f}M)"
+    rows.append((name, *t.cells("s"), "≤ 4 s"))
+    rows.append(
+        (
+            "  memory growth during the call (tracemalloc peak)",
+            f"{peak / 2**20:,.0f} MiB",
+            "",
+            "",
+            f"output {out_bytes / 2**20:,.0f} MiB (grasps + label index); one object's labels {label_bytes / 2**20:,.0f} MiB",
+        )
+    )
+
+    return rows
+
+
+def disk_scene_rows(num_points: int, rng: np.random.Generator) -> list[tuple[str, ...]]:
+    """``load_scene_grasps`` end to end on a temporary root (compressed npz labels, 9 objects)."""
+    import tempfile
+    from pathlib import Path
+
+    from rgtools import graspnet
+
+    with tempfile.TemporaryDirectory(prefix="bench_grasps_") as tmp:
+        root = Path(tmp) / "root"
+        obj_ids = list(range(9))
+        label_bytes = 0
+        collisions = []
+        for obj_id in obj_ids:
+            label = make_label(num_points, rng)
+            collision = rng.random(label.scores.shape, dtype=np.float32) < 0.3
+            graspnet.write_grasp_label(
+                root, obj_id, label.points, label.offsets, label.scores, collision, compress_level=1
+            )
+            label_bytes = label.points.nbytes + label.offsets.nbytes + label.scores.nbytes + collision.nbytes
+            collisions.append(rng.random(label.scores.shape, dtype=np.float32) < 0.3)
+            del label, collision
+        graspnet.write_collision_labels(root, 0, collisions, compress_level=1)
+        del collisions
+        graspnet.write_object_id_list(graspnet.object_id_list_path(root, 0), obj_ids)
+        poses = np.stack([random_pose(rng) for _ in obj_ids])
+        graspnet.write_annotation(graspnet.frame_path(root, 0, "kinect", "annotations", 0), obj_ids, poses)
+
+        def run():
+            return G.load_scene_grasps(root, 0, "kinect", 0, fric_coef_thresh=0.4, return_label_index=True)
+
+        tracemalloc.start()
+        group, index = run()
+        _, peak = tracemalloc.get_traced_memory()
+        tracemalloc.stop()
+        num, out_bytes = len(group), group.array.nbytes + index.nbytes
+        del group, index
+        t = timed(run, 1)
+    name = f"load_scene_grasps from disk, 9 × {num_points:,} points (→ {num / 1e6:.2f}M)"
+    return [
+        (name, *t.cells("s"), "-"),
+        (
+            "  memory growth during the call (tracemalloc peak)",
+            f"{peak / 2**20:,.0f} MiB",
+            "",
+            "",
+            f"output {out_bytes / 2**20:,.0f} MiB + one object's labels {label_bytes / 2**20:,.0f} MiB",
+        ),
+    ]
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="small sizes (smoke run)")
     parser.add_argument("--repeat", type=int, default=5, help="runs per figure (best and median printed)")
     parser.add_argument("--scene-repeat", type=int, default=2, help="runs of the scene-grasps figure")
+    parser.add_argument(
+        "--disk-points",
+        type=int,
+        default=300,
+        help="grasp points per object of the on-disk load_scene_grasps run (0 skips it)",
+    )
     args = parser.parse_args()
     rng = np.random.default_rng(0)
     n = 10_000 if args.quick else 1_000_000
@@ -142,41 +236,13 @@ def main() -> None:
     t = timed(lambda: G.rect_iou(rects[:, None], rects[None, :]), max(1, args.repeat // 2))
     rows.append(("rect_iou, 1,000 × 1,000 pairs", *t.cells(), "-"))
 
-    # 4. scene grasps of one frame: 9 objects streamed one at a time
-    label = make_label(num_points, rng)
-    poses = [random_pose(rng) for _ in range(9)]
-    collisions = [rng.random(label.scores.shape, dtype=np.float32) < 0.3 for _ in range(9)]
-    label_bytes = label.points.nbytes + label.offsets.nbytes + label.scores.nbytes + collisions[0].nbytes
-    candidates = 9 * label.scores.size
-
-    def objects():
-        for i in range(9):
-            yield i, label, poses[i], collisions[i]
-
-    def run_scene():
-        return G.scene_grasps(objects(), fric_coef_thresh=0.4, return_label_index=True)
-
-    tracemalloc.start()  # a separate run for memory: tracemalloc slows allocation a little
-    group, index = run_scene()
-    _, peak = tracemalloc.get_traced_memory()
-    tracemalloc.stop()
-    num, out_bytes = len(group), group.array.nbytes + index.nbytes
-    del group, index
-    t = timed(run_scene, args.scene_repeat)
-    name = f"scene_grasps, 9 × {num_points:,} points ({candidates / 1e6:.0f}M candidates → {num / 1e6:.1f}M)"
-    rows.append((name, *t.cells("s"), "≤ 4 s"))
-    rows.append(
-        (
-            "  memory growth during the call (tracemalloc peak)",
-            f"{peak / 2**20:,.0f} MiB",
-            "",
-            "",
-            f"output {out_bytes / 2**20:,.0f} MiB (grasps + label index); one object's labels {label_bytes / 2**20:,.0f} MiB",
-        )
-    )
+    # 4. scene grasps of one frame: 9 objects streamed one at a time (in memory, then from disk)
+    rows.extend(memory_scene_rows(num_points, rng, args.scene_repeat))
+    if args.disk_points:
+        rows.extend(disk_scene_rows(10 if args.quick else args.disk_points, rng))
 
     header = ("benchmark", "wall best", "wall median", "CPU best", "target")
-    widths = [max(len(r[i]) for r in [header, *rows[:-1]]) for i in range(5)]
+    widths = [max(len(r[i]) for r in [header, *rows] if not r[0].startswith("  ")) for i in range(5)]
     print(f"rgtools.grasps benchmark (one core, OMP_NUM_THREADS={os.environ['OMP_NUM_THREADS']})")
     print(" | ".join(h.ljust(w) for h, w in zip(header, widths, strict=True)))
     print("-+-".join("-" * w for w in widths))
