@@ -75,24 +75,14 @@ for _module in STAGES:
 
 
 def main(argv: list[str] | None = None) -> None:
-    """Console-script entry point: run the app, turn user errors into one line and exit code 1."""
+    """Console-script entry point: run the app, turn user errors into one line and exit code 1.
+
+    Usage errors (unknown option, missing value) are reported by typer itself in standalone mode.
+    """
     try:
-        app(args=argv, standalone_mode=False)
+        app(args=argv, standalone_mode=True)
     except RgtoolsError as exc:
         if _state["debug"]:
             raise
         err_console.print(f"[bold red]error:[/] {exc}", highlight=False, soft_wrap=True)
         sys.exit(1)
-    except SystemExit:
-        raise
-    except Exception as exc:  # click usage errors and aborts
-        import click
-
-        if isinstance(exc, click.exceptions.ClickException):
-            exc.show()
-            sys.exit(exc.exit_code)
-        if isinstance(exc, click.exceptions.Abort):
-            sys.exit(130)
-        if isinstance(exc, click.exceptions.Exit):
-            sys.exit(exc.exit_code)
-        raise
