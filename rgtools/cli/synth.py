@@ -32,8 +32,8 @@ def _cameras(value: str) -> tuple[str, ...]:
 
 def synth(
     out: Annotated[Path, typer.Option("--out", help="Dataset root to create.")],
-    scenes: Annotated[int, typer.Option("--scenes", help="Number of scenes.")] = 10,
-    frames: Annotated[int, typer.Option("--frames", help="Frames per camera and scene.")] = 12,
+    scenes: Annotated[int, typer.Option("--scenes", help="Number of scenes.")] = 12,
+    frames: Annotated[int, typer.Option("--frames", help="Frames per camera and scene.")] = 16,
     seed: Annotated[int, typer.Option("--seed", help="Seed of every random choice.")] = 0,
     objects: Annotated[str | None, typer.Option(
         "--objects", help="Glob of your meshes (metres, watertight; object-level, no parts). "

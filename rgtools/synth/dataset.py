@@ -54,9 +54,9 @@ class SynthConfig:
 
     out: Path
     """Dataset root to create (must not exist or be empty, unless ``overwrite``)."""
-    scenes: int = 10
+    scenes: int = 12
     """Number of scenes (``scene_0000`` ...)."""
-    frames: int = 12
+    frames: int = 16
     """Frames per camera and scene (GraspNet-1Billion has 256)."""
     seed: int = 0
     """Seed of every random draw (object sizes and colours, grasp points, layouts, cameras)."""
