@@ -267,6 +267,8 @@ def export(config: ExportConfig, source: FrameSource | None = None) -> dict[str,
     jobs = [ShardJob(plan, config.out, source, settings, catalog, by_split[plan.split],
                      config.overwrite).with_fingerprint() for plan in plans]
     config.out.mkdir(parents=True, exist_ok=True)
+    # The manifest exists only while every shard it lists is complete: drop it until this run ends.
+    (config.out / MANIFEST).unlink(missing_ok=True)
     fileio.write_json(config.out / "config.json", config.to_json())
 
     records: list[dict] = []
