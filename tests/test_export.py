@@ -406,6 +406,13 @@ def test_cli_exports_a_projected_root_losslessly(projected_root, tmp_path):
     assert len(sample["grasps"]) == min(10, int((labels.grasps[:, 0] > 0).sum()))
     np.testing.assert_allclose(sample["meta"]["K"], g.read_camK(g.camera_file(root, 0, "kinect", "camK")))
     assert sample["meta"]["obj_ids"] == [0, 2] and len(sample["meta"]["object_poses"]) == 2
+    stamp = (out / "train-000000.tar").stat().st_mtime_ns
+    again = CliRunner().invoke(app, ["export", "--root", str(root), "--out", str(out), "--instructions",
+                                     str(instructions), "--executor", "process", "--workers", "2", "--rgb-format",
+                                     "png", "--max-grasps", "10", "--frames-per-shard", "4", "--json"])
+    assert again.exit_code == 0, again.output
+    assert json.loads(again.output) == manifest["counts"]
+    assert (out / "train-000000.tar").stat().st_mtime_ns == stamp  # resumed: nothing rewritten
 
 
 def test_frames_without_part_labels_are_reported(projected_root, tmp_path):
