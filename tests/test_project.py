@@ -480,3 +480,35 @@ def test_bad_frame_in_a_worker_is_a_one_line_error(mini_root, tmp_path):
     with pytest.raises(RgtoolsError, match="label/0001.png"):
         project.run_project(cfg)
     assert not (cfg.workspace / "frames/scene_0000/kinect/0001.npz").exists()
+
+
+def test_6d_grasp_parts_follow_the_grasp_centre():
+    """assign + scene grasps: each 6D grasp's part is the part of the annotation point nearest to its centre
+    t + R·[depth, 0, 0], recomputed here from the 17 columns by brute force."""
+    from rgtools import assign as assign_mod
+    from rgtools import grasps as grasps_mod
+
+    model = two_box_model()
+    rng = np.random.default_rng(3)
+    points = np.array([[-0.01, 0.0, -HALF_Z], [0.005, 0.01, -HALF_Z], [0.03, -0.02, HALF_Z]], np.float32)
+    shape = (3, grasps_mod.NUM_VIEWS, grasps_mod.NUM_ANGLES, grasps_mod.NUM_DEPTHS)
+    offsets = np.empty((*shape, 3), np.float32)
+    offsets[..., 0] = grasps_mod.ANGLES[None, None, :, None]
+    offsets[..., 1] = grasps_mod.DEPTHS
+    offsets[..., 2] = 0.03
+    scores = np.where(rng.random(shape) < 0.1, 0.2, -1.0).astype(np.float32)
+    label = SimpleNamespace(points=points, offsets=offsets, scores=scores)
+    a = assign_mod.assign_object(0, model.parts, model.points, model.point_labels, points, shape,
+                                 -grasps_mod.generate_views(), grasps_mod.DEPTHS, 0.005)
+    pose = POSE.copy()
+    pose[:3, :3] = trimesh.transformations.rotation_matrix(0.7, (0.3, 1, 0.2))[:3, :3]
+    g, parts = project.scene_part_grasps([0], pose[None], {0: label}, {0: a})
+    assert len(g) == int((scores > 0).sum()) > 1000
+    rot = g[:, grasps_mod.ROTATION].reshape(-1, 3, 3).astype(np.float64)
+    centres_cam = g[:, grasps_mod.TRANSLATION] + rot[:, :, 0] * g[:, grasps_mod.DEPTH, None]
+    centres = (centres_cam - pose[:3, 3]) @ pose[:3, :3]
+    nearest = np.concatenate([np.linalg.norm(c[:, None, :] - model.points[None], axis=2).argmin(axis=1)
+                              for c in np.array_split(centres, max(1, len(centres) // 256))])
+    expected = model.point_labels[nearest]
+    np.testing.assert_array_equal(parts, expected)
+    assert set(parts.tolist()) == {1, 2}
