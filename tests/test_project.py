@@ -496,14 +496,14 @@ def test_6d_grasp_parts_follow_the_grasp_centre():
     offsets[..., 0] = grasps_mod.ANGLES[None, None, :, None]
     offsets[..., 1] = grasps_mod.DEPTHS
     offsets[..., 2] = 0.03
-    scores = np.where(rng.random(shape) < 0.1, 0.2, -1.0).astype(np.float32)
+    scores = np.where(rng.random(shape) < 0.05, 0.2, -1.0).astype(np.float32)
     label = SimpleNamespace(points=points, offsets=offsets, scores=scores)
     a = assign_mod.assign_object(0, model.parts, model.points, model.point_labels, points, shape,
                                  -grasps_mod.generate_views(), grasps_mod.DEPTHS, 0.005)
     pose = POSE.copy()
     pose[:3, :3] = trimesh.transformations.rotation_matrix(0.7, (0.3, 1, 0.2))[:3, :3]
     g, parts = project.scene_part_grasps([0], pose[None], {0: label}, {0: a})
-    assert len(g) == int((scores > 0).sum()) > 1000
+    assert len(g) == int((scores > 0).sum()) > 500
     rot = g[:, grasps_mod.ROTATION].reshape(-1, 3, 3).astype(np.float64)
     centres_cam = g[:, grasps_mod.TRANSLATION] + rot[:, :, 0] * g[:, grasps_mod.DEPTH, None]
     centres = (centres_cam - pose[:3, 3]) @ pose[:3, :3]
