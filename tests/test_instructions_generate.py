@@ -101,6 +101,8 @@ def test_generate_writes_drafts_and_replays_from_cache(tmp_path):
         assert body["response_format"]["type"] == "json_schema"
         assert body["seed"] == 0 and "temperature" in body
         assert "Target: mug" in body["messages"][1]["content"]
+        saved = json.loads((tmp_path / "drafts.config.json").read_text())
+        assert saved["model"] == "test-model" and saved["prompt_ref"] == "instructions@1" and "api_key" not in saved
         # Re-run: nothing is requested and the output is byte-identical.
         again = generate_instructions(cfg)
         assert again.requests == 0 and again.cached == 2

@@ -232,6 +232,21 @@ class GenerateConfig:
             raise ConfigError("--model: a model name is required")
 
     @property
+    def config_path(self) -> Path:
+        """Where the run's configuration is saved: ``<out>.config.json``."""
+        return self.out.with_name(self.out.name.removesuffix(".jsonl").removesuffix(".json") + ".config.json")
+
+    def to_json(self, prompt: PromptTemplate) -> dict:
+        """The configuration as saved beside the output (API key left out), with versions."""
+        from rgtools import __version__
+
+        doc = {k: (str(v) if isinstance(v, Path) else list(v) if isinstance(v, tuple) else v)
+               for k, v in self.__dict__.items() if k != "api_key"}
+        doc.update(cache=str(self.cache_path), prompt_ref=prompt.ref, prompt_sha256=prompt.sha256,
+                   params=self.params(prompt), rgtools_version=__version__)
+        return doc
+
+    @property
     def cache_path(self) -> Path:
         return self.cache or self.out.with_name(self.out.name.removesuffix(".jsonl") + ".cache.jsonl")
 
@@ -322,6 +337,7 @@ def generate_instructions(cfg: GenerateConfig, chat: ChatFn | None = None) -> Ge
     unique = {r.id: r for r in result.records}
     result.records = sorted(unique.values(), key=lambda r: r.id)
     write_records(cfg.out, result.records)
+    write_json(cfg.config_path, cfg.to_json(prompt))
     log.info("wrote %d draft records for %d targets to %s (%d requests, %d cached)", len(result.records),
              len(wanted), cfg.out, result.requests, result.cached)
     return result
@@ -352,6 +368,7 @@ def generate_descriptions(cfg: GenerateConfig, chat: ChatFn | None = None) -> di
             continue
         out[str(object_id)] = exchange.answer
     write_json(cfg.out, out)
+    write_json(cfg.config_path, cfg.to_json(prompt))
     if failures:
         raise RgtoolsError(f"{len(failures)} objects got no valid description: {'; '.join(failures)}")
     return out

@@ -179,7 +179,8 @@ def validate_files(paths: Sequence[str | Path], catalog_path: str | Path | None 
     return report
 
 
-def check_known_targets(sources, catalog_path: str | Path | None = None) -> None:
+def check_known_targets(sources: Sequence[tuple[Path, list[tuple[int, InstructionRecord]]]],
+                        catalog_path: str | Path | None = None) -> None:
     """Raise a ``file:line`` :class:`DataError` for the first record of an unknown object or part."""
     loaded: dict[str, DatasetTargets] = {}
     for path, rows in sources:
