@@ -411,7 +411,7 @@ def test_cli_exports_a_projected_root_losslessly(projected_root, tmp_path):
                                      str(instructions), "--executor", "process", "--workers", "2", "--rgb-format",
                                      "png", "--max-grasps", "10", "--frames-per-shard", "4", "--json"])
     assert again.exit_code == 0, again.output
-    assert json.loads(again.output) == manifest["counts"]
+    assert json.loads(again.stdout) == manifest["counts"]
     assert (out / "train-000000.tar").stat().st_mtime_ns == stamp  # resumed: nothing rewritten
 
 
