@@ -504,11 +504,12 @@ def test_6d_grasp_parts_follow_the_grasp_centre():
     pose[:3, :3] = trimesh.transformations.rotation_matrix(0.7, (0.3, 1, 0.2))[:3, :3]
     g, parts = project.scene_part_grasps([0], pose[None], {0: label}, {0: a})
     assert len(g) == int((scores > 0).sum()) > 500
+    sample = rng.choice(len(g), 400, replace=False)  # the brute force below is O(grasps × points)
+    g, parts = g[sample], parts[sample]
     rot = g[:, grasps_mod.ROTATION].reshape(-1, 3, 3).astype(np.float64)
     centres_cam = g[:, grasps_mod.TRANSLATION] + rot[:, :, 0] * g[:, grasps_mod.DEPTH, None]
     centres = (centres_cam - pose[:3, 3]) @ pose[:3, :3]
-    nearest = np.concatenate([np.linalg.norm(c[:, None, :] - model.points[None], axis=2).argmin(axis=1)
-                              for c in np.array_split(centres, max(1, len(centres) // 256))])
+    nearest = np.linalg.norm(centres[:, None, :] - model.points[None], axis=2).argmin(axis=1)
     expected = model.point_labels[nearest]
     np.testing.assert_array_equal(parts, expected)
     assert set(parts.tolist()) == {1, 2}
