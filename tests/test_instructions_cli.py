@@ -84,8 +84,19 @@ def test_generate_without_endpoint_is_one_line(tmp_path, capsys):
     assert len(err.strip().splitlines()) == 1
 
 
-@pytest.mark.parametrize("command", ["generate", "describe", "assemble", "merge", "validate"])
+@pytest.mark.parametrize("command", ["generate", "describe", "assemble", "merge", "review", "validate"])
 def test_help_has_examples(command, capsys):
     assert run(["instructions", command, "--help"]) == 0
     out = capsys.readouterr().out
     assert "Examples" in out and f"rgtools instructions {command}" in out
+
+
+def test_review_command(tmp_path, capsys):
+    drafts = tmp_path / "drafts.jsonl"
+    write_records(drafts, [InstructionRecord.create("synthetic", 2, None, "instruction", "implicit", t)
+                           for t in ("Hand me the kitchen-knife.", "Bring me something sharp for the bread.")])
+    out = tmp_path / "ann.jsonl"
+    assert run(["-q", "instructions", "review", str(drafts), "--reviewer", "ann", "--approve-valid",
+                "-o", str(out)]) == 0
+    assert "1 approved, 1 rejected, 0 left as drafts" in capsys.readouterr().out
+    assert run(["-q", "instructions", "review", str(drafts), "--reviewer", "", "-o", str(out)]) == 1

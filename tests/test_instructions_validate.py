@@ -139,3 +139,23 @@ def test_shipped_files_have_no_duplicates_or_ambiguous_texts(dataset):
     sources = [(p, read_records_with_lines(p)) for p in bundled_instruction_files(dataset)]
     result = merge_records(sources)
     assert result.exact_duplicates == [] and result.near_duplicates == [] and result.ambiguous == []
+
+
+def test_auto_review_rejects_leaks_and_approves_the_rest(tmp_path):
+    from rgtools.instructions import read_records
+    from rgtools.instructions.validate import ReviewConfig, auto_review
+
+    drafts = tmp_path / "drafts.jsonl"
+    good = rec("I need something to drink my coffee from.", status="draft", reviewer="")
+    leak = rec("Bring me the coffee mug.", status="draft", reviewer="", note="model=m")
+    write_records(drafts, [good, leak])
+    kept = auto_review(ReviewConfig(drafts=drafts, out=tmp_path / "a.jsonl", reviewer="auto",
+                                    time="2026-12-14T00:00:00+00:00"))
+    assert {r.text: r.status for r in kept} == {good.text: "draft", leak.text: "rejected"}
+    rejected = next(r for r in kept if r.status == "rejected")
+    assert rejected.note.startswith("model=m; auto-rejected: implicit instruction names its target")
+    assert rejected.reviewer == "auto"
+    approved = auto_review(ReviewConfig(drafts=drafts, out=tmp_path / "b.jsonl", reviewer="auto",
+                                        approve_valid=True, time="2026-12-14T00:00:00+00:00"))
+    assert sorted(r.status for r in approved) == ["approved", "rejected"]
+    assert read_records(tmp_path / "b.jsonl") == approved

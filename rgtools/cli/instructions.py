@@ -69,6 +69,14 @@ def register(app: typer.Typer) -> None:
             "rgtools instructions merge reviews/*.jsonl -o merged.jsonl --drop-near-duplicates",
         ))(merge)
     group.command(
+        "review",
+        help="First review pass over drafts: reject every record that fails a check (reason in its note) and, "
+        "with --approve-valid, approve the rest; write the result as one reviewer's file for merge.",
+        epilog=examples(
+            "rgtools instructions review drafts/batch1.jsonl --reviewer ann -o reviews/ann.jsonl",
+            "rgtools instructions review drafts/batch1.jsonl --reviewer auto --approve-valid -o reviews/auto.jsonl",
+        ))(review)
+    group.command(
         "validate",
         help="Check instruction files: known targets, no name leaks in implicit texts, names in explicit ones, "
         "coverage (>= 5 approved implicit questions and instructions per object and part). Exit 1 on errors.",
@@ -183,6 +191,28 @@ def merge(
                f"ambiguous texts {len(result.ambiguous)}")
     for conflict in result.status_conflicts:
         typer.echo(f"conflict: {conflict['id']} -> {conflict['resolved']} ({', '.join(conflict['reviews'])})")
+
+
+def review(
+    drafts: Annotated[Path, typer.Argument(help="Draft records (the output of generate).")],
+    out: Annotated[Path, typer.Option("--out", "-o", help="Review file to write.")],
+    reviewer: Annotated[str, typer.Option("--reviewer", help="Reviewer name recorded with each decision.")],
+    approve_valid: Annotated[bool, typer.Option(
+        "--approve-valid", help="Approve the drafts that pass every check (default: leave them as drafts).")] = False,
+    time: Annotated[str, typer.Option("--time", help="ISO 8601 review time (default: now).")] = "",
+    catalog: CatalogOpt = None,
+    lexicon: Annotated[Path | None, typer.Option(
+        "--lexicon", help="Lexicon JSON (default: manifests/<dataset>/lexicon.json).")] = None,
+) -> None:
+    from collections import Counter
+
+    from rgtools.instructions.validate import ReviewConfig, auto_review
+
+    cfg = ReviewConfig(drafts=drafts, out=out, reviewer=reviewer, approve_valid=approve_valid, time=time,
+                       catalog=catalog, lexicon=lexicon)
+    counts = Counter(r.status for r in auto_review(cfg))
+    typer.echo(f"wrote {out}: {counts['approved']} approved, {counts['rejected']} rejected, "
+               f"{counts['draft']} left as drafts")
 
 
 def validate(

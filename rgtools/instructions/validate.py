@@ -225,3 +225,69 @@ def run_validation(cfg: ValidateConfig) -> ValidationReport:
     if cfg.strict and report.warnings:
         report.errors.extend(Issue(w.path, w.line, f"(strict) {w.message}") for w in report.warnings)
     return report
+
+
+@dataclass(frozen=True)
+class ReviewConfig:
+    """Options of ``rgtools instructions review`` (a first, automatic review pass)."""
+
+    drafts: Path
+    """Draft records (e.g. the output of ``generate``)."""
+    out: Path
+    """The review file to write (one per reviewer; merge combines them)."""
+    reviewer: str
+    """Name recorded as the reviewer of every decision made."""
+    approve_valid: bool = False
+    """Approve the records that pass every check (otherwise they stay drafts for a person to decide)."""
+    time: str = ""
+    """ISO 8601 review time (default: now); fix it for reproducible files."""
+    catalog: Path | None = None
+    """Catalog (default: the bundled one of each record's dataset)."""
+    lexicon: Path | None = None
+    """Lexicon (default: the bundled one of each record's dataset)."""
+
+    def validate(self) -> None:
+        from datetime import datetime
+
+        from rgtools.errors import ConfigError
+
+        if not self.reviewer.strip():
+            raise ConfigError("--reviewer: a reviewer name is required")
+        if Path(self.out).resolve() == Path(self.drafts).resolve():
+            raise ConfigError(f"-o: {self.out} is the drafts file; write the review to a new file")
+        if self.time:
+            try:
+                datetime.fromisoformat(self.time)
+            except ValueError as exc:
+                raise ConfigError(f"--time: expected an ISO 8601 time, found {self.time!r}") from exc
+
+
+def auto_review(cfg: ReviewConfig) -> list[InstructionRecord]:
+    """Reject every draft that fails a check (the reason goes into ``note``), optionally approve the rest.
+
+    Records that already carry a decision are copied unchanged. Returns the records written to ``cfg.out``.
+    """
+    from datetime import UTC, datetime
+
+    from rgtools.instructions.records import write_records
+
+    cfg.validate()
+    time = cfg.time or datetime.now(UTC).isoformat(timespec="seconds")
+    checkers: dict[str, TargetChecker] = {}
+    out = []
+    for _, rec in read_records_with_lines(cfg.drafts):
+        if rec.status != "draft":
+            out.append(rec)
+            continue
+        if rec.dataset not in checkers:
+            checkers[rec.dataset] = TargetChecker(load_targets(rec.dataset, cfg.catalog, cfg.lexicon))
+        errors, _ = check_record(rec.with_(reviewer=cfg.reviewer), checkers[rec.dataset])
+        if errors:
+            note = "; ".join(filter(None, [rec.note, "auto-rejected: " + "; ".join(errors)]))
+            out.append(rec.with_(status="rejected", reviewer=cfg.reviewer, time=time, note=note))
+        elif cfg.approve_valid:
+            out.append(rec.with_(status="approved", reviewer=cfg.reviewer, time=time))
+        else:
+            out.append(rec)
+    write_records(cfg.out, out)
+    return sorted(out, key=lambda r: r.id)
