@@ -304,7 +304,7 @@ def test_grasps_to_rects_key_points_and_filter():
     g = np.concatenate([make_grasps(50, rng, top_down=True), make_grasps(50, rng)])
     K = G.camera_matrix("kinect")
     rects, kept = G.grasps_to_rects(g, K)
-    expected_kept = np.flatnonzero(g[:, 10] > 0.99)
+    expected_kept = np.flatnonzero(g[:, G.ROTATION][:, 6] > 0.99)  # R[2, 0]
     np.testing.assert_array_equal(kept, expected_kept)
     assert rects.dtype == np.float32 and rects.shape == (len(kept), 7)
     sub = g[kept].astype(np.float64)
@@ -338,13 +338,14 @@ def test_rect_round_trip_is_the_grasp_turned_about_its_approach(camera):
     )
     K = np.array([[600.0, 0, 320], [0, 600.0, 240], [0, 0, 1]])  # square pixels: pixel turns are metric
     # put each finger base (the centre key point) on a whole millimetre, the depth the image will show
-    g[:, 15] = np.round((g[:, 15] - 0.02) * 1000) / 1000 + 0.02
-    g[:, 13:15] = rng.uniform(-0.1, 0.1, (n, 2))
+    t = g[:, G.TRANSLATION]  # a view
+    t[:, 2] = np.round((t[:, 2] - 0.02) * 1000) / 1000 + 0.02
+    t[:, :2] = rng.uniform(-0.1, 0.1, (n, 2))
     rects, kept = G.grasps_to_rects(g, K)
     assert len(kept) == n
     depth = np.zeros((480, 640), np.uint16)
     cols, rows = np.round(rects[:, 0]).astype(int), np.round(rects[:, 1]).astype(int)
-    depth[rows, cols] = np.round((g[:, 15] - 0.02) * 1000).astype(np.uint16)
+    depth[rows, cols] = np.round((t[:, 2] - 0.02) * 1000).astype(np.uint16)
     back, kept_back = G.rects_to_grasps(rects, depth, K)
     np.testing.assert_array_equal(kept_back, np.arange(n))
     np.testing.assert_allclose(
@@ -386,7 +387,7 @@ def test_rects_to_grasps_drops_invalid_rects():
 
 
 def brute_force_nms(g: np.ndarray, t_th: float, r_th: float) -> np.ndarray:
-    order = np.argsort(-g[:, 0], kind="stable")
+    order = np.argsort(-g[:, G.SCORE], kind="stable")
     removed = np.zeros(len(g), bool)
     keep = []
     for a, i in enumerate(order):
@@ -395,8 +396,9 @@ def brute_force_nms(g: np.ndarray, t_th: float, r_th: float) -> np.ndarray:
         keep.append(i)
         for b in range(a + 1, len(order)):
             j = order[b]
-            dist = np.linalg.norm(g[i, 13:16].astype(np.float64) - g[j, 13:16])
-            ri, rj = g[i, 4:13].reshape(3, 3).astype(np.float64), g[j, 4:13].reshape(3, 3).astype(np.float64)
+            dist = np.linalg.norm(g[i, G.TRANSLATION].astype(np.float64) - g[j, G.TRANSLATION])
+            ri = g[i, G.ROTATION].reshape(3, 3).astype(np.float64)
+            rj = g[j, G.ROTATION].reshape(3, 3).astype(np.float64)
             angle = np.arccos(np.clip((np.trace(ri @ rj.T) - 1) / 2, -1, 1))
             if dist < t_th and angle < r_th:
                 removed[b] = True
@@ -417,7 +419,7 @@ def test_nms_matches_brute_force(seed):
         kept_grasps, kept = G.nms_grasps(g, t_th, r_th)
         np.testing.assert_array_equal(kept, brute_force_nms(g, t_th, r_th))
         np.testing.assert_array_equal(kept_grasps, g[kept])
-        assert np.all(np.diff(kept_grasps[:, 0]) <= 0)
+        assert np.all(np.diff(kept_grasps[:, G.SCORE]) <= 0)
 
 
 def test_nms_handles_non_finite_and_far_apart_grasps():
@@ -425,7 +427,7 @@ def test_nms_handles_non_finite_and_far_apart_grasps():
     g = make_grasps(60, rng)
     g[:20, G.TRANSLATION] = rng.uniform(0, 0.05, (20, 3))
     g[20:40, G.TRANSLATION] = rng.uniform(1e7, 1e7 + 0.05, (20, 3))  # huge extent: wider cells
-    g[40:45, 13] = np.nan
+    g[40:45, G.TRANSLATION.start] = np.nan
     np.testing.assert_array_equal(G.nms_grasps(g, 0.03, np.pi)[1], brute_force_nms(g, 0.03, np.pi))
 
 
@@ -433,7 +435,7 @@ def test_nms_comparisons_are_strict():
     g = np.zeros((2, 17), np.float32)
     g[:, G.ROTATION] = np.eye(3).ravel()
     g[:, G.SCORE] = [0.9, 0.8]
-    g[1, 13] = 0.25  # exactly representable: |Δt| = 0.25
+    g[1, G.TRANSLATION.start] = 0.25  # exactly representable: |Δt| = 0.25
     assert len(G.nms_grasps(g, 0.25, 0.1)[1]) == 2  # not < 0.25: both kept
     assert len(G.nms_grasps(g, 0.2500001, 0.1)[1]) == 1
     assert len(G.GraspGroup(g).nms(0.3, 1e-9)) == 1  # identical rotations (angle 0 < 1e-9)
@@ -521,6 +523,7 @@ def test_load_scene_grasps_on_a_root(tiny_graspnet_root):
 
 
 def test_grasp_group_accessors_indexing_and_transform():
+    # bare column numbers on purpose: the accessors must follow the documented 17-column layout
     rng = np.random.default_rng(7)
     g = make_grasps(20, rng)
     group = G.GraspGroup(g)

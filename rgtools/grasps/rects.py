@@ -24,12 +24,21 @@ from rgtools.grasps.columns import (
     RECT_HEIGHT,
     RECT_OBJECT_ID,
     RECT_SCORE,
+    ROTATION,
     SCORE,
     TRANSLATION,
     WIDTH,
 )
 
 _EPS = 1e-8
+
+
+def _r(row: int, col: int) -> int:
+    """Column of rotation entry R[row, col] in a 6D grasp row."""
+    return ROTATION.start + 3 * row + col
+
+
+_T = TRANSLATION.start
 
 
 def _grasp_array(grasps: ArrayLike) -> np.ndarray:
@@ -78,7 +87,7 @@ def grasps_to_rects(
     """
     g = _grasp_array(grasps)
     K = camera_matrix(camera, hardcoded_intrinsics)
-    keep = g[:, 10] > approach_thresh  # R[2, 0]
+    keep = g[:, _r(2, 0)] > approach_thresh
     if keep.all():
         kept = np.arange(len(g))
     else:
@@ -97,11 +106,11 @@ _CHUNK = 1 << 13
 
 def _grasps_to_rects_into(rects: np.ndarray, g: np.ndarray, intrinsics: tuple, dtype: type) -> None:
     fx, fy, cx, cy = intrinsics
-    col = g[:, :16].T.astype(dtype)  # (16, n) contiguous copy of the chunk: fast column arithmetic
-    ax, ay, az = col[4], col[7], col[10]  # R[:, 0], approach
-    bx, by, bz = col[5], col[8], col[11]  # R[:, 1], closing
-    hx, hy, hz = col[6], col[9], col[12]  # R[:, 2], height
-    tx, ty, tz = col[13], col[14], col[15]
+    col = g[:, : TRANSLATION.stop].T.astype(dtype)  # (16, n) contiguous copy of the chunk: fast arithmetic
+    ax, ay, az = col[_r(0, 0)], col[_r(1, 0)], col[_r(2, 0)]  # R[:, 0], approach
+    bx, by, bz = col[_r(0, 1)], col[_r(1, 1)], col[_r(2, 1)]  # R[:, 1], closing
+    hx, hy, hz = col[_r(0, 2)], col[_r(1, 2)], col[_r(2, 2)]  # R[:, 2], height
+    tx, ty, tz = col[_T], col[_T + 1], col[_T + 2]
     half_w = col[WIDTH] * dtype(0.5)
     base = dtype(DEPTH_BASE)
     half_h = dtype(GRASP_HEIGHT / 2)
@@ -202,7 +211,7 @@ def rects_to_grasps(
     rot[:, 2, 0] = 1.0
     rot[:, 0, 1], rot[:, 1, 1] = o_x / o_len, o_y / o_len
     rot[:, 0, 2], rot[:, 1, 2] = u_x / u_len, u_y / u_len
-    grasps[:, 4:13] = rot.reshape(-1, 9)
+    grasps[:, ROTATION] = rot.reshape(-1, 9)
     grasps[:, TRANSLATION] = np.stack([c_x, c_y, d], axis=1)
     grasps[:, OBJECT_ID] = r[:, RECT_OBJECT_ID]
     return grasps, kept
