@@ -269,7 +269,8 @@ def test_rect_iou_matches_rasterised_estimate_and_is_symmetric(ra, rb):
     assert iou.shape == (1,)
     assert abs(iou[0] - G.rect_iou(b, a)[0]) < 1e-9
     assert 0 <= iou[0] <= 1
-    expected = rasterised_iou(G.rect_corners(a)[0], G.rect_corners(b)[0])
+    step = min(0.25, min(ra[3], ra[4], rb[3], rb[4]) / 25)  # fine enough for the thinnest rectangle
+    expected = rasterised_iou(G.rect_corners(a)[0], G.rect_corners(b)[0], step)
     assert abs(iou[0] - expected) < 0.03
 
 
