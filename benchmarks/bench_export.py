@@ -114,6 +114,49 @@ def build_root(base: Path, num_scenes: int, num_frames: int, num_objects: int, n
     return root, base / "instructions.jsonl"
 
 
+def timed_shard_job(job):
+    """Run one shard job; also return its CPU seconds in the worker (for the CPU accounting)."""
+    from rgtools.export.writer import run_shard_job
+
+    c0 = time.process_time()
+    record = run_shard_job(job)
+    return record["name"], time.process_time() - c0
+
+
+def cpu_accounting(cfg, workers: int) -> None:
+    """Per-job CPU time in serial and in pool workers, and the pool's start-up cost.
+
+    On a shared machine the wall-clock speed-up depends on the other jobs; the CPU seconds a job needs
+    do not, so these figures show whether the pool loses anything per frame.
+    """
+    from rgtools.export.executors import run_jobs
+    from rgtools.export.pipeline import instruction_table, instructions_by_target, plan_export
+    from rgtools.export.sample import SampleSettings
+    from rgtools.export.writer import ShardJob
+
+    cfg.validate()
+    source, _, _, plans = plan_export(cfg)
+    catalog = source.catalog()
+    table = instruction_table(cfg, source.dataset_name(), catalog)
+    settings = SampleSettings(cfg.rgb_format, cfg.jpeg_quality, cfg.max_grasps, source.dataset_name())
+    jobs = [ShardJob(p, cfg.out, source, settings, catalog, instructions_by_target(table, p.split), True)
+            .with_fingerprint() for p in plans]
+    frames = sum(len(p.frames) for p in plans)
+    for executor in ("serial", "process"):
+        t0 = time.perf_counter()
+        cpu = [c for _, c in run_jobs(timed_shard_job, jobs, executor, workers)]
+        wall = time.perf_counter() - t0
+        print(f"  {executor:7s}: CPU {1000 * sum(cpu) / frames:5.0f} ms/frame summed over jobs, "
+              f"wall {wall:.2f} s (load average {os.getloadavg()[0]:.1f})")
+    t0 = time.perf_counter()
+    list(run_jobs(_noop, list(range(workers)), "process", workers))
+    print(f"  process pool start-up + teardown with {workers} workers: {time.perf_counter() - t0:.2f} s")
+
+
+def _noop(x):
+    return x
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--scenes", type=int, default=2)
@@ -171,6 +214,11 @@ def main() -> None:
             print(f"per-core rate ({label}) {per_core:.2f} frames/s → GraspNet-1Billion ({GRASPNET_FRAMES} frames) "
                   f"on 16 cores: {ideal_h:.2f} h at 100 % efficiency, {ideal_h / min(max(efficiency, 1e-9), 1):.2f} h "
                   f"at the measured {min(efficiency, 1):.0%} (goal ≤ 2 h)")
+
+        print("CPU accounting (same shard jobs):")
+        cpu_accounting(ExportConfig(root=root, out=base / "out-cpu", instructions=[instructions],
+                                    frames_per_shard=args.frames_per_shard, max_grasps=args.max_grasps,
+                                    scenes=f"0-{args.scenes - 1}", test_scenes=str(args.scenes - 1)), args.workers)
 
         import torch
 
