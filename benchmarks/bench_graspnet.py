@@ -101,14 +101,15 @@ def timed(fn, repeat: int = 1) -> tuple[float, object]:
 
 
 def bench_check(root: Path, scenes: tuple[int, ...] | None, deep: bool) -> None:
-    modes = [("fast", {}), ("fast, 1 thread", {"workers": 1}), ("--poses", {"poses": True})]
+    modes = [("fast", {}), ("fast, 2 threads", {"workers": 2}), ("--poses", {"poses": True})]
     if deep:
-        modes += [("--deep", {"deep": True}), ("--deep, 1 thread", {"deep": True, "workers": 1})]
+        modes += [(f"--deep, {min(8, os.cpu_count() or 1)} threads", {"deep": True}),
+                  ("--deep, 1 thread", {"deep": True, "workers": 1})]
     for label, kw in modes:
         cfg = g.CheckConfig(root=root, scenes=scenes, **kw)
         seconds, report = timed(lambda cfg=cfg: g.check_root(cfg), repeat=1 if "deep" in label else 2)
         frames = sum(report.counts["frames"].values())
-        print(f"check {label:16s}: {seconds:7.2f} s for {frames} frames ({1e3 * seconds / max(frames, 1):.2f} ms/frame), "
+        print(f"check {label:18s}: {seconds:7.2f} s for {frames} frames ({1e3 * seconds / max(frames, 1):.2f} ms/frame), "
               f"{len(report.errors)} errors")
 
 
@@ -116,14 +117,14 @@ def bench_load_frame(root: Path, scene_id: int, n: int) -> None:
     frames = g.list_frames(root, scene_id, "kinect")[:n]
     g.load_frame(root, scene_id, "kinect", frames[0])  # warm imports
     seconds, _ = timed(lambda: [g.load_frame(root, scene_id, "kinect", a) for a in frames])
-    print(f"load_frame              : {len(frames) / seconds:7.1f} frames/s ({1e3 * seconds / len(frames):.1f} ms/frame, "
+    print(f"load_frame                : {len(frames) / seconds:7.1f} frames/s ({1e3 * seconds / len(frames):.1f} ms/frame, "
           f"{W}×{H})")
 
 
 def bench_labels(work: Path, num_points: int) -> None:
     rng = np.random.default_rng(1)
     cells = num_points * 300 * 12 * 4
-    print(f"grasp labels            : {num_points} points × 300 × 12 × 4 = {cells / 1e6:.1f}M grasps per object")
+    print(f"grasp labels              : {num_points} points × 300 × 12 × 4 = {cells / 1e6:.1f}M grasps per object")
     arrays = label_arrays(num_points, rng)
     for name, compress, level in [("level 6", True, 6), ("level 1", True, 1), ("stored ", False, 6)]:
         root = work / name.replace(" ", "")
