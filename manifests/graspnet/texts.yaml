@@ -76,12 +76,18 @@ targets:
       - Which part of the long yellow fruit was attached to the bunch?
       - What narrow end of the curved fruit makes a handy grip?
       - "Which part of the peelable yellow fruit should you hold so you don't bruise it?"
+      - Which hard little end of the curved yellow fruit sticks out at the top?
+      - What part of the long yellow fruit do I snap to open the peel?
+      - Which tip of the peelable fruit is woody and dry?
     instructions:
       - Hold the curved yellow fruit by the end that was attached to the bunch.
       - Grab the long yellow fruit by its tough narrow tip.
       - Pick up the peelable fruit by the woody end I snap to open it.
       - Take the bunch-grown yellow fruit by its little top end.
       - Pinch the yellow curved fruit at its stiff end.
+      - Take the curved yellow fruit by the dry woody bit at its top.
+      - Hold the long yellow fruit by the end I snap to peel it.
+      - Pick up the peelable fruit by the hard little top end.
   "5/flesh":  # banana flesh
     questions:
       - Which part of the curved yellow fruit do I actually eat?
@@ -89,12 +95,18 @@ targets:
       - Which section of the peelable fruit would you grip to avoid its ends?
       - What is the thick curved middle of the yellow fruit?
       - Which part of the yellow fruit gets brown spots as it ripens?
+      - Which part of the curved yellow fruit is soft and sweet inside the peel?
+      - "Where would you hold the long yellow fruit so you don't touch its ends?"
+      - Which thick part of the peelable fruit would you slice for cereal?
     instructions:
       - Grab the curved yellow fruit around its middle.
       - Hold the long yellow fruit by its soft thick section.
       - Pick up the peelable fruit by the part I eat.
       - Take the yellow fruit by its curved center, gently.
       - Wrap your gripper around the sweet middle of the curved fruit.
+      - Hold the yellow fruit by the fat part between its two ends.
+      - Pick up the long yellow fruit by the part I slice.
+      - Take the peelable fruit by its sweet inner part.
   "7":  # red mug
     questions:
       - What should I use to drink my hot coffee this morning?
@@ -121,12 +133,18 @@ targets:
       - How would you carry a full, steaming coffee drink without touching the hot sides?
       - What is the safest place to grab the ceramic drinking vessel when it is full of hot tea?
       - Which piece sticks out from the side of the coffee container for my fingers?
+      - Which part of the coffee vessel lets me carry it with one finger hooked through?
+      - Where would you hold my full tea container to avoid touching the hot wall?
+      - What loop on the ceramic drinking vessel should you pinch to lift it?
     instructions:
       - "Grab the coffee vessel by the loop on its side so you don't touch the hot ceramic."
       - Pick up my tea by the curved piece meant for fingers.
       - Hold the hot drink container where I would hook my finger.
       - Lift the steaming coffee by the part that stays cool.
       - Take the ceramic drinking vessel by its side loop.
+      - Hook your gripper through the loop of the coffee vessel.
+      - Grab my tea by the side part that my fingers curl around.
+      - Lift the hot drink container by the loop, not the hot wall.
   "7/rim":  # red mug rim
     questions:
       - Which part of the coffee vessel touches my lips when I sip?
@@ -134,12 +152,18 @@ targets:
       - Which edge of the coffee vessel do I put my mouth on?
       - Where would you pinch the coffee holder from above to lift it?
       - Which circular opening of the hot drink container should you grip from the top?
+      - Which part of the coffee vessel forms the ring around its opening?
+      - Where on the tea container would you grip from above with two fingers?
+      - Which edge of the ceramic drinking vessel do I sip from?
     instructions:
       - Pinch the coffee vessel at the top edge where I drink from.
       - Grab the tea holder by its circular opening from above.
       - Hold the hot drink container at the lip of its opening.
       - Take the ceramic coffee vessel by the edge my mouth touches.
       - Lift my tea by the ring around the opening of its ceramic vessel.
+      - Grab the coffee vessel by the ring around its opening.
+      - Pinch the top edge of my tea container from above.
+      - Hold the hot drink vessel by the edge I drink from.
   "7/body":  # red mug body
     questions:
       - Which part of the coffee vessel holds the hot drink itself?
@@ -147,12 +171,18 @@ targets:
       - What is the widest, main section of the coffee holder with the side loop?
       - Which part of the ceramic tea vessel gets warm when it is full?
       - Where would you grip the coffee container if you ignored its loop?
+      - Which part of the coffee vessel would you squeeze from the sides to lift it?
+      - Where is the round wall of my tea container?
+      - Which part of the hot drink vessel is the widest?
     instructions:
       - Wrap your gripper around the main section of the coffee vessel.
       - Grab the tea container by its warm middle, not by the loop.
       - Hold my hot drink vessel around the part that holds the liquid.
       - Pick up the coffee holder by its cylindrical side wall.
       - Take the ceramic tea vessel around its belly.
+      - Grip the coffee vessel around its round wall.
+      - Hold my tea container by its side, away from the loop.
+      - Lift the hot drink vessel by the wide part below the opening.
   "8":  # power drill
     questions:
       - What can I use to make a hole in the wall for a shelf?
@@ -179,12 +209,18 @@ targets:
       - Where is the pistol grip of the electric hole-making tool?
       - What part of the bit-spinning tool should you grab to aim it?
       - Which part of the battery-powered tool has the trigger?
+      - Which part of the hole-making tool do I squeeze the trigger on?
+      - Where does my hand go on the cordless tool when I use it?
+      - Which grip under the motor of the bit-spinning tool should you hold?
     instructions:
       - Grab the hole-boring tool by its pistol grip.
       - Hold the cordless tool where the trigger is.
       - Pick up the electric hole-making tool by the part my hand wraps around.
       - Take the bit-spinning tool by its grip, finger near the trigger.
       - Hand me the battery-powered tool grip first.
+      - Grip the cordless hole-making tool by its trigger grip.
+      - Hold the bit-spinning tool where my fingers reach the trigger.
+      - Lift the electric hole-boring tool the way I hold it to work.
   "8/chuck":  # power drill chuck
     questions:
       - Which part of the hole-making tool clamps the bit?
@@ -192,12 +228,18 @@ targets:
       - Where does the bit go on the electric hole-boring tool?
       - Which rotating front piece of the bit-spinning tool should you hold to loosen the bit?
       - What part at the tip of the battery-powered tool tightens around the bit?
+      - Which part at the front of the hole-making tool holds the bit tight?
+      - What do I loosen on the cordless tool to swap bits?
+      - Which ringed collar at the tip of the bit-spinning tool turns?
     instructions:
       - Grab the hole-making tool by the clamp at its front.
       - Hold the cordless tool by the part that grips the bit.
       - Take the electric hole-boring tool by the front collar that I twist.
       - Take the bit-spinning tool by its nose where the bit is clamped.
       - Pinch the battery-powered tool at the jaws that hold the bit.
+      - Grab the hole-making tool by the collar that holds the bit.
+      - Hold the cordless tool at its front clamp.
+      - Take the bit-spinning tool by the nose piece I tighten with my hand.
   "8/battery pack":  # power drill battery pack
     questions:
       - Which part of the cordless hole-making tool do I take off to charge?
@@ -205,12 +247,18 @@ targets:
       - Which block at the bottom of the bit-spinning tool goes on the charger?
       - Where is the rechargeable power unit of the cordless tool?
       - Which heavy part under the grip of the hole-making tool can be swapped?
+      - Which block do I slide off the cordless tool to recharge?
+      - What heavy part at the base of the hole-making tool stores the power?
+      - Which part of the bit-spinning tool clicks onto the charger?
     instructions:
       - Grab the cordless hole-making tool by the power block at its base.
       - Hold the electric hole-boring tool by the part that goes on the charger.
       - Take the bit-spinning tool by its rechargeable bottom piece.
       - Pick up the cordless tool by the heavy block under the grip.
       - Pull off the power unit of the hole-making tool so I can charge it.
+      - Hold the cordless tool by the part I slide onto the charger.
+      - Lift the hole-making tool by its power unit at the bottom.
+      - Take the bit-spinning tool by the heavy piece that stores its power.
   "8/body":  # power drill body
     questions:
       - Which part of the hole-making tool houses the motor?
@@ -218,12 +266,18 @@ targets:
       - Which section of the electric hole-boring tool sits between the bit and the grip?
       - What part of the bit-spinning tool has the vents for the motor?
       - Where would you grab the battery-powered tool from above?
+      - Which long housing of the bit-spinning tool lies behind the bit?
+      - Which top part of the electric hole-boring tool gets warm from the motor?
+      - What part of the cordless tool runs along the top, from the front clamp to the back?
     instructions:
       - Grab the hole-making tool by the casing that holds the motor.
       - Hold the cordless tool by its top housing.
       - Take the electric hole-boring tool by the section behind the bit.
       - Pick up the bit-spinning tool by its vented motor case.
       - Lift the battery-powered tool by its upper casing.
+      - Grip the hole-making tool along the top of its housing.
+      - Hold the cordless tool by its motor case, not the grip.
+      - Take the bit-spinning tool by the part between its front clamp and the back.
   "9":  # scissors
     questions:
       - What can I use to cut this sheet of paper in half?
@@ -250,12 +304,18 @@ targets:
       - Where should you hold the ribbon cutter so the sharp edges point away from me?
       - Which rings of the crossing cutting tool are meant for the thumb and fingers?
       - What part of the paper cutter should you grab to hand it over safely?
+      - Which loops of the paper-cutting tool do my thumb and fingers go through?
+      - Where do you squeeze the fabric cutter to close it?
+      - Which plastic part of the ribbon cutter is safe to hold?
     instructions:
       - Grab the paper-cutting tool by its finger loops.
       - Hold the fabric cutter by the rings where the thumb goes.
       - Pick up the two-bladed tool by the plastic loops.
       - Take the ribbon cutter by the part I squeeze with my hand.
       - Hand me the crossing cutting tool by its loops, sharp end away.
+      - Grip the paper-cutting tool by the plastic rings.
+      - Hold the fabric cutter where my fingers slip in.
+      - Pass me the ribbon cutter by the loops, points facing away.
   "9/blade":  # scissors blade
     questions:
       - Which part of the paper-cutting tool actually slices through the sheet?
@@ -263,12 +323,18 @@ targets:
       - Which pointed metal parts of the ribbon cutter should stay closed when you carry it?
       - What parts of the two-handled cutting tool slide past each other to cut?
       - Which end of the paper cutter is dangerous to touch?
+      - Which sharp steel parts of the paper-cutting tool meet when I squeeze?
+      - Which end of the fabric cutter has the two crossing edges?
+      - Which pointed end of the ribbon cutter slices the ribbon?
     instructions:
       - Grab the paper-cutting tool by its closed metal cutting edges.
       - Pinch the fabric cutter by its pointed steel end.
       - Hold the ribbon cutter by the sharp part, keeping it closed.
       - Take the crossing cutting tool by the metal section that cuts.
       - Pick up the two-handled cutter at its pointed tip.
+      - Grab the paper-cutting tool by its closed steel points.
+      - Hold the fabric cutter at the sharp end, keeping it shut.
+      - Pinch the ribbon cutter by the edges that cut.
   "11":  # strawberry
     questions:
       - Which small red fruit has seeds on the outside?
@@ -381,12 +447,18 @@ targets:
       - Where do my fingers go on the chopping utensil?
       - Which end of the sharp kitchen utensil should you pass to me?
       - What part of the steak-cutting tool is made for a firm grip?
+      - Which part of the slicing utensil should my palm wrap around?
+      - Where do you hold the bread-cutting tool so the sharp edge faces away?
+      - Which blunt end of the chopping utensil is meant for holding?
     instructions:
       - Pick up the slicing utensil by the end away from the sharp edge.
       - Hand me the bread cutter by its grip so I can take it safely.
       - Hold the chopping tool where my palm would go.
       - Grab the sharp kitchen utensil at its safe end.
       - "Take the cheese slicer by the part that won't cut you."
+      - Grip the slicing utensil at its blunt end.
+      - Hold the bread-cutting tool where my palm goes, sharp edge down.
+      - Pass me the chopping utensil safe end first.
   "18/blade":  # knife blade
     questions:
       - Which part of the kitchen utensil actually cuts the bread?
@@ -394,12 +466,18 @@ targets:
       - Which part of the chopping utensil should never touch my fingers?
       - What part of the steak-cutting tool would I wipe clean after slicing?
       - Which flat metal part of the kitchen cutter goes through the vegetables?
+      - Which thin steel part of the slicing utensil does the cutting?
+      - What part of the bread-cutting tool would I sharpen?
+      - Which part of the chopping utensil goes through the tomato?
     instructions:
       - Carefully pinch the slicing utensil by its flat cutting part.
       - Grab the chopping tool by the sharp metal section.
       - Hold the bread-slicing utensil by the part that does the cutting.
       - Take the kitchen cutter by its thin steel section.
       - Pick up the cheese-cutting utensil by the metal part, not the grip.
+      - Pinch the slicing utensil by the flat of its cutting edge.
+      - Hold the bread-cutting tool by its steel section, carefully.
+      - Grab the chopping utensil by the part that slices.
   "20":  # red screwdriver
     questions:
       - What do I need to tighten this loose screw?
@@ -426,12 +504,18 @@ targets:
       - What thick part of the tool for screws do you twist by hand?
       - Where should you grab the screw tool so its metal tip points at the screw?
       - Which end of the screw-turning tool is plastic and ridged?
+      - Where does my hand twist the screw-turning tool?
+      - Which chunky part of the tool for screws fits my palm?
+      - What part of the screw tool is the ridged grip?
     instructions:
       - Grab the screw-turning tool by its thick grip.
       - Hold the tool for screws by the part my hand twists.
       - Pick up the screw tool by its ridged plastic end.
       - Take the hinge-fixing tool by the chunky end, not the tip.
       - Hand me the screw-turning tool grip first.
+      - Grip the screw-turning tool by its chunky end.
+      - Hold the tool for screws where I twist it.
+      - Pick up the screw tool by the ridged part, tip pointing down.
   "20/shaft":  # red screwdriver shaft
     questions:
       - Which long metal part of the screw-turning tool goes into the screw head?
@@ -439,12 +523,18 @@ targets:
       - Which part of the screw tool would you pinch to guide the tip straight?
       - What narrow part connects the grip of the screw-turning tool to its tip?
       - Which part of the hinge-fixing tool is the slender metal rod?
+      - Which thin metal part of the screw-turning tool sticks out from the grip?
+      - Where is the steel rod of the screw tool that ends in the tip?
+      - Which slender part of the tool for screws would you pinch near the screw?
     instructions:
       - Grab the screw-turning tool by its long metal rod.
       - Pinch the tool for screws along its thin steel section.
       - Hold the screw tool by the narrow part near the tip.
       - Take the hinge-fixing tool by the metal rod, not the grip.
       - Pick up the screw-turning tool by its slender steel stem.
+      - Pinch the screw-turning tool along its steel rod.
+      - Hold the tool for screws by the metal part between grip and tip.
+      - Grab the screw tool by its thin rod, close to the tip.
   "21":  # racquetball
     questions:
       - What can I throw for the kids to catch?
@@ -490,12 +580,18 @@ targets:
       - Which circular top edge of the juice vessel should you grip when it is empty?
       - Where does water spill over when the handleless vessel is too full?
       - What part of the plain drinking vessel forms its opening?
+      - Which ring at the top of the handleless drinking vessel should you pinch?
+      - What edge of the water vessel do my lips press on?
+      - Where do you grip the juice container from above when it is empty?
     instructions:
       - Pinch the water vessel at the edge of its opening.
       - Grab the handleless drinking vessel by the ring at its top.
       - Hold the juice container by the edge my lips touch.
       - Take the plastic drinking vessel by its upper edge.
       - Lift the empty water holder from its top border.
+      - Pinch the handleless drinking vessel by the ring at its opening.
+      - Take the water vessel from above by the edge of its opening.
+      - Lift the empty juice container from its upper lip.
   "22/body":  # blue cup body
     questions:
       - Where should you wrap your fingers around the handleless drinking vessel?
@@ -503,12 +599,18 @@ targets:
       - What is the tapered side wall of the juice vessel that I hold while drinking?
       - Where would you grip the cold-drink vessel so nothing spills?
       - Which section of the plain drinking vessel sits below the opening?
+      - Which part of the handleless drinking vessel holds my cold water?
+      - Where would you wrap a hand around the juice container?
+      - Which smooth side of the water vessel do I hold while drinking?
     instructions:
       - Grab the handleless water vessel around its side.
       - Hold the juice container by the wall that holds the liquid.
       - Wrap your gripper around the middle of the cold-drink vessel.
       - Pick up the plastic drinking vessel by its sides, not the top.
       - Take the water holder around its lower section.
+      - Grip the handleless drinking vessel around its wall.
+      - Hold the juice container by its tapered side.
+      - Wrap your fingers around the cold-drink vessel below its opening.
   "36":  # dabao wash soap
     questions:
       - What should I use to wash my hands before dinner?
@@ -535,12 +637,18 @@ targets:
       - What is on top of the bottle I wash my hands with?
       - Which small top keeps the hand-cleaning liquid from leaking?
       - Where would you grab the hand-washing bottle from above?
+      - Which part of the hand-washing bottle do I open to refill it?
+      - What closes the top of the hand-cleaning liquid?
+      - Which small top piece of the bottle I wash my hands with should you grab?
     instructions:
       - Grab the hand-washing bottle by the closure on top.
       - Hold the hand-cleaning liquid by its top.
       - Unscrew the top of the bottle I wash my hands with.
       - Take the hand-washing liquid by the small piece that closes it.
       - Pinch the top of the germ-fighting hand wash.
+      - Grab the hand-washing bottle by its small top.
+      - Hold the hand-cleaning liquid by its closure, from above.
+      - Take the hand-washing bottle by the part you open to refill it.
   "36/body":  # dabao wash soap body
     questions:
       - Which part of the hand-washing bottle holds the liquid?
@@ -548,12 +656,18 @@ targets:
       - Which section of the bottle I wash my hands with is the widest?
       - Where should you grip the hand-washing liquid to carry it to the sink?
       - Which part of the hand-cleaning bottle is below its top?
+      - Which part of the hand-washing bottle do I squeeze at the sink?
+      - Where do you hold the hand-cleaning liquid without touching its top?
+      - Which main section of the bottle I wash my hands with has the label?
     instructions:
       - Grab the hand-washing bottle around its middle.
       - Hold the hand-cleaning liquid by the part I squeeze.
       - Pick up the bottle I wash my hands with by its side.
       - Take the germ-fighting hand wash by its main section.
       - Wrap your gripper around the container of hand-washing liquid.
+      - Grip the hand-washing bottle around its label.
+      - Hold the hand-cleaning liquid by the main part, below the top.
+      - Lift the hand-washing bottle by its widest section.
   "37":  # nzskincare mouth rinse
     questions:
       - What should I swish around my mouth after brushing?
@@ -658,12 +772,18 @@ targets:
       - What closes the bottle I clean the counters with?
       - Which top piece of the grease-cutting bottle measures a dose?
       - Where would you grab the floor-cleaning liquid from the top?
+      - Which part of the household cleaning bottle do I twist to open?
+      - What is the child-proof top of the stain remover?
+      - What do I fill with one dose of the laundry liquid before pouring?
     instructions:
       - Grab the household cleaning bottle by its screw-on top.
       - Unscrew the closure of the stain remover.
       - Hold the grease-cutting liquid by the piece that closes it.
       - Take the laundry liquid by its top.
       - Pinch the top of the bottle I mop the floor with.
+      - Grab the household cleaning bottle by its twist-off top.
+      - Hold the stain remover by the child-proof closure.
+      - Pinch the top of the laundry liquid bottle.
   "40/body":  # kispa cleanser body
     questions:
       - Which part of the household cleaning bottle holds the liquid?
@@ -671,12 +791,18 @@ targets:
       - Which section of the grease-cutting bottle has the warning label?
       - Where do I squeeze the counter-cleaning bottle?
       - Which part of the laundry liquid bottle is below its top?
+      - Which part of the household cleaning bottle do you hold when pouring?
+      - Where is the label on the stain remover?
+      - Which part of the grease-cutting bottle is below the closure?
     instructions:
       - Grab the household cleaning bottle around its middle.
       - Hold the stain remover by its main section.
       - Pick up the grease-cutting liquid by its side.
       - Take the floor-cleaning bottle by the part that holds the liquid.
       - Wrap your gripper around the bottle of laundry liquid.
+      - Grip the household cleaning bottle by its sides to pour.
+      - Hold the stain remover around its label.
+      - Pick up the laundry liquid by its main section.
   "41":  # darlie toothpaste
     questions:
       - What do I squeeze onto my brush before brushing my teeth?
@@ -697,12 +823,18 @@ targets:
       - What keeps the fluoride paste from drying out at the opening?
       - Which end piece of the squeezable dental paste container do I unscrew?
       - What little piece should I screw back onto the minty paste container after brushing?
+      - Which screw-on piece sits at the opening of the minty dental paste container?
+      - "What do I put back on the squeezable dental paste so it doesn't dry out?"
+      - Which small end piece of the fluoride paste container twists off?
     instructions:
       - Twist off the closure of the minty dental paste so I can brush.
       - Grab the squeezable dental paste container by its screw-on top.
       - Hold the fluoride paste by the little piece at its opening.
       - Take the minty container by the end you unscrew.
       - Pinch the small closure at the top of the teeth-cleaning paste.
+      - Grab the minty dental paste by the little screw-on piece.
+      - Hold the squeezable dental paste by its closure.
+      - Twist off the small top of the fluoride paste for me.
   "41/body":  # darlie toothpaste body
     questions:
       - Which part of the minty dental paste container do I squeeze?
@@ -710,12 +842,18 @@ targets:
       - "Which section of the teeth-cleaning container gets rolled up when it's nearly empty?"
       - Where should you grab the squeezable dental paste so nothing comes out?
       - Which long, squishy part of the minty container has the flavor printed on it?
+      - Which part of the squeezable dental paste do I press to get paste out?
+      - "Where should you hold the minty container so the paste doesn't squirt out?"
+      - Which flat, soft part of the fluoride paste container gets rolled up?
     instructions:
       - Grab the squeezable dental paste by its soft middle.
       - Hold the fluoride paste container by the part I squeeze.
       - Pick up the minty teeth-cleaning container by its flat section.
       - Take the dental paste container by the squishy part, gently.
       - Hand me the minty paste by its crimped, rolled-up end.
+      - Grip the minty dental paste container by its soft flat part.
+      - Hold the squeezable dental paste gently in the middle.
+      - Pick up the fluoride paste container by the part I squeeze, without squeezing.
   "43":  # baoke marker
     questions:
       - What can I use to write on the whiteboard?
@@ -742,12 +880,18 @@ targets:
       - What should I pull off the poster-drawing tool before writing?
       - Which small piece covers the felt point of the labeling tool?
       - What part of the whiteboard writer protects my shirt from ink stains?
+      - Which piece of the whiteboard writer do I click back on after writing?
+      - What covers the tip of the labeling tool?
+      - Which small top of the thick-ink writing tool stops it from staining my bag?
     instructions:
       - Pull off the cover of the whiteboard writer so I can write.
       - Grab the thick-ink writing tool by the piece that covers its tip.
       - Hold the labeling tool by its snap-on top.
       - Take the poster-drawing tool by the little cover at its end.
       - Pinch the top that keeps the whiteboard writer from drying out.
+      - Grab the whiteboard writer by the cover on its tip.
+      - Hold the labeling tool by the piece I pull off to write.
+      - Pinch the little cover of the thick-ink writing tool.
   "43/body":  # baoke marker body
     questions:
       - Where do I hold the whiteboard writer while drawing?
@@ -755,12 +899,18 @@ targets:
       - Which barrel-shaped part of the thick-ink writing tool do my fingers wrap around?
       - Where should you grab the poster-drawing tool to hand it over?
       - Which long section of the whiteboard writer is below its cover?
+      - Which part of the whiteboard writer do my fingers hold while I write?
+      - Where is the long barrel of the labeling tool?
+      - Which part of the thick-ink writing tool has the ink inside?
     instructions:
       - Grab the whiteboard writer by its barrel.
       - Hold the labeling tool by the long part that holds the ink.
       - Pick up the thick-ink writing tool by its middle.
       - Take the poster-drawing tool by the part my fingers hold while writing.
       - Hand me the whiteboard writer barrel first, cover pointing up.
+      - Grip the whiteboard writer along its barrel.
+      - Hold the labeling tool by the long part, not the cover.
+      - Pick up the thick-ink writing tool by the section my fingers hold.
   "44":  # hosjam toothpaste pump
     questions:
       - What can I press to get paste for my brush without squeezing anything?
@@ -826,12 +976,18 @@ targets:
       - Which part of the dinnerware keeps the sauce from running off?
       - "Where would you hold the round serving ware so you don't touch the food?"
       - Which circular edge of the flat tableware should you grab?
+      - Which raised edge of the flat tableware stops food sliding off?
+      - Where would you pinch the round serving ware to carry it?
+      - Which ring around the dinnerware is farthest from the center?
     instructions:
       - Pinch the flat tableware by its outer edge.
       - Grab the round serving ware at its raised border.
       - Hold the dinnerware by the edge, away from the food.
       - Take the ceramic serving piece by its lip.
       - Lift the tableware I eat from by its circular edge.
+      - Take the flat tableware by the ring around its center.
+      - Lift the round serving ware by its outer ring.
+      - Pinch the dinnerware where the sauce would stop.
   "46/body":  # dish body
     questions:
       - Which part of the flat tableware holds the food?
@@ -839,12 +995,18 @@ targets:
       - Which part of the dinnerware do I put my sandwich on?
       - Which flat base of the serving ware does the cake sit on?
       - Where would you support the round tableware from underneath?
+      - Which flat middle of the tableware does the food sit on?
+      - Where would you slide a gripper under the round serving ware?
+      - Which part of the dinnerware is the widest flat area?
     instructions:
       - Grab the flat tableware by its middle.
       - Hold the round serving ware by the part where the food goes.
       - Take the dinnerware by its flat center.
       - Pick up the ceramic serving piece by its base.
       - Support the tableware I eat from under its center.
+      - Slide under the flat tableware and lift it by its center.
+      - Hold the round serving ware from below its middle.
+      - Take the dinnerware by the area where the food lies.
   "48":  # camel
     questions:
       - Which toy animal has a hump on its back?
