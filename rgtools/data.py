@@ -450,14 +450,25 @@ class ReasoningGraspDataset(_torch_dataset_base()):  # type: ignore[misc]
             cycle += 1
 
     def count(self) -> int | None:
-        """Number of samples one full pass yields (all ranks and workers together), from the export's
-        index; None without an index. Ignores ``instructions_per_target``."""
+        """Samples of one full pass over all ranks and workers, from the export's index (None without one).
+
+        Counts only the shards this dataset reads and applies ``instructions_per_target``; with
+        ``samples_per_epoch`` it is ``samples_per_epoch × world size``.
+        """
+        if self.samples_per_epoch is not None:
+            wds = require("webdataset")
+            return self.samples_per_epoch * wds.utils.pytorch_worker_info()[1]
         if self.folder is None or not (self.folder / "index" / "targets.jsonl").is_file():
             return None
+        from braceexpand import braceexpand
+
+        names = {Path(u).name for url in self.urls for u in braceexpand(url)}
+        with open(self.folder / "index" / "samples.jsonl", encoding="utf-8") as f:
+            keys = {row["key"] for row in map(json.loads, f) if row["shard"] in names}
         total = 0
         with open(self.folder / "index" / "targets.jsonl", encoding="utf-8") as f:
-            for line in f:
-                row = json.loads(line)
-                if row["split"] == self.split:
-                    total += len(self._target_ids({**row, "part_index": 0}))
+            for row in map(json.loads, f):
+                if row["split"] == self.split and row["key"] in keys:
+                    n = len(self._target_ids(row))
+                    total += n if self.instructions_per_target is None else min(n, self.instructions_per_target)
         return total

@@ -198,6 +198,10 @@ def test_explicit_shard_list_without_manifest_needs_instructions(tiny_shards, tm
                                          dataset=tiny_shards.manifest["dataset"], image_size=16))
     keys = {row["key"] for row in _index(tiny_shards, "samples") if row["shard"] == "train-000000.tar"}
     assert samples and {s["key"] for s in samples} == keys
+    inside = ReasoningGraspDataset([tiny_shards.path / "train-000000.tar"], image_size=16)  # beside the index
+    assert inside.count() == len(samples) == sum(1 for _ in inside)
+    one = ReasoningGraspDataset(tiny_shards.path, image_size=16, instructions_per_target=1)
+    assert one.count() == sum(1 for _ in one) == tiny_shards.manifest["counts"]["train"]["targets_with_instructions"]
 
 
 def test_huggingface_datasets_reads_the_shards(tiny_shards):
