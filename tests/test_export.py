@@ -197,8 +197,9 @@ def ray_cluster():
     ray = pytest.importorskip("ray")
     import test_export_support
 
-    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False, object_store_memory=100 * 2**20,
-             _node_ip_address="127.0.0.1")
+    # address="local": a private instance, never another session's cluster on this machine
+    ray.init(address="local", num_cpus=2, include_dashboard=False, log_to_driver=False,
+             object_store_memory=100 * 2**20, _node_ip_address="127.0.0.1")
     ray.cloudpickle.register_pickle_by_value(test_export_support)  # workers cannot import tests/
     yield ray
     ray.shutdown()
