@@ -248,15 +248,15 @@ def _choose_objects(cfg: SynthConfig, ids: list[int], rng: np.random.Generator) 
 
 
 def _scene_task(cfg: SynthConfig, root: Path, scene_id: int) -> tuple[int, float, list[float]]:
+    """Lay out one scene, write its collision labels, then render and write every camera's frames."""
     start = time.perf_counter()
     catalog = cfg.catalog()
-    ids = sorted(catalog.objects)
     rng = np.random.default_rng([cfg.seed, _SCENE_STREAM, scene_id])
-    library = {i: _load_object(cfg, catalog, i, root) for i in ids}
-    chosen = _choose_objects(cfg, ids, rng)
-    layout = scenes.place_objects(chosen, {i: scenes.footprint(library[i].vertices) for i in chosen}, rng)
-    objects = [library[i] for i in layout.obj_ids.tolist()]
-    table_color = np.round(255 * np.clip(rng.uniform([0.45, 0.38, 0.3], [0.75, 0.68, 0.6]), 0, 1)).astype(np.uint8)
+    chosen = _choose_objects(cfg, sorted(catalog.objects), rng)
+    candidates = {i: _load_object(cfg, catalog, i, root) for i in chosen.tolist()}
+    layout = scenes.place_objects(chosen, {i: scenes.footprint(o.vertices) for i, o in candidates.items()}, rng)
+    objects = [candidates[i] for i in layout.obj_ids.tolist()]
+    table_color = np.round(255 * rng.uniform([0.45, 0.38, 0.3], [0.75, 0.68, 0.6])).astype(np.uint8)
 
     labels = [graspnet.read_grasp_label(root, o.obj_id, mmap=False) for o in objects]
     clouds = [antipodal.collision_cloud(o.vertices, o.faces, np.random.default_rng([cfg.seed, _CLOUD_STREAM, o.obj_id]))
@@ -269,46 +269,55 @@ def _scene_task(cfg: SynthConfig, root: Path, scene_id: int) -> tuple[int, float
               for o, P in zip(objects, layout.poses, strict=True)]
     renderer = SceneRenderer(meshes, layout.obj_ids, [o.face_colors for o in objects], table_color,
                              nthreads=_nthreads(cfg))
-    names = [f"{o.obj_id:03d}.ply" for o in objects]
-    paths = [f"models/{o.obj_id:03d}/nontextured.ply" for o in objects]
     render_seconds: list[float] = []
     trajectories = {}
     for c, camera in enumerate(graspnet.CAMERAS):
-        if camera not in cfg.cameras:
-            continue
-        K = camera_matrix(camera)
-        trajectory = scenes.camera_trajectory(cfg.frames, np.random.default_rng([cfg.seed, _CAMERA_STREAM, scene_id, c]))
-        trajectories[camera] = trajectory
-        cam0_wrt_table, camera_poses, object_poses = scenes.frame_poses(trajectory, layout.poses)
-        graspnet.write_camK(graspnet.camera_file(root, scene_id, camera, "camK"), K)
-        graspnet.write_camera_poses(graspnet.camera_file(root, scene_id, camera, "camera_poses"), camera_poses)
-        graspnet.write_cam0_wrt_table(graspnet.camera_file(root, scene_id, camera, "cam0_wrt_table"), cam0_wrt_table)
-        depth_rng = np.random.default_rng([cfg.seed, _DEPTH_STREAM, scene_id, c])
-        for ann_id in range(cfg.frames):
-            t0 = time.perf_counter()
-            frame = renderer.render(K, np.linalg.inv(trajectory[ann_id]), IMAGE_WIDTH, IMAGE_HEIGHT)
-            render_seconds.append(time.perf_counter() - t0)
-            depth = degrade_depth(frame.depth_mm, depth_rng) if cfg.depth_noise else frame.depth_mm
-
-            def path(kind: str, ann_id: int = ann_id, camera: str = camera) -> Path:
-                return graspnet.frame_path(root, scene_id, camera, kind, ann_id)
-
-            graspnet.write_rgb(path("rgb"), frame.rgb)
-            graspnet.write_depth(path("depth"), depth)
-            graspnet.write_label(path("label"), frame.label)
-            graspnet.write_meta(path("meta"), object_poses[ann_id], layout.obj_ids, K)
-            graspnet.write_annotation(path("annotations"), layout.obj_ids, object_poses[ann_id], names, paths)
-            # rect labels from the poses as stored (rounded in the XML), exactly what a reader recomputes
-            _, stored_poses = graspnet.read_annotation(path("annotations"))
-            grasps = scene_grasps(((o.obj_id, lab, stored_poses[k], collisions[k])
-                                   for k, (o, lab) in enumerate(zip(objects, labels, strict=True))),
-                                  fric_coef_thresh=RECT_FRIC_COEF_THRESH)
-            rects, _ = grasps_to_rects(grasps, K)
-            graspnet.write_rect_labels(path("rect"), rects)
+        if camera in cfg.cameras:
+            trajectories[camera] = scenes.camera_trajectory(
+                cfg.frames, np.random.default_rng([cfg.seed, _CAMERA_STREAM, scene_id, c]))
+            render_seconds += _write_camera(cfg, root, scene_id, camera, c, trajectories[camera], renderer,
+                                            layout, labels, collisions)
     if "kinect" in trajectories and "realsense" in trajectories:
         rs_wrt_kn = np.linalg.inv(trajectories["kinect"]) @ trajectories["realsense"]
         graspnet.write_rs_wrt_kn(graspnet.rs_wrt_kn_path(root, scene_id), rs_wrt_kn)
     return scene_id, time.perf_counter() - start, render_seconds
+
+
+def _write_camera(cfg: SynthConfig, root: Path, scene_id: int, camera: str, camera_index: int,
+                  trajectory: np.ndarray, renderer: SceneRenderer, layout: scenes.SceneLayout,
+                  labels: list[graspnet.GraspLabel], collisions: list[np.ndarray]) -> list[float]:
+    """Write one camera's files of one scene; returns the render time of each frame (seconds)."""
+    K = camera_matrix(camera)
+    cam0_wrt_table, camera_poses, object_poses = scenes.frame_poses(trajectory, layout.poses)
+    graspnet.write_camK(graspnet.camera_file(root, scene_id, camera, "camK"), K)
+    graspnet.write_camera_poses(graspnet.camera_file(root, scene_id, camera, "camera_poses"), camera_poses)
+    graspnet.write_cam0_wrt_table(graspnet.camera_file(root, scene_id, camera, "cam0_wrt_table"), cam0_wrt_table)
+    obj_ids = layout.obj_ids
+    names = [f"{i:03d}.ply" for i in obj_ids]
+    paths = [f"models/{i:03d}/nontextured.ply" for i in obj_ids]
+    depth_rng = np.random.default_rng([cfg.seed, _DEPTH_STREAM, scene_id, camera_index])
+    render_seconds = []
+    for ann_id in range(cfg.frames):
+        t0 = time.perf_counter()
+        frame = renderer.render(K, np.linalg.inv(trajectory[ann_id]), IMAGE_WIDTH, IMAGE_HEIGHT)
+        render_seconds.append(time.perf_counter() - t0)
+        depth = degrade_depth(frame.depth_mm, depth_rng) if cfg.depth_noise else frame.depth_mm
+
+        def path(kind: str, ann_id: int = ann_id) -> Path:
+            return graspnet.frame_path(root, scene_id, camera, kind, ann_id)
+
+        graspnet.write_rgb(path("rgb"), frame.rgb)
+        graspnet.write_depth(path("depth"), depth)
+        graspnet.write_label(path("label"), frame.label)
+        graspnet.write_meta(path("meta"), object_poses[ann_id], obj_ids, K)
+        graspnet.write_annotation(path("annotations"), obj_ids, object_poses[ann_id], names, paths)
+        # rect labels from the poses as stored (rounded in the XML): exactly what a reader recomputes
+        _, stored_poses = graspnet.read_annotation(path("annotations"))
+        grasps = scene_grasps(((int(obj_ids[k]), labels[k], stored_poses[k], collisions[k]) for k in range(len(obj_ids))),
+                              fric_coef_thresh=RECT_FRIC_COEF_THRESH)
+        rects, _ = grasps_to_rects(grasps, K)
+        graspnet.write_rect_labels(path("rect"), rects)
+    return render_seconds
 
 
 # --------------------------------------------------------------------------------------------------
