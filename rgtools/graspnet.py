@@ -366,6 +366,24 @@ def npz_headers(path: PathLike) -> dict[str, tuple[tuple[int, ...], np.dtype]]:
     return out
 
 
+def verify_npz(path: PathLike) -> int:
+    """Check every member's CRC (reads and inflates the whole archive); returns the number of arrays.
+
+    The memory-mapped read of stored members skips the CRC, so ``rgtools check --deep`` calls this.
+    """
+    path = Path(path)
+    _require_file(path, "a .npz archive")
+    try:
+        with zipfile.ZipFile(path) as zf:
+            bad = zf.testzip()
+            count = len(zf.infolist())
+    except (zipfile.BadZipFile, zlib.error, OSError, EOFError, NotImplementedError) as exc:
+        raise DataError(path, f"truncated or malformed .npz archive ({exc})") from exc
+    if bad is not None:
+        raise DataError(path, f"member {bad} fails its CRC check (corrupt data)")
+    return count
+
+
 def _load_npz(path: Path, keys: Iterable[str] | None = None, mmap: bool = False) -> dict[str, np.ndarray]:
     """Load arrays of an npz.
 
@@ -1439,7 +1457,7 @@ class _Checker:
                     self.add("error", path, f"{key} has dtype {headers[key][1]}, expected float")
             if "collision" in headers and headers["collision"][1].kind not in "bu":
                 self.add("error", path, f"collision has dtype {headers['collision'][1]}, expected bool")
-            if self.cfg.deep and grid is not None:
+            if self.cfg.deep and grid is not None and self.guard(verify_npz, path) is not None:
                 label = self.guard(read_grasp_label, self.root, obj_id)
                 if label is not None:
                     self._check_label_values(path, label)
@@ -1457,7 +1475,7 @@ class _Checker:
     def check_part_gt(self, obj_id: int) -> None:
         path = part_ground_truth_path(self.root, obj_id)
         if self.cfg.deep:
-            gt = self.guard(read_part_ground_truth, self.root, obj_id)
+            gt = self.guard(read_part_ground_truth, self.root, obj_id) if self.guard(verify_npz, path) else None
             faces = self.model_faces.get(obj_id)
             if gt is not None and faces is not None and len(gt[0]) != faces:
                 self.add("error", path, f"face_labels has {len(gt[0])} entries, nontextured.ply has {faces} faces")
@@ -1520,7 +1538,7 @@ class _Checker:
                 if grid is not None and tuple(shape) != tuple(grid):
                     self.add("error", path, f"{key} has shape {shape}, but the grasp labels of object "
                                             f"{int(obj_ids[k])} have {tuple(grid)}")
-        if self.cfg.deep:
+        if self.cfg.deep and self.guard(verify_npz, path) is not None:
             self.guard(read_collision_labels, self.root, scene_id)
 
     def _npy_shape(self, path: Path, expected: tuple[int | None, ...], what: str) -> tuple[int, ...] | None:

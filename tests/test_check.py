@@ -211,3 +211,15 @@ def test_synthetic_dataset_passes_deep_and_pose_checks(tiny_dataset):
     assert [p for p in report.problems if p.severity != "note"] == [], [str(p) for p in report.problems]
     assert report.counts["scenes"] == len(g.list_scenes(tiny_dataset)) > 0
     assert report.counts["part_ground_truth"] == report.counts["models"] > 0
+
+
+def test_deep_check_verifies_stored_npz_crc(root):
+    label = g.read_grasp_label(root, 0, mmap=False)
+    g.write_grasp_label(root, 0, label.points, label.offsets, label.scores, label.collision, compress=False)
+    path = g.grasp_label_path(root, 0)
+    data = bytearray(path.read_bytes())
+    data[len(data) // 2] ^= 0xFF  # one flipped bit pattern inside the offsets array
+    path.write_bytes(bytes(data))
+    assert check(root).ok  # headers are intact
+    deep = check(root, deep=True)
+    assert problems_at(deep, "grasp_label/000_labels.npz") == ["member offsets.npy fails its CRC check (corrupt data)"]
