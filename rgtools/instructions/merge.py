@@ -83,8 +83,12 @@ def token_jaccard(a: str, b: str) -> float:
 
 
 def merge_records(sources: Sequence[Source], near_jaccard: float = 0.8, near_ratio: float = 0.9,
-                  drop_near_duplicates: bool = False) -> MergeResult:
-    """Merge review files, each given as ``(path, [(line number, record), ...])`` (see module docstring)."""
+                  drop_near_duplicates: bool = False, find_near_duplicates: bool = True) -> MergeResult:
+    """Merge review files, each given as ``(path, [(line number, record), ...])`` (see module docstring).
+
+    ``find_near_duplicates=False`` skips the pairwise near-duplicate scan (rule 6), which only reports; the
+    records returned are the same unless ``drop_near_duplicates``.
+    """
     by_id: dict[str, list[tuple[str, InstructionRecord]]] = defaultdict(list)
     first_seen: dict[str, tuple[str, tuple]] = {}
     # Visit sources in a fixed order so the first error reported is the same for any input order.
@@ -131,7 +135,9 @@ def merge_records(sources: Sequence[Source], near_jaccard: float = 0.8, near_rat
             approved.append(merged)
 
     approved = _drop_exact_duplicates(approved, result)
-    result.records = _flag_near_duplicates(approved, result, near_jaccard, near_ratio, drop_near_duplicates)
+    if find_near_duplicates or drop_near_duplicates:
+        approved = _flag_near_duplicates(approved, result, near_jaccard, near_ratio, drop_near_duplicates)
+    result.records = approved
     _flag_ambiguous(result.records, result)
     log.info("merged %d ids: %d approved, %d rejected, %d drafts, %d conflicts", len(by_id), len(result.records),
              len(result.rejected), len(result.drafts), len(result.status_conflicts) + len(result.split_conflicts))

@@ -209,5 +209,5 @@ def load_approved(paths: str | Path | Sequence[str | Path] | None, dataset: str)
     else:
         files = [Path(paths)] if isinstance(paths, (str, Path)) else [Path(p) for p in paths]
     sources = [(f, read_records_with_lines(f)) for f in files]
-    result = merge_records(sources)
+    result = merge_records(sources, find_near_duplicates=False)
     return [r for r in result.records if r.dataset == dataset]
