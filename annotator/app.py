@@ -24,6 +24,7 @@ import logging
 import threading
 import time
 import warnings
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -159,6 +160,7 @@ class ClientState:
     framed: bool = False
     shading: np.ndarray | None = None
     lock: threading.RLock = field(default_factory=threading.RLock)
+    worker: ThreadPoolExecutor = field(default_factory=lambda: ThreadPoolExecutor(max_workers=1))
 
 
 class AnnotatorApp:
@@ -247,51 +249,66 @@ class AnnotatorApp:
                 log.debug("notification to a closed client dropped")
 
     def _bind(self, state: ClientState, func):
-        """A viser callback that runs ``func(state, event)`` guarded."""
+        """A viser callback that runs ``func(state, event)`` guarded, in arrival order.
 
-        @functools.wraps(func)
-        def callback(event) -> None:
-            self._guard(state, func, event)
+        viser calls ``async`` callbacks in message order on its event loop; this one only queues the work
+        on the client's single worker thread, so a key press and the drag after it are handled in the
+        order they were made, and long operations do not block the event loop.
+        """
+
+        async def callback(event) -> None:
+            self._enqueue(state, func, event)
 
         return callback
+
+    def _enqueue(self, state: ClientState, func, *args) -> None:
+        try:
+            state.worker.submit(self._guard, state, func, *args)
+        except RuntimeError:  # the client disconnected and its worker was shut down
+            log.debug("event after disconnect dropped")
 
     def _on_connect(self, client) -> None:
         state = ClientState(client)
         self.states[client.client_id] = state
 
-        def first_camera(camera) -> None:  # the browser sends its own initial view first; frame after it
-            if not state.framed and state.session is not None:
-                state.framed = True
-                self._guard(state, self._frame_camera)
+        def frame_once(st: ClientState) -> None:
+            if not st.framed and st.session is not None:
+                st.framed = True
+                self._frame_camera(st)
+
+        async def first_camera(camera) -> None:  # the browser sends its own initial view first; frame after it
+            if not state.framed:
+                self._enqueue(state, frame_once)
 
         client.camera.on_update(first_camera)
-        with state.lock:
-            self._build_gui(state)
-            first = self.obj_ids[0]
-            self._guard(state, self._open_object, first)
+        self._enqueue(state, lambda st: (self._build_gui(st), self._open_object(st, self.obj_ids[0])))
 
     def _on_disconnect(self, client) -> None:
         state = self.states.pop(client.client_id, None)
-        self.locks.release_all(client.client_id)
-        if state is not None and state.session is not None and state.session.dirty and not state.session.read_only:
-            try:
-                state.session.save("close")
-            except RgtoolsError as exc:
-                log.error("saving object %d on disconnect failed: %s", state.session.obj.obj_id, exc)
+        if state is None:
+            return
+
+        def close(st: ClientState) -> None:
+            if st.session is not None and st.session.dirty and not st.session.read_only:
+                st.session.save("close")
+            self.locks.release_all(client.client_id)
+
+        self._enqueue(state, close)  # after the events already queued
+        state.worker.shutdown(wait=False)
 
     def _rect_handler(self, mode: str):
-        def callback(event) -> None:
+        async def callback(event) -> None:
             state = self.states.get(event.client_id)
             if state is not None:
-                self._guard(state, self._on_rect, event, mode)
+                self._enqueue(state, self._on_rect, event, mode)
 
         return callback
 
     def _click_handler(self, mode: str | None):
-        def callback(event) -> None:
+        async def callback(event) -> None:
             state = self.states.get(event.client_id)
             if state is not None:
-                self._guard(state, self._on_click, event, mode)
+                self._enqueue(state, self._on_click, event, mode)
 
         return callback
 
@@ -458,15 +475,23 @@ class AnnotatorApp:
         if obj_id not in self.obj_ids:
             raise ConfigError(f"object {obj_id} is not offered by this server")
         cid = state.client.client_id
-        if state.session is not None:
-            old = state.session
+        old = state.session
+        if old is not None and old.obj.obj_id == obj_id:
+            return
+        held_before = self.locks.holder(obj_id) == cid
+        read_only = self.cfg.reviewer or not self.locks.acquire(obj_id, cid)
+        try:
+            s = AnnotationSession.open(self.root, self.ws, obj_id, user=self.cfg.user, read_only=read_only,
+                                       num_points=self.cfg.num_points)
+        except Exception:  # e.g. a corrupt manifest: keep the current object (and its lock) open
+            if not held_before:
+                self.locks.release(obj_id, cid)
+            raise
+        if old is not None:
             if old.dirty and not old.read_only:
                 old.save("close")
             self.locks.release(old.obj.obj_id, cid)
-        read_only = self.cfg.reviewer or not self.locks.acquire(obj_id, cid)
-        state.session = AnnotationSession.open(self.root, self.ws, obj_id, user=self.cfg.user, read_only=read_only,
-                                               num_points=self.cfg.num_points)
-        s = state.session
+        state.session = s
         s.point_size = default_point_size(s.obj.points)
         state.shading = lambert(s.normals())
         state.stroke.clear()
@@ -818,11 +843,12 @@ class AnnotatorApp:
         with modal:
             state.client.gui.add_markdown(f"{unlabelled:,} of {s.num_points:,} points have no part.")
 
-            def submit_anyway(event) -> None:
+            def submit_anyway(st: ClientState, event) -> None:
                 modal.close()
-                self._guard(state, lambda st: (st.session.submit(force=True), self._after_status(st, "Submitted")))
+                st.session.submit(force=True)
+                self._after_status(st, "Submitted")
 
-            state.client.gui.add_button("Submit anyway", color="orange").on_click(submit_anyway)
+            state.client.gui.add_button("Submit anyway", color="orange").on_click(self._bind(state, submit_anyway))
             state.client.gui.add_button("Keep labelling").on_click(lambda event: modal.close())
 
     def _review(self, state: ClientState, decision: str) -> None:

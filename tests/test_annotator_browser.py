@@ -72,6 +72,33 @@ def test_rect_commit_undo_redo_save(app):
         ops = [e["op"] for e in parts.read_events(ws, 0)]
         assert ops[:1] == ["create"] and ops[1:] == ["commit", "undo", "redo", "save"]
 
+        # Alt+drag on the object paints with the brush: every selected point lies under the stroke
+        page.keyboard.press("Escape")
+        wait_for(lambda: not s.selection.any(), 10, what="clear")
+        bx, by = centre
+        page.keyboard.down("Alt")
+        page.mouse.move(bx - 30, by)
+        page.mouse.down()
+        page.mouse.move(bx + 30, by, steps=6)
+        page.mouse.up()
+        page.keyboard.up("Alt")
+        wait_for(lambda: s.selection.any(), 15, what="the brush selection")
+        px = uv[s.selection] * [cam.image_width, cam.image_height]
+        radius = state.brush_radius_px
+        assert (np.abs(px[:, 1] - by) <= radius + 2).all()
+        assert (px[:, 0] >= bx - 30 - radius - 2).all() and (px[:, 0] <= bx + 30 + radius + 2).all()
+
+        # a click selects the over-segment under the cursor: the handle is its own mesh component
+        page.keyboard.press("Escape")
+        wait_for(lambda: not s.selection.any(), 10, what="clear")
+        handle = np.asarray(parts.read_part_ground_truth(app.root, 0)[0])[s.obj.point_faces] == 1
+        hx, hy = np.median(uv[handle], axis=0) * [cam.image_width, cam.image_height]
+        near = np.linalg.norm(uv[handle] * [cam.image_width, cam.image_height] - [hx, hy], axis=1)
+        hx, hy = (uv[handle][np.argmin(near)] * [cam.image_width, cam.image_height])  # a pixel on the handle
+        page.mouse.click(hx, hy)
+        wait_for(lambda: s.selection.any(), 15, what="the segment click")
+        np.testing.assert_array_equal(s.selection, handle)
+
         # a second tab on the same object is read-only while the first holds it
         other = page.context.browser.new_page()
         other.goto(f"http://127.0.0.1:{app.port}/")
