@@ -859,7 +859,14 @@ def _read_matrix_npy(path: Path, expected: tuple[int | None, ...], what: str) ->
     arr = _load_npy(path, what)
     if not _shape_ok(arr.shape, expected) or not np.issubdtype(arr.dtype, np.number):
         raise DataError(path, f"expected {what} {_fmt_shape(expected, 'F')} float, found {_describe(arr)}")
-    return arr.astype(np.float64, copy=False)
+    arr = arr.astype(np.float64, copy=False)
+    if not np.all(np.isfinite(arr)):
+        raise DataError(path, f"{what} contain NaN or inf")
+    if arr.shape[-2:] == (4, 4) and not np.allclose(arr[..., 3, :], [0, 0, 0, 1], atol=1e-6):
+        bad = int(np.argmax(~np.isclose(arr.reshape(-1, 4, 4)[:, 3, :], [0, 0, 0, 1], atol=1e-6).all(axis=1)))
+        raise DataError(path, f"{what}: matrix {bad} has last row {arr.reshape(-1, 4, 4)[bad, 3].tolist()}, "
+                              "expected [0, 0, 0, 1] (homogeneous transforms)")
+    return arr
 
 
 def _write_npy(path: PathLike, arr: np.ndarray) -> None:

@@ -226,6 +226,23 @@ def test_quaternion_conversion_properties(q, scale):
     np.testing.assert_allclose(np.abs(back @ q), 1.0, atol=1e-9)  # same rotation (q ≡ −q)
 
 
+@settings(max_examples=25, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.integers(1, 6))
+def test_annotation_round_trip_property(seed, n):
+    import tempfile
+    from pathlib import Path
+
+    poses = random_poses(n, seed=seed % 10_000)
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "a.xml"
+        g.write_annotation(path, list(range(n)), poses)
+        _, back = g.read_annotation(path)
+    np.testing.assert_allclose(back[:, :3, 3], poses[:, :3, 3], atol=5e-5 + 1e-12)  # '%.4f'
+    np.testing.assert_allclose(back[:, :3, :3], poses[:, :3, :3], atol=5e-4)
+    R = back[:, :3, :3]
+    np.testing.assert_allclose(R @ R.transpose(0, 2, 1), np.broadcast_to(np.eye(3), R.shape), atol=1e-12)
+
+
 # --- per-scene files ----------------------------------------------------------------------------------
 
 
@@ -447,6 +464,14 @@ def test_wrong_shape_npy_is_reported(tmp_path):
     np.save(tmp_path / "poses.npy", np.zeros((3, 3, 4)))
     with pytest.raises(DataError, match=r"\(F, 4, 4\)"):
         g.read_camera_poses(tmp_path / "poses.npy")
+    poses = random_poses(3)
+    poses[2, 3, 0] = 0.5
+    np.save(tmp_path / "bottom.npy", poses)
+    with pytest.raises(DataError, match=r"matrix 2 has last row \[0.5, 0.0, 0.0, 1.0\]"):
+        g.read_camera_poses(tmp_path / "bottom.npy")
+    np.save(tmp_path / "nan.npy", np.full((3, 3), np.nan))
+    with pytest.raises(DataError, match="NaN"):
+        g.read_camK(tmp_path / "nan.npy")
     np.save(tmp_path / "rect.npy", np.zeros((3, 5), np.float32))
     with pytest.raises(DataError, match=r"\(N, 7\)"):
         g.read_rect_labels(tmp_path / "rect.npy")
