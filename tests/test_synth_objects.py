@@ -210,3 +210,49 @@ def test_frame_poses_compose_like_graspnet():
     R = cams[0][:3, :3]
     np.testing.assert_allclose(R.T @ R, np.eye(3), atol=1e-12)
     assert np.linalg.det(R) == pytest.approx(1.0)
+
+
+def test_scene_collisions_flag_neighbours_and_the_table():
+    from types import SimpleNamespace
+
+    from rgtools.grasps import template_rotations
+    from rgtools.synth.dataset import scene_collisions
+
+    rotations = template_rotations().reshape(-1, 3, 3)
+    # the template closest to a top-down grasp closing along x
+    r = int(np.argmin(np.linalg.norm(rotations[:, :, 0] - [0, 0, -1], axis=1) + (1 - np.abs(rotations[:, 0, 1]))))
+    vertices, faces = _box(0.04, 0.04, 0.03)
+    grid = (1, 300, 12, 4)
+    scores = np.full(grid, -1.0, np.float32)
+    scores.reshape(1, -1, 4)[0, r, :] = 0.1
+    offsets = np.zeros((*grid, 3), np.float32)
+    offsets[..., 2] = 0.05  # fingers at 25-35 mm from the closing line
+    label = SimpleNamespace(points=np.array([[0, 0, 0.03]], np.float32), offsets=offsets, scores=scores,
+                            collision=np.zeros(grid, bool))
+    obj = SimpleNamespace()
+    cloud = antipodal.collision_cloud(vertices, faces, np.random.default_rng(0), spacing=0.002)
+
+    def flags(gap):
+        poses = np.tile(np.eye(4), (2, 1, 1))
+        poses[1, 0, 3] = 0.04 + gap  # a second box beside the first along x
+        return scene_collisions([obj, obj], poses, [label, label], [cloud, cloud])[0].reshape(1, -1, 4)[0, r]
+
+    far, near = flags(0.03), flags(0.002)
+    assert not far[0] and near[0]  # depth 1 cm: only the neighbour can be hit
+    assert far[3] and not far[1]  # from 3 cm up, fingertips 4 cm deep go through the table, 2 cm deep do not
+    untested = scene_collisions([obj], np.eye(4)[None], [label], [cloud])[0]
+    assert not untested[scores <= 0].any()  # non-force-closure candidates are never flagged
+
+
+def test_degraded_depth_keeps_holes_and_scale():
+    from rgtools.synth.render import degrade_depth
+
+    depth = np.full((60, 80), 500, np.uint16)
+    depth[:, 40:] = 700
+    depth[:5] = 0
+    out = degrade_depth(depth, np.random.default_rng(0))
+    assert out.dtype == np.uint16 and not out[:5].any()
+    assert not out[:, 39:41].any()  # the depth edge becomes a hole
+    valid = out > 0
+    assert 0.9 < valid[5:].mean() < 1.0
+    assert np.abs(out[valid].astype(int) - depth[valid]).max() <= 5
