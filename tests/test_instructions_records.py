@@ -66,3 +66,25 @@ def test_bad_field_values_are_rejected(tmp_path, field, value):
     p.write_text(json.dumps(obj) + "\n")
     with pytest.raises(DataError, match=r"bad\.jsonl:1:"):
         read_records(p)
+
+
+def test_fast_check_agrees_with_the_json_schema():
+    import jsonschema
+    from hypothesis import given, settings
+    from hypothesis import strategies as st
+
+    from rgtools.instructions.records import _plainly_valid
+
+    validator = jsonschema.Draft202012Validator(record_schema())
+    base = _rec().to_json()
+    values = st.one_of(st.none(), st.booleans(), st.integers(-2, 3), st.text(max_size=4),
+                       st.sampled_from(["question", "implicit", "approved", "test", "synthetic", "Bad ID", "ok-id",
+                                        "   ", "abc", "x" * 501, "2026-01-01"]))
+
+    @settings(max_examples=300, deadline=None)
+    @given(st.dictionaries(st.sampled_from([*base, "extra"]), values, max_size=4), st.sets(st.sampled_from(list(base))))
+    def check(changes, dropped):
+        obj = {k: v for k, v in {**base, **changes}.items() if k not in dropped}
+        assert _plainly_valid(obj) == validator.is_valid(obj)
+
+    check()

@@ -128,9 +128,27 @@ def record_line(record: InstructionRecord) -> str:
     return json.dumps(record.to_json(), sort_keys=True, separators=(",", ":"), ensure_ascii=False)
 
 
+_ID_RE = re.compile(r"^[a-z0-9][a-z0-9_.-]*$")
+_ENUMS = {"dataset": DATASETS, "kind": KINDS, "style": STYLES, "status": STATUSES, "split": SPLITS}
+
+
+def _plainly_valid(obj: object) -> bool:
+    """The schema's constraints, checked directly (fast path; the schema explains a failure)."""
+    if not isinstance(obj, dict) or obj.keys() != set(FIELDS):
+        return False
+    oid, part, text = obj["object_id"], obj["part"], obj["text"]
+    return (isinstance(obj["id"], str) and len(obj["id"]) <= 200 and bool(_ID_RE.match(obj["id"]))
+            and all(obj[k] in v for k, v in _ENUMS.items())
+            and isinstance(oid, int) and not isinstance(oid, bool) and oid >= 0
+            and (part is None or (isinstance(part, str) and len(part) >= 1))
+            and isinstance(text, str) and 3 <= len(text) <= 500 and bool(re.search(r"\S", text))
+            and all(isinstance(obj[k], str) for k in ("reviewer", "time", "note")))
+
+
 def parse_record(obj: object) -> InstructionRecord:
     """Check one decoded JSON value against the schema and build the record; ``ValueError`` if it is not one."""
-    errors = sorted(_validator().iter_errors(obj), key=lambda e: [str(p) for p in e.absolute_path])
+    errors = [] if _plainly_valid(obj) else sorted(_validator().iter_errors(obj),
+                                                   key=lambda e: [str(p) for p in e.absolute_path])
     if errors:
         err = errors[0]
         where = ".".join(str(p) for p in err.absolute_path)
