@@ -187,10 +187,13 @@ class PartAssignment:
         -------
         parts : (M,) int16
         """
-        p, v, _a, d = np.unravel_index(np.asarray(flat_index, np.int64), self.label_shape)
-        if per_grasp:
-            return self.grasp_parts[p, v, d]
-        return self.point_parts[p]
+        flat_index = np.asarray(flat_index, np.int64)
+        _, num_views, num_angles, num_depths = self.label_shape
+        if not per_grasp:
+            return self.point_parts[flat_index // (num_views * num_angles * num_depths)]
+        # flat = ((p·V + v)·A + a)·D + d  →  the (p, v, d) cell is (flat // (A·D))·D + flat % D.
+        cell = (flat_index // (num_angles * num_depths)) * num_depths + flat_index % num_depths
+        return self.grasp_parts.reshape(-1)[cell]
 
 
 def save_assignment(path: str | Path, assignment: PartAssignment) -> None:

@@ -424,11 +424,14 @@ def cap_per_group(groups: np.ndarray, cap: int, seed: int) -> np.ndarray:
     big = np.flatnonzero(counts > cap)
     if len(big) == 0:
         return np.arange(len(groups))
-    keys = np.random.default_rng(seed).random(len(groups))
+    # Items sorted by group (a radix sort when the keys fit 16 bits), then `cap` random picks per big group.
+    order = np.argsort(g.astype(np.uint16) if counts.size <= 1 << 16 else g, kind="stable")
+    starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    rng = np.random.default_rng(seed)
     keep = counts[g] <= cap
     for b in big:  # a few (object, part) groups per frame
-        idx = np.flatnonzero(g == b)
-        keep[idx[np.argpartition(keys[idx], cap)[:cap]]] = True
+        picks = rng.choice(counts[b], size=cap, replace=False)
+        keep[order[starts[b] + picks]] = True
     return np.flatnonzero(keep)
 
 

@@ -15,6 +15,15 @@ from rgtools.project import FrameLabels, save_frame_labels
 from rgtools.workspace import Workspace
 
 
+def run_cli(*args: str) -> int:
+    """Exit code of ``rgtools ARGS`` (the entry point may exit even on success)."""
+    try:
+        main(list(args))
+    except SystemExit as exc:
+        return int(exc.code or 0)
+    return 0
+
+
 def frame(scene_id, ann_id, objs, parts_rows):
     """objs: [(obj_id, has_parts, num_grasps, num_rects)]; parts_rows: [(obj_id, k, name, area, g, r)]."""
     o = np.array(objs, dtype=object).reshape(-1, 4)
@@ -86,7 +95,7 @@ def test_instruction_counts(projected, tmp_path):
 
 def test_run_stats_writes_tables_and_plots(projected):
     root, ws = projected
-    assert main(["stats", "--root", str(root)]) is None
+    assert run_cli("stats", "--root", str(root)) == 0
     out = ws.stats_dir
     for name in ("objects", "parts", "dataset"):
         assert (out / f"{name}.md").read_text().count("|") > 6
