@@ -129,24 +129,32 @@ def tiny_dataset(tmp_path_factory, request):
     ``RGTOOLS_TINY_DATASET_NOCACHE=1`` to rebuild) and copied into this session's temporary folder, so
     workspaces written next to it stay private. Returns the root ``Path``.
     """
+    import dataclasses
     import os
     import shutil
 
     from rgtools.synth import SynthConfig, synthesize
 
     base = tmp_path_factory.mktemp("tiny_dataset")
-    cfg = SynthConfig(out=base / "build", scenes=2, frames=3, object_ids=TINY_DATASET_OBJECTS,
+    cfg = SynthConfig(out=base / "synth", scenes=2, frames=3, object_ids=TINY_DATASET_OBJECTS,
                       grasp_points=12, min_objects=4, max_objects=6, seed=0)
     store = getattr(request.config, "cache", None)  # None under -p no:cacheprovider
     if os.environ.get("RGTOOLS_TINY_DATASET_NOCACHE") or store is None:
         return synthesize(cfg).root
     cache = store.mkdir("rgtools_tiny_dataset") / _tiny_dataset_key(cfg.to_json())
     if not (cache / "config.json").is_file():
-        synthesize(cfg)
+        build = cache.parent / f".build-{os.getpid()}"  # same file system as the cache: atomic rename
+        shutil.rmtree(build, ignore_errors=True)
+        synthesize(dataclasses.replace(cfg, out=build))
         try:
-            os.replace(base / "build", cache)
+            os.replace(build, cache)
         except OSError:  # another session stored the same dataset first: use that one
-            shutil.rmtree(base / "build", ignore_errors=True)
+            shutil.rmtree(build, ignore_errors=True)
+        # keep the four newest versions (older sources) so the cache does not grow without bound
+        versions = sorted((p for p in cache.parent.iterdir() if not p.name.startswith(".")),
+                          key=lambda p: p.stat().st_mtime, reverse=True)
+        for old in versions[4:]:
+            shutil.rmtree(old, ignore_errors=True)
     root = base / "synth"
     shutil.copytree(cache, root)
     return root
