@@ -10,7 +10,9 @@ the export still reads and decodes every file), then prints:
 - the per-core rate extrapolated to GraspNet-1Billion (97,280 frames) on 16 cores, ideal and with the
   measured parallel efficiency;
 - reader samples/s of ``ReasoningGraspDataset`` at 224 px with 0 and N DataLoader workers (each sample
-  is one (frame, target, instruction); a frame has ``--objects`` objects with 2 parts each).
+  is one (frame, target, instruction); a frame has ``--objects`` objects with 2 parts each), next to
+  the GR-ConvNet training rate measured by ``benchmarks/bench_model.py``'s ``bench_train`` (the
+  reader should be ≥ 3× faster).
 
 Usage::
 
@@ -23,6 +25,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -169,6 +172,7 @@ def main() -> None:
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--reader-samples", type=int, default=200)
     parser.add_argument("--repeat", type=int, default=2, help="export runs per executor (the best is kept)")
+    parser.add_argument("--train-steps", type=int, default=5, help="GR-ConvNet steps timed for the comparison")
     args = parser.parse_args()
 
     os.environ.setdefault("RGTOOLS_NO_PROGRESS", "1")
@@ -225,6 +229,7 @@ def main() -> None:
         from rgtools.data import ReasoningGraspDataset, collate
 
         out = base / "out-serial"
+        rates: dict[int, float] = {}
         for workers in (0, args.workers):
             ds = ReasoningGraspDataset(out, split="train", image_size=224, shuffle=True)
             loader = torch.utils.data.DataLoader(ds, batch_size=8, num_workers=workers, collate_fn=collate)
@@ -237,8 +242,17 @@ def main() -> None:
                 if count >= args.reader_samples:
                     break
             dt = time.perf_counter() - t0
-            print(f"reader 224 px, DataLoader workers={workers}: {count / dt:7.1f} samples/s "
+            rates[workers] = count / dt
+            print(f"reader 224 px, DataLoader workers={workers}: {rates[workers]:7.1f} samples/s "
                   f"({ds.count()} train samples in one pass)")
+        # The model stage's training rate on this machine, right now (benchmarks/bench_model.py).
+        sys.path.insert(0, str(Path(__file__).resolve().parent))
+        from bench_model import bench_train
+
+        train_rate = bench_train("grconvnet", 224, 32, 8, args.train_steps)
+        print(f"training GR-ConvNet (C=32, batch 8, 224 px): {train_rate:.1f} samples/s → reader/training "
+              f"{rates[0] / train_rate:.1f}× with 0 workers, {rates[args.workers] / train_rate:.1f}× with "
+              f"{args.workers} (target ≥ 3×)")
 
 
 if __name__ == "__main__":
