@@ -89,6 +89,24 @@ def test_uint16_mask_and_json_schema_is_the_same_for_every_frame():
         assert sorted(meta) == keys
 
 
+def test_malformed_frames_raise_one_line_data_errors():
+    from rgtools.errors import DataError
+
+    frame = FakeSource().load(FrameId(0, "kinect", 0))
+    frame.K = frame.K.copy()
+    frame.K[0, 0] = np.nan
+    with pytest.raises(DataError, match="s0000_kinect_0000: K has non-finite"):
+        encode_frame(frame, "train", SampleSettings(), CATALOG, {})
+    frame = FakeSource().load(FrameId(0, "kinect", 0))
+    frame.rect_parts = frame.rect_parts.copy()
+    frame.rect_parts[0] = 7
+    with pytest.raises(DataError, match="part index 7 of object 0"):
+        encode_frame(frame, "train", SampleSettings(), CATALOG, {})
+    frame = FakeSource().load(FrameId(0, "kinect", 0))
+    with pytest.raises(DataError, match="not in the catalog"):
+        encode_frame(frame, "train", SampleSettings(), {0: CATALOG[0]}, {})
+
+
 def test_bound_grasps_keeps_positive_scores_best_first_and_stable():
     grasps = np.zeros((6, 17), np.float32)
     grasps[:, 0] = [0.5, -1, 0.9, 0.5, 0.0, 0.7]

@@ -95,11 +95,11 @@ class SampleSettings:
     dataset: str = ""
 
 
-def _floats(array: np.ndarray) -> list:
+def _floats(array: np.ndarray, key: str, name: str) -> list:
     """Nested lists of Python floats, rounded to 9 decimals (stable, NaN-free JSON)."""
     array = np.asarray(array, dtype=np.float64)
     if not np.all(np.isfinite(array)):
-        raise ValueError("non-finite value in frame metadata")
+        raise DataError(key, f"{name} has non-finite values")
     return np.round(array, 9).tolist()
 
 
@@ -188,10 +188,10 @@ def encode_frame(frame: Frame, split: str, settings: SampleSettings,
         "width": int(w),
         "height": int(h),
         "depth_scale": 1000.0,
-        "K": _floats(frame.K),
-        "camera_pose": _floats(frame.camera_pose),
+        "K": _floats(frame.K, frame.id.key, "K"),
+        "camera_pose": _floats(frame.camera_pose, frame.id.key, "camera pose"),
         "obj_ids": [int(o) for o in np.asarray(frame.obj_ids).reshape(-1)],
-        "object_poses": _floats(np.asarray(frame.object_poses).reshape(-1, 4, 4)),
+        "object_poses": _floats(np.asarray(frame.object_poses).reshape(-1, 4, 4), frame.id.key, "object poses"),
         "rgb_format": settings.rgb_format,
         "num_rects": int(rects.shape[0]),
         "num_grasps": int(grasps.shape[0]),
