@@ -97,7 +97,7 @@ def bench_frame(repeats: int) -> None:
     poses = np.tile(np.eye(4), (10, 1, 1))
     poses[:, :3, :3] = Rotation.random(10, random_state=1).as_matrix()
     for i in range(10):
-        poses[i, :3, 3] = (-0.28 + 0.14 * (i % 5), -0.08 + 0.16 * (i // 5), 0.65)
+        poses[i, :3, 3] = (-0.24 + 0.12 * (i % 5), -0.07 + 0.14 * (i // 5), 0.5)
     label, depth = render_scene(models, poses)
     labels = {m.obj_id: make_label(m, 100, 0.07, rng) for m in models}
     approaches = -grasps.generate_views(grasps.NUM_VIEWS)
@@ -112,14 +112,15 @@ def bench_frame(repeats: int) -> None:
     obj_ids = [m.obj_id for m in models]
     for m in models:  # build the ray-casting scenes once (a worker does this once per object)
         m.raycasting_scene()
-    times, parts_t = [], []
+    times, parts_t, cpu = [], [], []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         g, gp = project.scene_part_grasps(obj_ids, poses, labels, assignments, None, 0.4)
         t1 = time.perf_counter()
         out = project.project_frame(label, KINECT, obj_ids, poses, part_models, g, gp, filters, depth)
         t2 = time.perf_counter()
         times.append(t2 - t0)
+        cpu.append(time.process_time() - c0)
         parts_t.append((t1 - t0, t2 - t1))
     t0 = time.perf_counter()
     part_mask = project.render_part_mask(label, KINECT, obj_ids, poses, part_models, depth)
@@ -135,7 +136,7 @@ def bench_frame(repeats: int) -> None:
     print(f"  scene grasps + parts: {parts_t[best][0]:.3f} s   part masks + rects + filters: "
           f"{parts_t[best][1]:.3f} s (part masks alone {t_mask:.3f} s)")
     print(f"  total per frame: best {min(times):.3f} s, median {statistics.median(times):.3f} s "
-          f"over {repeats} (target <= 1 s)")
+          f"over {repeats} (CPU best {min(cpu):.3f} s; load average {os.getloadavg()[0]:.1f}; target <= 1 s)")
     print(f"  write frame file: {t_save:.3f} s, {size / 1e3:.0f} kB; "
           f"assign (10 objects x 100 points x 300 x 4 centres): {t_assign:.2f} s")
     assert part_mask.shape == (H, W)
@@ -148,13 +149,13 @@ def bench_assign_real_size() -> None:
     mesh = trimesh.Trimesh(model.vertices, model.faces, process=False)
     points, _ = trimesh.sample.sample_surface(mesh, 3500, seed=2)
     approaches = -grasps.generate_views(grasps.NUM_VIEWS)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     a = assign.assign_object(1, model.parts, model.points, model.point_labels, points, (3500, 300, 12, 4),
                              approaches, grasps.DEPTHS, 0.005)
-    dt = time.perf_counter() - t0
+    dt, dc = time.perf_counter() - t0, time.process_time() - c0
     moved = float((a.grasp_parts != a.point_parts[:, None, None]).mean())
     print(f"assign one GraspNet-size object (3 parts, 20k annotation points, 4.2M grasp centres), one core: "
-          f"{dt:.2f} s; centre part differs from point part for {100 * moved:.1f} % of (point, view, depth)")
+          f"{dt:.2f} s ({dc:.2f} s CPU); centre part differs from point part for {100 * moved:.1f} % of (point, view, depth)")
 
 
 def _cpu_seconds() -> float:

@@ -797,7 +797,11 @@ def _inputs_hash(settings: dict[str, Any], models: Mapping[int, PartModel], assi
 def list_frame_tasks(root: str | Path, scenes: Sequence[int] | None = None,
                      cameras: Sequence[str] | None = None) -> list[tuple[int, str, int]]:
     """(scene_id, camera, ann_id) of every frame of a root (optionally a subset of scenes / cameras)."""
-    scene_ids = graspnet.list_scenes(root) if scenes is None else sorted(scenes)
+    present = graspnet.list_scenes(root)
+    scene_ids = present if scenes is None else sorted(scenes)
+    missing = sorted(set(scene_ids) - set(present))
+    if missing:
+        log.warning("scenes not in %s (skipped): %s", root, ", ".join(map(str, missing)))
     tasks = []
     for scene_id in scene_ids:
         for camera in cameras or graspnet.CAMERAS:
