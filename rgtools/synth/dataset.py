@@ -274,7 +274,8 @@ def _scene_task(cfg: SynthConfig, root: Path, scene_id: int) -> tuple[int, float
     for c, camera in enumerate(graspnet.CAMERAS):
         if camera in cfg.cameras:
             trajectories[camera] = scenes.camera_trajectory(
-                cfg.frames, np.random.default_rng([cfg.seed, _CAMERA_STREAM, scene_id, c]))
+                cfg.frames, np.random.default_rng([cfg.seed, _CAMERA_STREAM, scene_id, c]),
+                scenes.DISTANCE_SCALE[camera])
             render_seconds += _write_camera(cfg, root, scene_id, camera, c, trajectories[camera], renderer,
                                             layout, labels, collisions)
     if "kinect" in trajectories and "realsense" in trajectories:

@@ -122,11 +122,16 @@ def look_at(eye: np.ndarray, target: np.ndarray, up: np.ndarray = np.array([0.0,
     return pose
 
 
-def camera_trajectory(num_frames: int, rng: np.random.Generator) -> np.ndarray:
+#: Camera distance factor: the realsense's narrower view (fx 927 vs 631 px) needs to stand farther back.
+DISTANCE_SCALE = {"kinect": 1.0, "realsense": 1.25}
+
+
+def camera_trajectory(num_frames: int, rng: np.random.Generator, distance_scale: float = 1.0) -> np.ndarray:
     """Camera poses ``T_table←cam_i`` on an arc above the table, all looking at the workspace.
 
     The azimuth sweeps about 150° over the trajectory, the elevation oscillates between about 40° and 75°
-    and the distance between about 0.4 and 0.56 m (GraspNet's depths are mostly 0.3–0.6 m).
+    and the distance between about 0.4 and 0.56 m times ``distance_scale`` (GraspNet's depths are mostly
+    0.3–0.6 m).
 
     Returns
     -------
@@ -136,7 +141,7 @@ def camera_trajectory(num_frames: int, rng: np.random.Generator) -> np.ndarray:
     azimuth = rng.uniform(0, 2 * np.pi) + np.deg2rad(rng.uniform(120, 170)) * t
     phase = rng.uniform(0, 2 * np.pi)
     elevation = np.deg2rad(57.5 + 17.5 * np.sin(phase + 2 * np.pi * t))
-    distance = rng.uniform(0.4, 0.48) + 0.08 * np.sin(phase + np.pi * t) ** 2
+    distance = distance_scale * (rng.uniform(0.4, 0.48) + 0.08 * np.sin(phase + np.pi * t) ** 2)
     target = np.array([*rng.uniform(-0.03, 0.03, 2), 0.03])
     poses = np.empty((num_frames, 4, 4))
     for i in range(num_frames):
