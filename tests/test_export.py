@@ -242,6 +242,17 @@ def test_real_dataset_process_and_ray_match_the_serial_shards(tiny_shards, tmp_p
         assert _shard_bytes(tmp_path / executor) == _shard_bytes(tiny_shards.path)
 
 
+@pytest.mark.parametrize("executor", ["serial", "process", "ray"])
+def test_worker_errors_reach_the_driver_as_one_line(tmp_path, executor, request):
+    from rgtools.errors import RgtoolsError
+
+    if executor == "ray":
+        request.getfixturevalue("ray_cluster")
+    with pytest.raises(RgtoolsError, match=r"^scenes/s0001_kinect_0002.png: truncated PNG$"):
+        export(_config(tmp_path, "out", executor=executor, workers=2),
+               source=FakeSource(fail_key="s0001_kinect_0002"))
+
+
 def test_resume_skips_complete_shards_and_rewrites_corrupt_ones(tmp_path):
     config = _config(tmp_path, "out")
     export(config, source=FakeSource())

@@ -29,6 +29,8 @@ class FakeSource:
     width: int = 64
     cameras: tuple[str, ...] = ("kinect",)
     delay_s: float = 0.0
+    #: ``load`` of this frame key raises a DataError (to test error reporting from workers)
+    fail_key: str = ""
 
     def scenes(self) -> list[int]:
         return list(range(self.num_scenes))
@@ -44,6 +46,10 @@ class FakeSource:
         return "synthetic"
 
     def load(self, frame: FrameId) -> Frame:
+        if frame.key == self.fail_key:
+            from rgtools.errors import DataError
+
+            raise DataError(f"scenes/{frame.key}.png", "truncated PNG")
         if self.delay_s:
             import time
 

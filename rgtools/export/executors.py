@@ -8,8 +8,9 @@ depend on which executor ran the jobs or on how many workers it had.
 - ``process`` (default): ``concurrent.futures.ProcessPoolExecutor`` with the ``forkserver`` start
   method (safe when the caller has threads; the server preloads the export modules so workers start
   in milliseconds), ``workers`` processes (default: the CPU count), one BLAS/OpenCV thread each.
-- ``ray`` (``pip install 'rgtools[ray]'``): one Ray task per shard (``num_cpus=1``, retried up to 3
-  times), at most ``2 × cluster CPUs`` in flight. ``address=None`` starts a private local instance with
+- ``ray`` (``pip install 'rgtools[ray]'``): one Ray task per shard (``num_cpus=1``; a task that fails
+  with an ``OSError`` or a lost worker is retried up to 3 times, a user error is not), at most
+  ``2 × cluster CPUs`` in flight. ``address=None`` starts a private local instance with
   ``workers`` CPUs and stops it afterwards; ``address="auto"`` joins the cluster on this machine (it
   raises when none runs); ``"ray://host:10001"`` connects through Ray Client. If Ray is already
   initialised in this process (a notebook, a test fixture), that instance is used and left running.
@@ -20,12 +21,13 @@ from __future__ import annotations
 import logging
 import multiprocessing
 import os
+import pickle
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from typing import Any, TypeVar
 
 from rgtools._optional import require
-from rgtools.errors import ConfigError
+from rgtools.errors import ConfigError, RgtoolsError
 
 log = logging.getLogger(__name__)
 
@@ -44,6 +46,22 @@ def _single_thread_worker() -> None:
     cv2.setNumThreads(1)
 
 
+def call_portably(fn: Callable[[J], Any], job: J) -> Any:
+    """``fn(job)`` in a worker, with user errors made safe to send back to the driver.
+
+    An :class:`RgtoolsError` whose subclass cannot be rebuilt from its pickle (a custom ``__init__``)
+    is re-raised as a plain :class:`RgtoolsError` with the same one-line message.
+    """
+    try:
+        return fn(job)
+    except RgtoolsError as exc:
+        try:
+            pickle.loads(pickle.dumps(exc))
+        except Exception:
+            raise RgtoolsError(str(exc)) from None
+        raise
+
+
 def run_serial(fn: Callable[[J], Any], jobs: Sequence[J]) -> Iterator[Any]:
     for job in jobs:
         yield fn(job)
@@ -55,7 +73,7 @@ def run_process(fn: Callable[[J], Any], jobs: Sequence[J], workers: int | None =
     # Workers fork from a server that imported these once, instead of importing them each.
     context.set_forkserver_preload(list(PRELOAD))
     with ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=_single_thread_worker) as pool:
-        futures = [pool.submit(fn, job) for job in jobs]
+        futures = [pool.submit(call_portably, fn, job) for job in jobs]
         try:
             for future in as_completed(futures):
                 yield future.result()
@@ -77,15 +95,21 @@ def run_ray(fn: Callable[[J], Any], jobs: Sequence[J], workers: int | None = Non
             ray.init(address=address, log_to_driver=False)
         started = True
     try:
-        task = ray.remote(num_cpus=1, max_retries=3, retry_exceptions=True)(fn)
+        # User errors (bad input) are not retried; anything else (a lost worker) is, up to 3 times.
+        task = ray.remote(num_cpus=1, max_retries=3, retry_exceptions=[OSError, ConnectionError])(call_portably)
         max_in_flight = max(2, 2 * int(ray.cluster_resources().get("CPU", 1)))
         pending: list[Any] = []
         queue = list(jobs)
         while queue or pending:
             while queue and len(pending) < max_in_flight:
-                pending.append(task.remote(queue.pop(0)))
+                pending.append(task.remote(fn, queue.pop(0)))
             done, pending = ray.wait(pending, num_returns=1)
-            yield ray.get(done[0])
+            try:
+                yield ray.get(done[0])
+            except ray.exceptions.RayTaskError as exc:
+                if isinstance(exc.cause, RgtoolsError):
+                    raise RgtoolsError(str(exc.cause)) from None
+                raise
     finally:
         if started:
             ray.shutdown()
