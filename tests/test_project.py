@@ -522,3 +522,12 @@ def test_6d_grasp_parts_follow_the_grasp_centre():
     expected = model.point_labels[nearest]
     np.testing.assert_array_equal(parts, expected)
     assert set(parts.tolist()) == {1, 2}
+
+
+def test_empty_frame(tmp_path):
+    out = project.project_frame(np.zeros((H, W), np.uint8), K, [], np.zeros((0, 4, 4)), {}, np.zeros((0, 17)),
+                                np.zeros(0), ProjectFilters())
+    assert out.obj_ids.size == 0 and out.rects.shape == (0, 7) and out.grasps.shape == (0, 17)
+    assert not out.part_mask.any() and out.part_mask.shape == (H, W)
+    project.save_frame_labels(tmp_path / "e.npz", out)
+    assert project.load_frame_labels(tmp_path / "e.npz").part_names.size == 0
