@@ -11,6 +11,7 @@
 from __future__ import annotations
 
 import argparse
+import io
 import logging
 import os
 import statistics
@@ -19,6 +20,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from PIL import Image
 
 
 def bench_server(num_points: int = 1_000_000, repeats: int = 5) -> None:
@@ -85,12 +87,17 @@ def bench_first_view(num_points: int = 200_000) -> None:
                                  what="the object")
                 t_sent = time.perf_counter()
                 wait_for(lambda: state.framed, 60, what="the camera")
-                image = state.client.get_render(height=400, width=640, transport_format="jpeg")
+                # poll screenshots of the 3D view (left of the panel) until the object's pixels appear
+                drawn, shots = 0.0, 0
+                while drawn < 0.01 and time.perf_counter() - t0 < 120:
+                    png = page.screenshot(clip={"x": 320, "y": 200, "width": 520, "height": 420})
+                    shots += 1
+                    image = np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=np.int32)
+                    drawn = float((image.sum(axis=2) < 600).mean())
                 t_frame = time.perf_counter()
-                drawn = float((image.astype(np.int32).sum(axis=2) < 700).mean())
             print(f"first view of {num_points:,} points in headless Chromium: scene sent after "
-                  f"{t_sent - t0:.2f} s, rendered frame back after {t_frame - t0:.2f} s "
-                  f"({100 * drawn:.1f}% non-background pixels) (target ≤ 5 s) "
+                  f"{t_sent - t0:.2f} s, object on screen after {t_frame - t0:.2f} s ({shots} screenshots, "
+                  f"{100 * drawn:.1f}% object pixels; load average {os.getloadavg()[0]:.1f}) (target ≤ 5 s) "
                   f"{'OK' if t_frame - t0 <= 5 else 'MISSED'}")
         finally:
             app.stop()
@@ -101,12 +108,13 @@ def main() -> None:
     parser.add_argument("--server", action="store_true", help="only the server-side selection benchmark")
     parser.add_argument("--browser", action="store_true", help="only the headless-browser first view")
     parser.add_argument("--points", type=int, default=1_000_000, help="points for the server benchmark")
+    parser.add_argument("--view-points", type=int, default=200_000, help="points for the first-view benchmark")
     args = parser.parse_args()
     logging.basicConfig(level=logging.WARNING)
     if not args.browser:
         bench_server(args.points)
     if not args.server:
-        bench_first_view()
+        bench_first_view(args.view_points)
 
 
 if __name__ == "__main__":

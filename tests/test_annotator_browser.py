@@ -88,6 +88,25 @@ def test_rect_commit_undo_redo_save(app):
         assert (np.abs(px[:, 1] - by) <= radius + 2).all()
         assert (px[:, 0] >= bx - 30 - radius - 2).all() and (px[:, 0] <= bx + 30 + radius + 2).all()
 
+        # Ctrl+Alt+drag draws a lasso: the selection lies inside the polygon's bounding box
+        page.keyboard.press("Escape")
+        wait_for(lambda: not s.selection.any(), 10, what="clear")
+        corners = [(bx - 40, by - 40), (bx + 30, by - 30), (bx + 20, by + 40), (bx - 35, by + 30), (bx - 40, by - 40)]
+        page.keyboard.down("Control")
+        page.keyboard.down("Alt")
+        page.mouse.move(*corners[0])
+        page.mouse.down()
+        for corner in corners[1:]:
+            page.mouse.move(*corner, steps=4)
+            page.wait_for_timeout(120)  # drag updates are throttled to about 20 Hz
+        page.mouse.up()
+        page.keyboard.up("Alt")
+        page.keyboard.up("Control")
+        wait_for(lambda: s.selection.any(), 15, what="the lasso selection")
+        px = uv[s.selection] * [cam.image_width, cam.image_height]
+        assert (px[:, 0] >= bx - 41).all() and (px[:, 0] <= bx + 31).all()
+        assert (px[:, 1] >= by - 41).all() and (px[:, 1] <= by + 41).all()
+
         # a click selects the over-segment under the cursor: the handle is its own mesh component
         page.keyboard.press("Escape")
         wait_for(lambda: not s.selection.any(), 10, what="clear")
