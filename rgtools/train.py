@@ -3,7 +3,7 @@
 Usage::
 
     rgtools train --data export/ --model reasoning-grconvnet --epochs 5 --out runs/reasoning
-    torchrun --nproc_per_node 2 -m rgtools.cli train --data export/ --model grconvnet   # DDP
+    torchrun --standalone --nproc_per_node 2 --no-python rgtools train --data export/ --model grconvnet  # DDP
 
     from rgtools.train import TrainConfig, train
     result = train(TrainConfig(data="export/", model=ModelConfig(name="text-grconvnet")))
@@ -19,8 +19,9 @@ The run folder holds::
 Order inside :func:`train` (nanoGPT style): device / DDP setup, data, model, optimizer, resume, the loop,
 checkpoint. Schedule: Adam, learning rate 5e-4 with cosine annealing over all steps (the paper); for
 ``reasoning-grconvnet`` λt = λg = 1 for the first two epochs, then λt = 0 and the reasoning backend is
-frozen. Device: CUDA when available, else CPU; under ``torchrun`` each process takes every
-``world_size``-th sample and gradients are averaged by DDP (gloo on CPU, NCCL on CUDA).
+frozen. Device: CUDA when available, else CPU; under ``torchrun`` the shard reader gives each process
+its own shards and the same number of samples per epoch, and DDP averages the gradients (gloo on CPU,
+NCCL on CUDA).
 """
 
 from __future__ import annotations

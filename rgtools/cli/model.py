@@ -26,7 +26,7 @@ def register(app: typer.Typer) -> None:
             "rgtools train --data shards/synth --model text-grconvnet --depth --image-size 112 --channels 16",
             "rgtools train --data shards/synth --model grconvnet --epochs 10 --resume --out runs/grconvnet",
             "rgtools train --data shards/rg --model reasoning-grconvnet --backend llava --llava-path llava-7b/",
-            "torchrun --nproc_per_node 2 -m rgtools.cli train --data shards/synth --model grconvnet",
+            "torchrun --standalone --nproc_per_node 2 --no-python rgtools train --data shards/synth --model grconvnet",
         ),
     )(train_command)
     app.command(
