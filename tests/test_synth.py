@@ -68,7 +68,7 @@ def test_pose_invariants(tiny_dataset):
 
 
 def _painter_labels(root, scene_id, camera, ann_id, shape):
-    """Label image drawn independently: every object triangle filled far to near with cv2."""
+    """Label image drawn independently of the renderer: every object triangle filled far to near with cv2."""
     ids, X = graspnet.read_annotation(graspnet.frame_path(root, scene_id, camera, "annotations", ann_id))
     K = graspnet.read_camK(graspnet.camera_file(root, scene_id, camera, "camK"))
     tris, values = [], []
@@ -81,10 +81,12 @@ def _painter_labels(root, scene_id, camera, ann_id, shape):
     tris, values = np.concatenate(tris), np.concatenate(values)
     order = np.argsort(-tris[..., 2].mean(axis=1))
     uv = np.stack([K[0, 0] * tris[..., 0] / tris[..., 2] + K[0, 2], K[1, 1] * tris[..., 1] / tris[..., 2] + K[1, 2]], -1)
-    image = np.zeros(shape, np.uint8)
+    # cv2 fills every pixel a polygon touches; drawing at 3x and keeping the sub-pixel at each pixel
+    # centre (u -> 3u + 1) reduces that bias to a third of a pixel (thin parts such as blades need it)
+    image = np.zeros((3 * shape[0], 3 * shape[1]), np.uint8)
     for t in order:
-        cv2.fillPoly(image, [np.round(uv[t] * 16).astype(np.int32)], int(values[t]), cv2.LINE_8, shift=4)
-    return image
+        cv2.fillPoly(image, [np.round((3 * uv[t] + 1) * 16).astype(np.int32)], int(values[t]), cv2.LINE_8, shift=4)
+    return image[1::3, 1::3]
 
 
 def test_label_png_matches_projected_meshes(tiny_dataset):

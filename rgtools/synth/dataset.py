@@ -37,11 +37,19 @@ from rgtools.grasps.camera import IMAGE_HEIGHT, IMAGE_WIDTH
 from rgtools.grasps.columns import DEPTHS, NUM_ANGLES, NUM_VIEWS
 from rgtools.grasps.rotations import template_rotations
 from rgtools.synth import antipodal, scenes
-from rgtools.synth.objects import SynthObject, build_object, load_user_object, user_object_colors
+from rgtools.synth.objects import (
+    LYING_CATEGORIES,
+    SynthObject,
+    build_object,
+    load_user_object,
+    user_object_colors,
+)
 from rgtools.synth.render import SceneRenderer, degrade_depth
 
 log = logging.getLogger(__name__)
 
+#: Chance that an object of ``LYING_CATEGORIES`` lies on its side in a scene.
+LYING_PROBABILITY = 0.35
 #: Friction threshold of the rect labels (graspnetAPI's ``exam_generate_rectangle_grasp.py``).
 RECT_FRIC_COEF_THRESH = 1.0
 #: Seed streams: every generator is ``default_rng([seed, STREAM, id, ...])``.
@@ -254,7 +262,13 @@ def _scene_task(cfg: SynthConfig, root: Path, scene_id: int) -> tuple[int, float
     rng = np.random.default_rng([cfg.seed, _SCENE_STREAM, scene_id])
     chosen = _choose_objects(cfg, sorted(catalog.objects), rng)
     candidates = {i: _load_object(cfg, catalog, i, root) for i in chosen.tolist()}
-    layout = scenes.place_objects(chosen, {i: scenes.footprint(o.vertices) for i, o in candidates.items()}, rng)
+    rests = {}  # elongated objects lie on their side with probability LYING_PROBABILITY
+    for i, o in candidates.items():
+        if o.category in LYING_CATEGORIES and cfg.objects is None and rng.random() < LYING_PROBABILITY:
+            rests[i] = scenes.lying_pose(o.vertices, 1 if rng.random() < 0.5 else -1)
+    footprints = {i: scenes.footprint(o.vertices @ rests[i][:3, :3].T if i in rests else o.vertices)
+                  for i, o in candidates.items()}
+    layout = scenes.place_objects(chosen, footprints, rng, rests=rests)
     objects = [candidates[i] for i in layout.obj_ids.tolist()]
     table_color = np.round(255 * rng.uniform([0.45, 0.38, 0.3], [0.75, 0.68, 0.6])).astype(np.uint8)
 

@@ -345,6 +345,10 @@ def _mouse(rng, tag):
     return tag(dome, None)
 
 
+#: Categories that also rest lying on their side in scenes (turned 90° about the model x axis).
+LYING_CATEGORIES = frozenset({"cup", "shampoo_bottle", "soap_bottle", "cleanser_bottle", "pump_bottle",
+                              "power_drill", "cracker_box", "soup_can"})
+
 BUILDERS: dict[str, Callable] = {
     "mug": _mug, "cup": _cup, "knife": _knife, "scissors": _scissors, "screwdriver": _screwdriver,
     "marker": _marker, "toothpaste": _toothpaste, "shampoo_bottle": _shampoo_bottle,

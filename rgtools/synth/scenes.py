@@ -1,8 +1,8 @@
 """Scene layouts of ``rgtools synth``: objects on a table, camera trajectories, the frame poses.
 
 Frames (``docs/conventions.md``): the table frame has its top surface at z = 0, +z up, and the workspace
-centred on the origin. Objects rest on the table in their model frame's stable pose (z up) turned by a
-random yaw; their footprints (convex hulls of the vertices projected on the table, grown by a margin)
+centred on the origin. Objects rest on the table in their model frame's stable pose (z up) or, for
+elongated objects, lying on their side (:func:`lying_pose`), turned by a random yaw; their footprints (convex hulls of the vertices projected on the table, grown by a margin)
 never overlap, so the objects never interpenetrate. Cameras (OpenCV: x right, y down, z forward) look
 at the workspace from an arc above the table.
 
@@ -72,8 +72,20 @@ def _separated(a: np.ndarray, b: np.ndarray, margin: float) -> bool:
     return False
 
 
+def lying_pose(vertices: np.ndarray, side: int) -> np.ndarray:
+    """The model frame turned ±90° about its x axis (``side`` = +1 or −1) and lowered onto z = 0: the
+    object lies on its side. Returns ``T_table←obj`` (4, 4) before any yaw or shift."""
+    c = float(np.sign(side))
+    pose = np.eye(4)
+    pose[1:3, 1:3] = [[0.0, -c], [c, 0.0]]
+    z = np.asarray(vertices, dtype=np.float64) @ pose[2, :3]
+    pose[2, 3] = -z.min()
+    return pose
+
+
 def place_objects(obj_ids: np.ndarray, footprints: dict[int, np.ndarray], rng: np.random.Generator,
-                  half: float = WORKSPACE_HALF, margin: float = FOOTPRINT_MARGIN) -> SceneLayout:
+                  half: float = WORKSPACE_HALF, margin: float = FOOTPRINT_MARGIN,
+                  rests: dict[int, np.ndarray] | None = None) -> SceneLayout:
     """Place objects one after the other at random positions and yaws without overlapping footprints.
 
     Parameters
@@ -81,15 +93,20 @@ def place_objects(obj_ids: np.ndarray, footprints: dict[int, np.ndarray], rng: n
     obj_ids : (N,) int
         Objects to place, in order; one that finds no free spot in ``MAX_TRIES`` tries is left out.
     footprints : dict obj_id -> (H, 2) float
-        Footprint polygons in the model frame (:func:`footprint`).
+        Footprint polygons (:func:`footprint`) of each object in its resting pose.
+    rests : dict obj_id -> (4, 4) float, optional
+        Resting pose of an object (e.g. :func:`lying_pose`), applied before the yaw; default: the model
+        frame as it is (upright on z = 0).
 
     Returns
     -------
     SceneLayout
     """
+    rests = rests or {}
     placed_ids, poses, polygons = [], [], []
     for obj_id in np.asarray(obj_ids).tolist():
         hull = footprints[obj_id]
+        rest = rests.get(obj_id, np.eye(4))
         for _ in range(MAX_TRIES):
             yaw = rng.uniform(0.0, 2 * np.pi)
             pose = _yaw_pose(yaw, 0.0, 0.0)
@@ -102,7 +119,7 @@ def place_objects(obj_ids: np.ndarray, footprints: dict[int, np.ndarray], rng: n
             if all(_separated(poly, other, margin) for other in polygons):
                 pose[:2, 3] = xy
                 placed_ids.append(obj_id)
-                poses.append(pose)
+                poses.append(pose @ rest)
                 polygons.append(poly)
                 break
         else:
