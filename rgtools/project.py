@@ -617,7 +617,6 @@ class _Inputs:
     """Everything a worker needs that does not change between frames (pickled once per worker)."""
 
     root: Path
-    settings: dict[str, Any]
     settings_hash: str
     filters: ProjectFilters
     fric_thresh: float
@@ -669,6 +668,8 @@ def _scene_collisions(scene_id: int) -> tuple[list[int], list[np.ndarray] | None
         root = _worker["inputs"].root
         ids = [int(i) for i in graspnet.read_object_id_list(graspnet.object_id_list_path(root, scene_id))]
         path = graspnet.collision_label_path(root, scene_id)
+        if not path.is_file():
+            log.warning("%s: missing; the grasps of scene %d are not filtered by scene collisions", path, scene_id)
         value = (ids, graspnet.read_collision_labels(root, scene_id) if path.is_file() else None)
         _worker["collisions"] = (scene_id, value)
     return value
@@ -846,7 +847,7 @@ def run_project(cfg: ProjectConfig) -> ProjectReport:
             skipped += 1
             continue
         tasks.append((scene_id, camera, ann_id, str(out)))
-    inputs = _Inputs(root=root, settings=settings, settings_hash=settings_hash, filters=cfg.filters(),
+    inputs = _Inputs(root=root, settings_hash=settings_hash, filters=cfg.filters(),
                      fric_thresh=cfg.fric_thresh, models=models, assign_paths=assign_paths)
     log.info("project: %d frames to write, %d up to date", len(tasks), skipped)
     with bar(len(tasks), "project", unit="frame") as progress:
