@@ -785,7 +785,8 @@ class AnnotatorApp:
             self._refresh_status(state)
         else:
             self._redraw_labels(state, before)
-        self._notify(state, name, f"{n:,} points changed (Ctrl+Z undoes)")
+        title = {"propagate": "Propagate seeds", "gt": "Ground truth"}.get(name, name)
+        self._notify(state, title, f"{n:,} points changed (Ctrl+Z undoes)")
         self._refresh_object_list()
 
     def _plane(self, state: ClientState, action: str) -> None:
@@ -803,6 +804,7 @@ class AnnotatorApp:
                                   color=(80, 160, 255), opacity=0.35, side="double")
             state.gizmo.on_update(self._bind(state, lambda st, e: self._plane_preview(st) if e.phase == "end" else None))
             state.gui["_plane_sign"] = 1.0
+            state.gui["_plane_scope"] = s.selection.copy() if s.selection.any() else None  # cut within this
             self._plane_preview(state)
             return
         if action == "Done":
@@ -815,7 +817,7 @@ class AnnotatorApp:
             self._plane_preview(state)
             return
         origin, normal = self._plane_pose(state)
-        s.plane_select(origin, normal, "replace" if state.mode == "add" else "subtract")
+        s.plane_select(origin, normal, state.gui.get("_plane_scope"), "replace" if state.mode == "add" else "subtract")
         self._draw_selection(state)
 
     def _plane_pose(self, state: ClientState) -> tuple[np.ndarray, np.ndarray]:

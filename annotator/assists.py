@@ -71,10 +71,15 @@ def supervoxels(points: np.ndarray, normals: np.ndarray | None, num_segments: in
         return np.zeros(n, dtype=np.int64)
     size = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0))) or 1.0
     rng = np.random.default_rng(seed)
-    # voxel grid sampling: one seed per occupied voxel of a grid with about k cells occupied
-    voxel = size / np.cbrt(k) * 0.8
-    keys = np.floor((points - points.min(axis=0)) / voxel).astype(np.int64)
-    _, first = np.unique(keys, axis=0, return_index=True)
+    # voxel grid sampling: one seed per occupied voxel, the grid refined until about k voxels are occupied
+    # (a surface occupies far fewer voxels than the volume around it)
+    voxel = size / np.cbrt(k)
+    for _ in range(12):
+        keys = np.floor((points - points.min(axis=0)) / voxel).astype(np.int64)
+        _, first = np.unique(keys, axis=0, return_index=True)
+        if len(first) >= k:
+            break
+        voxel *= 0.75
     seeds = first if len(first) <= k else rng.choice(first, size=k, replace=False)
     use_normals = normals is not None and normal_weight > 0
     feats = points

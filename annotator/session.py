@@ -342,11 +342,12 @@ class AnnotationSession:
                                    eligible=self.selectable(), oriented=self.obj.normals is not None)
         return self.set_selection(mask & self.selectable(), mode)
 
-    def plane_select(self, origin, normal, mode: str = "replace") -> int:
-        """Select the drawn points on the normal's side of a plane, within the selection if there is one."""
+    def plane_select(self, origin, normal, scope: np.ndarray | None = None, mode: str = "replace") -> int:
+        """Select the drawn points on the normal's side of a plane, limited to ``scope`` (N,) bool if given
+        (the app passes the selection from when the plane was placed)."""
         side = assists.plane_side(self.obj.points, origin, normal) & self.selectable()
-        if self.selection.any():
-            side &= self.selection
+        if scope is not None:
+            side &= scope
         return self.set_selection(side, mode)
 
     def cut_preview(self, origin, normal):

@@ -298,6 +298,8 @@ def test_supervoxels_and_plane(sample_root, tmp_path):
     seg = s.compute_segments(num_segments=50)
     assert 20 <= len(np.unique(seg)) <= 50
     n = s.plane_select((0, 0, 0.05), (0, 0, 1))
+    assert s.plane_select((0, 0, 0.05), (0, 0, -1), scope=s.obj.points[:, 0] > 0) == int(
+        ((s.obj.points[:, 2] < 0.05) & (s.obj.points[:, 0] > 0)).sum())
     assert n == int((s.obj.points[:, 2] > 0.05).sum())
 
 
