@@ -531,3 +531,30 @@ def test_empty_frame(tmp_path):
     assert not out.part_mask.any() and out.part_mask.shape == (H, W)
     project.save_frame_labels(tmp_path / "e.npz", out)
     assert project.load_frame_labels(tmp_path / "e.npz").part_names.size == 0
+
+
+def test_docs_commands_parse():
+    """Every ``rgtools`` line in docs/parts-pipeline.md's bash blocks parses against the real CLI."""
+    import re
+    import shlex
+    from pathlib import Path
+
+    import typer
+
+    from rgtools.cli import app
+
+    doc = Path(__file__).resolve().parent.parent / "docs" / "parts-pipeline.md"
+    root = typer.main.get_command(app)
+    lines = [line.split("  #")[0].strip() for block in re.findall(r"```bash\n(.*?)```", doc.read_text(), re.S)
+             for line in block.splitlines()]
+    commands = [shlex.split(line)[1:] for line in lines if line.startswith("rgtools ")]
+    assert {c[0] for c in commands} >= {"assign", "project", "stats"}
+    for args in commands:
+        ctx = root.make_context("rgtools", list(args))
+        rest = [*getattr(ctx, "_protected_args", []), *ctx.args]
+        _, sub, sub_args = root.resolve_command(ctx, rest)
+        if hasattr(sub, "resolve_command"):  # a group such as `rgtools parts`
+            sub_ctx = sub.make_context(sub.name, list(sub_args), parent=ctx)
+            _, sub, sub_args = sub.resolve_command(sub_ctx, [*getattr(sub_ctx, "_protected_args", []),
+                                                             *sub_ctx.args])
+        sub.make_context(sub.name, list(sub_args), parent=ctx)
