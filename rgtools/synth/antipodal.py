@@ -228,6 +228,7 @@ def gripper_collisions(points: np.ndarray, rotations: np.ndarray, depths: np.nda
     collision : (Np, R, D) bool
     """
     points = np.asarray(points, dtype=np.float64)
+    cloud = np.asarray(cloud, dtype=np.float64).reshape(-1, 3)
     num_rot, num_depths = len(rotations), len(depths)
     out = np.zeros((len(points), num_rot, num_depths), dtype=bool)
     if len(cloud) == 0:
