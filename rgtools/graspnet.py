@@ -1098,10 +1098,11 @@ def read_grasp_label(root: PathLike, obj_id: int, *, collision: bool = True, mma
     keys = ["points", "offsets", "scores"] + (["collision"] if collision else [])
     headers = npz_headers(path)
     _check_grasp_label_shapes(path, {k: v[0] for k, v in headers.items()}, keys)
+    for key in keys:  # dtypes from the headers, before anything large is read
+        dtype = headers[key][1]
+        if dtype.kind not in ("bu" if key == "collision" else "f"):
+            raise DataError(path, f"{key} has dtype {dtype}, expected {'bool' if key == 'collision' else 'float'}")
     arrays = _load_npz(path, keys, mmap=mmap)
-    for key in ("points", "offsets", "scores"):
-        if not np.issubdtype(arrays[key].dtype, np.floating):
-            raise DataError(path, f"{key} has dtype {arrays[key].dtype}, expected float")
     return GraspLabel(
         obj_id=int(obj_id),
         points=arrays["points"].astype(np.float32, copy=False),

@@ -544,6 +544,10 @@ def test_truncated_and_malformed_npz(tiny_graspnet_root, tmp_path):
              collision=np.zeros((2, 300, 12, 4), bool))
     with pytest.raises(DataError, match="scores has 3 points, points has 2"):
         g.read_grasp_label(tmp_path, 2)
+    np.savez(dst, points=np.zeros((2, 3)), offsets=np.zeros((2, 300, 12, 4, 3)), scores=np.zeros((2, 300, 12, 4), int),
+             collision=np.zeros((2, 300, 12, 4), bool))
+    with pytest.raises(DataError, match="scores has dtype int64, expected float"):
+        g.read_grasp_label(tmp_path, 2)
     np.savez(dst, points=np.zeros((2, 3)))
     with pytest.raises(DataError, match="missing array"):
         g.read_grasp_label(tmp_path, 2)
