@@ -231,7 +231,7 @@ def main() -> None:
         out = base / "out-serial"
         rates: dict[int, float] = {}
         for workers in (0, args.workers):
-            ds = ReasoningGraspDataset(out, split="train", image_size=224, shuffle=True)
+            ds = ReasoningGraspDataset(out, split="train", image_size=224)  # no shuffle buffer to fill or drain
             loader = torch.utils.data.DataLoader(ds, batch_size=8, num_workers=workers, collate_fn=collate)
             count, t0 = 0, None
             for batch in loader:
