@@ -878,7 +878,7 @@ def shade(color: tuple[int, int, int], brightness: np.ndarray) -> np.ndarray:
 
 
 def default_point_size(points: np.ndarray) -> float:
-    """A rendered point size (metres) that closes the gaps between neighbouring points (2.5 × median NN)."""
+    """A rendered point size (metres) that closes the gaps between neighbouring points (3 × median NN)."""
     from scipy.spatial import cKDTree
 
     pts = np.asarray(points, dtype=np.float64)
@@ -886,7 +886,7 @@ def default_point_size(points: np.ndarray) -> float:
         return 0.002
     sample = pts[np.random.default_rng(0).choice(len(pts), size=min(len(pts), 2000), replace=False)]
     dist, _ = cKDTree(pts).query(sample, k=2)
-    return float(max(np.median(dist[:, 1]) * 2.5, 1e-5))
+    return float(max(np.median(dist[:, 1]) * 3.0, 1e-5))
 
 
 def serve(cfg: AnnotateConfig) -> None:

@@ -279,3 +279,18 @@ def test_import_ground_truth_of_a_graspnet_root(tiny_graspnet_root, tmp_path):
         names = [obj.parts[k - 1] if k else None for k in obj.face_labels]
         assert names == [gt_names[k - 1] if k else None for k in gt_labels]  # same part per face, by name
         assert obj.status == "auto" and parts.is_usable(obj)
+
+
+def test_import_ground_truth_of_the_synthetic_dataset(tiny_dataset, tmp_path):
+    from rgtools import graspnet
+    from rgtools.catalog import catalog_for_root
+
+    ws = Workspace.for_root(tiny_dataset, tmp_path / "ws")
+    done = parts.import_ground_truth(tiny_dataset, ws, num_points=2000)
+    assert done == graspnet.list_part_ground_truth(tiny_dataset) and done
+    catalog = catalog_for_root(tiny_dataset)
+    for obj_id in done:
+        obj = parts.load_object_parts(ws, obj_id)
+        assert obj.status == "auto" and obj.parts[: len(catalog[obj_id].parts)] == catalog[obj_id].parts
+        np.testing.assert_array_equal(obj.point_labels, obj.face_labels[obj.point_faces])
+        assert obj.labelled_fraction() > 0.5 or not catalog[obj_id].parts  # a soup can has no parts
