@@ -191,3 +191,15 @@ def test_text_encoder_is_frozen_and_cached():
     assert a.shape == (2, 384) and torch.allclose(a[1], b[0])
     assert np.allclose(a.norm(dim=1).numpy(), 1.0, atol=1e-5)
     assert not any(p.requires_grad for p in enc.parameters())
+
+
+def test_clip_encoder_needs_local_weights(tmp_path):
+    from rgtools.errors import MissingDependencyError
+    from rgtools.models.text import build_text_encoder
+
+    with pytest.raises(ConfigError):
+        build_text_encoder("clip")
+    with pytest.raises((ConfigError, MissingDependencyError)):  # no open_clip, or no such file
+        build_text_encoder("clip", clip_weights=str(tmp_path / "missing.pt"))
+    with pytest.raises(ConfigError):
+        build_text_encoder("bert")
