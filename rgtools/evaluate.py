@@ -91,6 +91,9 @@ class EvalConfig:
     """Minimum smoothed quality of a peak (None: keep the best k peaks whatever their quality)."""
     height_ratio: float = 0.5
     """Jaw height of predicted rectangles as a fraction of their opening."""
+    constrain_names: bool = False
+    """Offline reasoning backend: pick the most likely answer among the catalog's target names instead
+    of free greedy decoding."""
     device: str = "auto"
     """``auto`` (CUDA when present), ``cpu`` or ``cuda``."""
     num_workers: int = 0
@@ -349,6 +352,9 @@ def evaluate_checkpoint(ckpt: str, cfg: EvalConfig, out: Path, *, batches_for=No
     size = mcfg.image_size
     min_distance = cfg.min_distance or max(2, round(20 * size / 224))
     label = mcfg.label
+    if cfg.constrain_names and hasattr(getattr(model, "reasoner", None), "_best_candidates"):
+        model.candidates = catalog_names(cfg.data)
+        label += " (names constrained)"
     if batches_for is None:
         batches, total = _iter_batches(cfg, size, cfg.batch_size)
     else:
@@ -410,6 +416,22 @@ def evaluate_checkpoint(ckpt: str, cfg: EvalConfig, out: Path, *, batches_for=No
             "image_size": size, "scenarios": scen, "text_accuracy": text, "samples": done,
             "seconds": seconds, "seconds_per_1000": 1000 * seconds / done, "predictions": str(pred_path),
             "overlays": [str(p) for p in overlays], "min_distance": min_distance}
+
+
+def catalog_names(data: str) -> list[str]:
+    """Every target name of the export's catalog (objects and "object part"), for constrained decoding."""
+    from rgtools.catalog import bundled_catalog
+
+    manifest = Path(data) / "manifest.json"
+    try:
+        dataset = json.loads(manifest.read_text(encoding="utf-8"))["dataset"]
+    except (OSError, ValueError, KeyError) as exc:
+        raise DataError(manifest, f"cannot read the export's dataset name ({exc})") from exc
+    names = []
+    for obj in bundled_catalog(dataset):
+        names.append(obj.target_name(None))
+        names.extend(obj.target_name(p) for p in obj.parts)
+    return sorted(set(names))
 
 
 def read_predictions(path: str | Path) -> dict[tuple[str, str], dict]:

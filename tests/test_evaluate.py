@@ -155,3 +155,15 @@ def test_cli_eval_and_predict(tiny_shards, tiny_ckpt, tmp_path, capsys):
     assert "overlay" in capsys.readouterr().out
     with pytest.raises(SystemExit):
         main(["eval", "--data", str(tiny_shards.path)])  # neither --ckpt nor --predictions
+
+
+def test_catalog_names_for_constrained_decoding(tmp_path):
+    from rgtools.catalog import bundled_catalog
+    from rgtools.evaluate import catalog_names
+
+    (tmp_path / "manifest.json").write_text(json.dumps({"dataset": "synthetic"}))
+    names = catalog_names(str(tmp_path))
+    obj = next(iter(bundled_catalog("synthetic")))
+    assert obj.name in names and (not obj.parts or obj.target_name(obj.parts[0]) in names)
+    with pytest.raises(DataError):
+        catalog_names(str(tmp_path / "missing"))

@@ -203,3 +203,15 @@ def test_clip_encoder_needs_local_weights(tmp_path):
         build_text_encoder("clip", clip_weights=str(tmp_path / "missing.pt"))
     with pytest.raises(ConfigError):
         build_text_encoder("bert")
+
+
+def test_offline_reasoner_constrained_to_candidates():
+    torch.manual_seed(0)
+    reasoner = OfflineReasoner(hidden=16, max_answer_tokens=8)
+    batch = {"instruction": ["a", "b", "c"]}
+    names, h, ok = reasoner.generate(batch, candidates=["mug", "knife handle", "toy dog head"])
+    assert all(ok) and set(names) <= {"mug", "knife handle", "toy dog head"} and h.shape == (3, 16)
+    # The choice is the candidate of highest sequence likelihood, so the batch order does not matter.
+    names_rev, _, _ = reasoner.generate({"instruction": ["c", "b", "a"]},
+                                        candidates=["mug", "knife handle", "toy dog head"])
+    assert names_rev == names[::-1]

@@ -123,6 +123,8 @@ def eval_command(
     batch_size: Annotated[int, typer.Option("--batch-size", help="Samples per forward pass.")] = 16,
     max_samples: Annotated[int, typer.Option("--max-samples", help="At most this many samples (0: all).")] = 0,
     overlays: Annotated[int, typer.Option("--overlays", help="Overlay PNGs per model.")] = 8,
+    constrain_names: Annotated[bool, typer.Option(
+        "--constrain-names", help="Offline reasoner: choose the most likely catalog target name.")] = False,
     device: Annotated[str, typer.Option("--device", help="auto, cpu or cuda.")] = "auto",
     workers: Annotated[int, typer.Option("--workers", help="DataLoader worker processes.")] = 0,
     as_json: Annotated[bool, typer.Option("--json", help="Print metrics.json's rows as JSON.")] = False,
@@ -132,7 +134,7 @@ def eval_command(
     cfg = EvalConfig(data=data, ckpts=list(ckpt or []), predictions=list(predictions or []), out=out, split=split,
                      scenarios=scenario or None, iou_threshold=iou, angle_threshold_deg=angle, image_size=image_size,
                      batch_size=batch_size, max_samples=max_samples, num_overlays=overlays, device=device,
-                     num_workers=workers)
+                     num_workers=workers, constrain_names=constrain_names)
     result = evaluate(cfg)
     if as_json:
         rows = [{k: r[k] for k in ("label", "scenarios", "text_accuracy", "samples", "seconds_per_1000")}

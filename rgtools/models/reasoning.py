@@ -149,11 +149,26 @@ class OfflineReasoner(nn.Module):
                 break
         return torch.cat(out, dim=1)
 
-    def generate(self, batch: dict) -> tuple[list[str], torch.Tensor, list[bool]]:
-        """Greedy answers; returns the decoded target names, ``h_avg`` (B, H) and whether each answer had
-        an ``[SPT] … [SPT]`` pair."""
+    @torch.no_grad()
+    def _best_candidates(self, h0: torch.Tensor, cond: torch.Tensor, candidates: list[str]) -> torch.Tensor:
+        """The most likely answer among ``candidates`` for each sample (exact sequence log-probability)."""
+        b, n = h0.shape[1], len(candidates)
+        cands = self.encode_answers(candidates)  # (N, T)
+        inputs, labels = cands[:, :-1], cands[:, 1:]
+        scores = torch.empty(b, n, device=h0.device)
+        for i in range(b):  # one sample against all candidates at a time
+            h = h0[:, i:i + 1].expand(-1, n, -1).contiguous()
+            _, logits, _ = self._run(inputs, h, cond[i:i + 1].expand(n, -1))
+            logp = logits.log_softmax(-1).gather(-1, labels.unsqueeze(-1)).squeeze(-1)
+            scores[i] = (logp * (labels != self.pad_id)).sum(1)
+        return cands[scores.argmax(1)]
+
+    def generate(self, batch: dict, candidates: list[str] | None = None) -> tuple[list[str], torch.Tensor, list[bool]]:
+        """Greedy answers, or with ``candidates`` (e.g. the catalog's target names) the most likely of those
+        answers; returns the decoded target names, ``h_avg`` (B, H) and whether each answer had an
+        ``[SPT] … [SPT]`` pair."""
         h0, cond = self._context(list(batch["instruction"]))
-        seq = self._greedy(h0, cond)
+        seq = self._greedy(h0, cond) if not candidates else self._best_candidates(h0, cond, list(candidates))
         states, _, _ = self._run(seq, h0, cond)
         mask, ok = name_mask(seq, self.spt_id)
         valid = (seq != self.pad_id) & (seq != self.bos_id)

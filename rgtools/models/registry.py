@@ -139,6 +139,8 @@ class ReasoningGRConvNet(GraspModel):
         self.reasoner = backend
         self.frozen_prefixes = tuple("reasoner." + p for p in backend.frozen_prefixes)
         self.project = TargetProjection(backend.hidden_dim, cfg.feature_dim)
+        #: Target names generation is constrained to (offline backend; None: free greedy decoding).
+        self.candidates: list[str] | None = None
 
     def lambda_text(self, epoch: int) -> float:
         return 1.0 if epoch < self.freeze_epoch else 0.0
@@ -154,7 +156,8 @@ class ReasoningGRConvNet(GraspModel):
             else:
                 text_loss, h = self.reasoner.teacher_forced(batch)
             return self.project(h.float()), text_loss, None, None
-        names, h, ok = self.reasoner.generate(batch)
+        names, h, ok = self.reasoner.generate(batch, self.candidates) if self.candidates else \
+            self.reasoner.generate(batch)
         return self.project(h.float()), None, names, ok
 
     def persistent_state(self) -> dict[str, torch.Tensor]:
