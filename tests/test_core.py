@@ -17,6 +17,16 @@ def test_atomic_write_replaces_and_leaves_no_temp(tmp_path):
     assert [p.name for p in target.parent.iterdir()] == ["b.json"]
 
 
+def test_atomic_write_gives_normal_permissions(tmp_path):
+    import os
+
+    target = tmp_path / "p.txt"
+    fileio.write_text(target, "x")
+    plain = tmp_path / "plain.txt"
+    plain.write_text("x")
+    assert os.stat(target).st_mode & 0o777 == os.stat(plain).st_mode & 0o777
+
+
 def test_atomic_write_keeps_old_file_on_failure(tmp_path):
     target = tmp_path / "x.txt"
     fileio.write_text(target, "old")
