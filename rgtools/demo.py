@@ -50,12 +50,12 @@ class DemoConfig:
     """An existing GraspNet-1Billion-layout root to use instead of synthesising one (parts from the annotator)."""
     workspace: Path | None = None
     """Workspace of ``root`` (default ``<root parent>/<root name>.rgtools``)."""
-    scenes: int = 10
-    """Synthetic scenes."""
-    frames: int = 12
-    """Synthetic frames per camera and scene."""
-    grasp_points: int = 32
-    """Synthetic grasp points per object."""
+    scenes: int | None = None
+    """Synthetic scenes (None: ``rgtools synth``'s default)."""
+    frames: int | None = None
+    """Synthetic frames per camera and scene (None: ``rgtools synth``'s default)."""
+    grasp_points: int | None = None
+    """Synthetic grasp points per object (None: ``rgtools synth``'s default)."""
     seed: int = 0
     """Seed of the synthetic data and of training."""
     instructions: list[Path] = field(default_factory=list)
@@ -140,8 +140,9 @@ def run_demo(cfg: DemoConfig) -> DemoResult:
             if not (root / "config.json").is_file():
                 from rgtools.synth import SynthConfig, synthesize
 
-                synthesize(SynthConfig(out=root, scenes=cfg.scenes, frames=cfg.frames, seed=cfg.seed,
-                                       grasp_points=cfg.grasp_points, workers=workers))
+                sizes = {k: v for k, v in (("scenes", cfg.scenes), ("frames", cfg.frames),
+                                           ("grasp_points", cfg.grasp_points)) if v is not None}
+                synthesize(SynthConfig(out=root, seed=cfg.seed, workers=workers, **sizes))
             else:
                 log.info("   reusing %s", root)
     else:

@@ -30,8 +30,9 @@ def demo(
     root: Annotated[Path | None, typer.Option(
         "--root", help="Use this GraspNet-1Billion-layout root instead of synthesising one.")] = None,
     workspace: Annotated[Path | None, typer.Option("--workspace", help="Workspace of --root.")] = None,
-    scenes: Annotated[int, typer.Option("--scenes", help="Synthetic scenes.")] = 10,
-    frames: Annotated[int, typer.Option("--frames", help="Synthetic frames per camera and scene.")] = 12,
+    scenes: Annotated[int | None, typer.Option("--scenes", help="Synthetic scenes (default: as rgtools synth).")] = None,
+    frames: Annotated[int | None, typer.Option(
+        "--frames", help="Synthetic frames per camera and scene (default: as rgtools synth).")] = None,
     seed: Annotated[int, typer.Option("--seed", help="Seed of the data and of training.")] = 0,
     instructions: Annotated[list[Path] | None, typer.Option(
         "--instructions", help="Reviewed instruction files (default: the bundled ones).")] = None,
