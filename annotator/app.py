@@ -157,6 +157,8 @@ class ClientState:
     stroke: list[tuple[float, float]] = field(default_factory=list)
     lasso_world: list[tuple[float, float, float]] = field(default_factory=list)
     last_rect: tuple[sel.Camera, tuple[float, float], tuple[float, float]] | None = None
+    stroke_log: list[tuple[sel.Camera, tuple]] = field(default_factory=list)
+    last_lasso: tuple[sel.Camera, list] | None = None
     framed: bool = False
     shading: np.ndarray | None = None
     lock: threading.RLock = field(default_factory=threading.RLock)
@@ -179,6 +181,7 @@ class AnnotatorApp:
         self.states: dict[int, ClientState] = {}
         self.server = None
         self._names = {i: (P.catalog_parts(self.root, i)[0] or f"object {i}") for i in self.obj_ids}
+        self._status_cache: dict[int, tuple[int, tuple[str, float]]] = {}
 
     # ------------------------------------------------------------------ server
 
@@ -191,6 +194,9 @@ class AnnotatorApp:
         self.server = viser.ViserServer(host=self.cfg.host, port=self.cfg.port, label="rgtools annotate",
                                         verbose=False)
         self.server.scene.set_up_direction("+z")
+        # points carry their own shading; no HDRI environment or shadows (costly in software WebGL)
+        self.server.scene.configure_environment_map(hdri=None)
+        self.server.scene.configure_default_lights(enabled=True, cast_shadow=False)
         self.server.initial_camera.position = (0.0, -0.3, 0.2)  # object models are ~0.1 m, at the origin
         self.server.initial_camera.look_at = (0.0, 0.0, 0.04)
         self.server.initial_camera.up = (0.0, 0.0, 1.0)
@@ -315,7 +321,14 @@ class AnnotatorApp:
     # ------------------------------------------------------------------ GUI
 
     def _object_label(self, obj_id: int) -> str:
-        status, fraction = P.read_status(self.ws, obj_id)
+        mpath = self.ws.parts(obj_id) / P.MANIFEST
+        stamp = mpath.stat().st_mtime_ns if mpath.is_file() else 0
+        cached = self._status_cache.get(obj_id)
+        if cached is not None and cached[0] == stamp:  # the list is rebuilt after every commit
+            status, fraction = cached[1]
+        else:
+            status, fraction = P.read_status(self.ws, obj_id)
+            self._status_cache[obj_id] = (stamp, (status, fraction))
         pct = int(round(100 * fraction))
         return f"{obj_id:03d} {self._names[obj_id]}  {GLYPHS[status]} {status} {pct}%"
 
@@ -478,6 +491,7 @@ class AnnotatorApp:
         old = state.session
         if old is not None and old.obj.obj_id == obj_id:
             return
+        started = time.perf_counter()
         held_before = self.locks.holder(obj_id) == cid
         read_only = self.cfg.reviewer or not self.locks.acquire(obj_id, cid)
         try:
@@ -503,6 +517,8 @@ class AnnotatorApp:
             if state.framed:
                 self._frame_camera(state)
             self._refresh_status(state)
+        log.info("object %03d: %d points drawn in %.2f s (%s)", obj_id, s.num_points, time.perf_counter() - started,
+                 "read-only" if read_only else "editing")
         if not (self.ws.parts(obj_id) / P.MANIFEST).is_file() and not read_only:
             s.save("create")  # after drawing (first view is faster); the points are fixed from now on
         if read_only and not self.cfg.reviewer:
@@ -658,7 +674,11 @@ class AnnotatorApp:
         else:
             state.stroke.append(pos)
         segment = state.stroke[-2:]
-        s.select_brush(self._camera(state), segment, state.brush_radius_px, state.mode)
+        camera = self._camera(state)
+        if event.phase == "start":
+            state.stroke_log = []
+        state.stroke_log.append((camera, tuple(segment)))  # what each brush step selected with (tests)
+        s.select_brush(camera, segment, state.brush_radius_px, state.mode)
         self._draw_selection(state)
         if event.phase == "end":
             state.stroke = []
@@ -678,7 +698,9 @@ class AnnotatorApp:
             segs = np.stack([w[:-1], w[1:]], axis=1)
             scene.add_line_segments("/lasso", segs, SELECTED, thickness=2.0, thickness_units="screen")
         if event.phase == "end":
-            s.select_lasso(self._camera(state), state.stroke, state.mode)
+            camera = self._camera(state)
+            state.last_lasso = (camera, list(state.stroke))  # what the lasso selected with (tests)
+            s.select_lasso(camera, state.stroke, state.mode)
             scene.remove_by_name("/lasso")
             state.stroke, state.lasso_world = [], []
             self._draw_selection(state)
@@ -877,16 +899,20 @@ def shade(color: tuple[int, int, int], brightness: np.ndarray) -> np.ndarray:
     return np.clip(np.outer(brightness, np.asarray(color, dtype=np.float32)), 0, 255).astype(np.uint8)
 
 
-def default_point_size(points: np.ndarray) -> float:
-    """A rendered point size (metres) that closes the gaps between neighbouring points (3 × median NN)."""
+def default_point_size(points: np.ndarray, sample: int = 20_000) -> float:
+    """A rendered point size (metres) that closes the gaps between neighbouring points: 3 × the median
+    nearest-neighbour distance, estimated on a random subset (on a surface the distance scales with
+    1 / sqrt(density), so a subset's distance is rescaled by sqrt(m / N))."""
     from scipy.spatial import cKDTree
 
     pts = np.asarray(points, dtype=np.float64)
-    if len(pts) < 2:
+    n = len(pts)
+    if n < 2:
         return 0.002
-    sample = pts[np.random.default_rng(0).choice(len(pts), size=min(len(pts), 2000), replace=False)]
-    dist, _ = cKDTree(pts).query(sample, k=2)
-    return float(max(np.median(dist[:, 1]) * 3.0, 1e-5))
+    m = min(n, sample)
+    subset = pts if m == n else pts[np.random.default_rng(0).choice(n, size=m, replace=False)]
+    dist, _ = cKDTree(subset).query(subset[: min(m, 2000)], k=2)
+    return float(max(np.median(dist[:, 1]) * np.sqrt(m / n) * 3.0, 1e-5))
 
 
 def serve(cfg: AnnotateConfig) -> None:

@@ -18,6 +18,7 @@ pytest.importorskip("playwright")
 if shutil.which("chromium") is None and not __import__("os").path.exists("/usr/bin/chromium"):
     pytest.skip("Debian chromium is not installed", allow_module_level=True)
 
+from annotator import selection as select  # noqa: E402
 from annotator.app import AnnotateConfig, AnnotatorApp  # noqa: E402
 from annotator.browser import chromium_page, open_app, settled_camera, wait_for  # noqa: E402
 from annotator.selection import project  # noqa: E402
@@ -76,25 +77,34 @@ def test_rect_commit_undo_redo_save(app):
         page.keyboard.press("Escape")
         wait_for(lambda: not s.selection.any(), 10, what="clear")
         bx, by = centre
-        page.keyboard.down("Alt")
         page.mouse.move(bx - 30, by)
+        page.wait_for_timeout(400)  # let the (software-rendered) client catch up before the gesture
+        page.keyboard.down("Alt")
         page.mouse.down()
-        page.mouse.move(bx + 30, by, steps=6)
+        for step in range(1, 7):
+            page.mouse.move(bx - 30 + 10 * step, by)
+            page.wait_for_timeout(60)
         page.mouse.up()
         page.keyboard.up("Alt")
         wait_for(lambda: s.selection.any(), 15, what="the brush selection")
-        px = uv[s.selection] * [cam.image_width, cam.image_height]
-        radius = state.brush_radius_px
-        assert (np.abs(px[:, 1] - by) <= radius + 2).all()
-        assert (px[:, 0] >= bx - 30 - radius - 2).all() and (px[:, 0] <= bx + 30 + radius + 2).all()
+        wait_for(lambda: state.stroke_log and not state.stroke, 15, what="the end of the stroke")
+        expected = np.zeros(s.num_points, bool)
+        for step_camera, segment in state.stroke_log:  # the server maths, replayed with each step's camera
+            suv, sdepth = s.project(step_camera)
+            brushed = select.brush_mask(suv, sdepth, np.asarray(segment), state.brush_radius_px, step_camera)
+            expected |= s._visible(step_camera, suv, sdepth, brushed)
+        np.testing.assert_array_equal(s.selection, expected)
+        start = np.asarray(state.stroke_log[0][1][0]) * [cam.image_width, cam.image_height]
+        np.testing.assert_allclose(start, [bx - 30, by], atol=3)  # the stroke starts where the mouse went down
 
         # Ctrl+Alt+drag draws a lasso: the selection lies inside the polygon's bounding box
         page.keyboard.press("Escape")
         wait_for(lambda: not s.selection.any(), 10, what="clear")
         corners = [(bx - 40, by - 40), (bx + 30, by - 30), (bx + 20, by + 40), (bx - 35, by + 30), (bx - 40, by - 40)]
+        page.mouse.move(*corners[0])
+        page.wait_for_timeout(400)
         page.keyboard.down("Control")
         page.keyboard.down("Alt")
-        page.mouse.move(*corners[0])
         page.mouse.down()
         for corner in corners[1:]:
             page.mouse.move(*corner, steps=4)
@@ -102,10 +112,14 @@ def test_rect_commit_undo_redo_save(app):
         page.mouse.up()
         page.keyboard.up("Alt")
         page.keyboard.up("Control")
-        wait_for(lambda: s.selection.any(), 15, what="the lasso selection")
-        px = uv[s.selection] * [cam.image_width, cam.image_height]
-        assert (px[:, 0] >= bx - 41).all() and (px[:, 0] <= bx + 31).all()
-        assert (px[:, 1] >= by - 41).all() and (px[:, 1] <= by + 41).all()
+        wait_for(lambda: s.selection.any() and state.last_lasso, 15, what="the lasso selection")
+        lasso_camera, polygon = state.last_lasso
+        luv, ldepth = s.project(lasso_camera)
+        expected = s._visible(lasso_camera, luv, ldepth, select.lasso_mask(luv, ldepth, np.asarray(polygon), lasso_camera))
+        np.testing.assert_array_equal(s.selection, expected)
+        poly_px = np.asarray(polygon) * [cam.image_width, cam.image_height]
+        assert np.abs(poly_px.min(axis=0) - [bx - 40, by - 40]).max() < 4  # the polygon follows the mouse
+        assert np.abs(poly_px.max(axis=0) - [bx + 30, by + 40]).max() < 4
 
         # a click selects the over-segment under the cursor: the handle is its own mesh component
         page.keyboard.press("Escape")
