@@ -123,7 +123,7 @@ def timed_shard_job(job):
 
     c0 = time.process_time()
     record = run_shard_job(job)
-    return record["name"], time.process_time() - c0
+    return record["name"], time.process_time() - c0, os.getpid()
 
 
 def cpu_accounting(cfg, workers: int) -> None:
@@ -145,15 +145,27 @@ def cpu_accounting(cfg, workers: int) -> None:
     jobs = [ShardJob(p, cfg.out, source, settings, catalog, instructions_by_target(table, p.split), True)
             .with_fingerprint() for p in plans]
     frames = sum(len(p.frames) for p in plans)
+    per_worker: dict[int, float] = {}
+    serial_cpu = 0.0
     for executor in ("serial", "process"):
         t0 = time.perf_counter()
-        cpu = [c for _, c in run_jobs(timed_shard_job, jobs, executor, workers)]
+        results = list(run_jobs(timed_shard_job, jobs, executor, workers))
         wall = time.perf_counter() - t0
-        print(f"  {executor:7s}: CPU {1000 * sum(cpu) / frames:5.0f} ms/frame summed over jobs, "
+        cpu = sum(c for _, c, _ in results)
+        if executor == "serial":
+            serial_cpu = cpu
+        else:
+            for _, c, pid in results:
+                per_worker[pid] = per_worker.get(pid, 0.0) + c
+        print(f"  {executor:7s}: CPU {1000 * cpu / frames:5.0f} ms/frame summed over jobs, "
               f"wall {wall:.2f} s (load average {os.getloadavg()[0]:.1f})")
     t0 = time.perf_counter()
     list(run_jobs(_noop, list(range(workers)), "process", workers))
-    print(f"  process pool start-up + teardown with {workers} workers: {time.perf_counter() - t0:.2f} s")
+    startup = time.perf_counter() - t0
+    print(f"  process pool start-up + teardown with {workers} workers: {startup:.2f} s")
+    busiest = max(per_worker.values())
+    print(f"  projected speed-up on an idle {workers}-core machine: {serial_cpu / (busiest + startup):.2f}× "
+          f"(serial CPU {serial_cpu:.2f} s / (busiest worker's CPU {busiest:.2f} s + start-up))")
 
 
 def _noop(x):
@@ -176,7 +188,17 @@ def main() -> None:
     args = parser.parse_args()
 
     os.environ.setdefault("RGTOOLS_NO_PROGRESS", "1")
+    autogroup = Path("/proc/sys/kernel/sched_autogroup_enabled")
+    if autogroup.is_file() and autogroup.read_text().strip() == "1" and os.getloadavg()[0] > os.cpu_count():
+        print(f"note: load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs with autogroup scheduling: "
+              "this session gets a fixed share of the CPUs, so wall-clock speed-ups are capped while other "
+              "sessions are busy; see the CPU accounting below")
+    import cv2
+
     from rgtools.export import ExportConfig, export
+
+    # One thread in this process too, as in every pool worker: the serial run is the per-core rate.
+    cv2.setNumThreads(1)
 
     with tempfile.TemporaryDirectory() as tmp:
         base = Path(tmp)
