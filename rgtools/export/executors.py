@@ -92,7 +92,10 @@ def run_ray(fn: Callable[[J], Any], jobs: Sequence[J], workers: int | None = Non
             ray.init(address="local", num_cpus=workers or os.cpu_count() or 1, include_dashboard=False,
                      log_to_driver=False, _node_ip_address="127.0.0.1")
         else:
-            ray.init(address=address, log_to_driver=False)
+            try:
+                ray.init(address=address, log_to_driver=False)
+            except (ConnectionError, ValueError, RuntimeError) as exc:
+                raise ConfigError(f"--address {address}: could not connect to a Ray cluster ({exc})") from exc
         started = True
     try:
         # User errors (bad input) are not retried; anything else (a lost worker) is, up to 3 times.
