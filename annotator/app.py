@@ -530,7 +530,6 @@ class AnnotatorApp:
         return float(state.session.point_size * state.gui["point_size"].value)
 
     def _draw_object(self, state: ClientState) -> None:
-        scene = state.client.scene
         for handle in state.clouds.values():
             handle.remove()
         state.clouds = {}
@@ -543,7 +542,6 @@ class AnnotatorApp:
             self._draw_part(state, k, labels)
         state.proxy = self._add_proxy(state)
         self._draw_selection(state)
-        scene.add_frame("/origin", show_axes=True, axes_length=0.02, axes_radius=0.0008)
 
     def _draw_part(self, state: ClientState, k: int, labels: np.ndarray) -> None:
         s = state.session
