@@ -287,7 +287,7 @@ from pathlib import Path
 from test_export_support import FakeSource
 from rgtools.export import ExportConfig, export
 export(ExportConfig(root=Path({root!r}), out=Path({out!r}), instructions=[Path({instr!r})], executor="serial",
-                    frames_per_shard=2), source=FakeSource(delay_s=0.15))
+                    frames_per_shard=2), source=FakeSource(delay_s=0.25))
 """
 
 
