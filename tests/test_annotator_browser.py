@@ -139,3 +139,48 @@ def test_rect_commit_undo_redo_save(app):
                           60, what="the second tab")
         assert second.session.read_only and not state.session.read_only
         other.close()
+
+
+def test_sigkill_server_after_browser_commit(tmp_path):
+    """``rgtools annotate`` in its own process, a commit from the browser, then SIGKILL: nothing is lost."""
+    import os
+    import re
+    import signal
+    import subprocess
+    import sys
+
+    root = make_sample_root(tmp_path / "root", ball_size=500)
+    ws = Workspace.for_root(root)
+    log_path = tmp_path / "server.log"
+    with open(log_path, "w") as log_file:
+        server = subprocess.Popen(
+            [sys.executable, "-c", "import sys; from rgtools.cli import main; main(sys.argv[1:])",
+             "annotate", "--root", str(root), "--port", "0", "--num-points", "6000"],
+            stdout=log_file, stderr=subprocess.STDOUT)
+    try:
+        port = wait_for(lambda: (m := re.search(r"annotator on http://127\.0\.0\.1:(\d+)", log_path.read_text()))
+                        and int(m.group(1)), 60, what="the server to start")
+        with chromium_page(900, 650) as page:
+            page.goto(f"http://127.0.0.1:{port}/")
+            wait_for(lambda: any(e["op"] == "create" for e in parts.read_events(ws, 0)), 60, what="the object")
+            page.wait_for_timeout(1500)  # let the camera framing arrive
+            page.keyboard.down("Shift")
+            page.mouse.move(250, 200)
+            page.mouse.down()
+            page.mouse.move(500, 450, steps=8)
+            page.mouse.up()
+            page.keyboard.up("Shift")
+            page.wait_for_timeout(500)
+            page.keyboard.press("Enter")
+            commit = wait_for(lambda: next((e for e in parts.read_events(ws, 0) if e["op"] == "commit"), None), 30,
+                              what="the commit")
+            os.kill(server.pid, signal.SIGKILL)  # right after the commit's event line was written
+            server.wait(timeout=10)
+    finally:
+        if server.poll() is None:
+            server.kill()
+            server.wait()
+    stored = parts.load_object_parts(ws, 0)  # manifest and arrays intact, nothing committed lost
+    assert commit["n_points"] > 0
+    assert int((stored.point_labels == commit["part"]).sum()) == commit["n_points"]
+    assert stored.status == "in_progress"
