@@ -22,6 +22,9 @@ class DataError(RgtoolsError):
         self.problem = problem
         super().__init__(f"{path}: {problem}")
 
+    def __reduce__(self):  # survive pickling across process pools and Ray tasks
+        return (type(self), (self.path, self.problem))
+
 
 class ConfigError(RgtoolsError):
     """An option or a combination of options is invalid."""

@@ -65,3 +65,10 @@ def test_cli_version(capsys):
     except SystemExit as exc:
         assert exc.code in (0, None)
     assert "rgtools" in capsys.readouterr().out
+
+
+def test_data_error_pickles():
+    import pickle
+
+    err = pickle.loads(pickle.dumps(DataError("a/b.npz", "truncated")))
+    assert isinstance(err, DataError) and str(err) == "a/b.npz: truncated"
