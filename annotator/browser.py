@@ -60,7 +60,7 @@ def open_app(page, app, timeout_s: float = 60.0):
     return state
 
 
-def settled_camera(state, timeout_s: float = 30.0, quiet_s: float = 0.6):
+def settled_camera(state, timeout_s: float = 30.0, quiet_s: float = 1.5):
     """The browser camera once the app framed the object and the view stopped changing for ``quiet_s``."""
     wait_for(lambda: state.framed, timeout_s, what="the first camera framing")
     last, since = None, time.monotonic()

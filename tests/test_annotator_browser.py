@@ -76,7 +76,9 @@ def test_rect_commit_undo_redo_save(app):
         # Alt+drag on the object paints with the brush: every selected point lies under the stroke
         page.keyboard.press("Escape")
         wait_for(lambda: not s.selection.any(), 10, what="clear")
-        bx, by = centre
+        cam = settled_camera(state)  # re-read: the gesture must land on the object as drawn now
+        uv, _ = project(s.obj.points, cam)
+        bx, by = np.median(uv, axis=0) * [cam.image_width, cam.image_height]
         page.mouse.move(bx - 30, by)
         page.wait_for_timeout(400)  # let the (software-rendered) client catch up before the gesture
         page.keyboard.down("Alt")
@@ -124,6 +126,8 @@ def test_rect_commit_undo_redo_save(app):
         # a click selects the over-segment under the cursor: the handle is its own mesh component
         page.keyboard.press("Escape")
         wait_for(lambda: not s.selection.any(), 10, what="clear")
+        cam = settled_camera(state)
+        uv, _ = project(s.obj.points, cam)
         handle = np.asarray(parts.read_part_ground_truth(app.root, 0)[0])[s.obj.point_faces] == 1
         hx, hy = np.median(uv[handle], axis=0) * [cam.image_width, cam.image_height]
         near = np.linalg.norm(uv[handle] * [cam.image_width, cam.image_height] - [hx, hy], axis=1)
