@@ -297,6 +297,8 @@ class AnnotatorApp:
         def close(st: ClientState) -> None:
             if st.session is not None and st.session.dirty and not st.session.read_only:
                 st.session.save("close")
+            if st.session is not None:
+                self._release(st.session.obj.obj_id, client.client_id)
             self.locks.release_all(client.client_id)
 
         self._enqueue(state, close)  # after the events already queued
@@ -483,13 +485,13 @@ class AnnotatorApp:
         if state.session is None or state.session.obj.obj_id != obj_id:
             self._open_object(state, obj_id)
 
-    def _open_object(self, state: ClientState, obj_id: int) -> None:
+    def _open_object(self, state: ClientState, obj_id: int, reload: bool = False) -> None:
         obj_id = P.check_obj_id(obj_id)
         if obj_id not in self.obj_ids:
             raise ConfigError(f"object {obj_id} is not offered by this server")
         cid = state.client.client_id
         old = state.session
-        if old is not None and old.obj.obj_id == obj_id:
+        if old is not None and old.obj.obj_id == obj_id and not reload:
             return
         started = time.perf_counter()
         held_before = self.locks.holder(obj_id) == cid
@@ -504,7 +506,8 @@ class AnnotatorApp:
         if old is not None:
             if old.dirty and not old.read_only:
                 old.save("close")
-            self.locks.release(old.obj.obj_id, cid)
+            if old.obj.obj_id != obj_id:
+                self._release(old.obj.obj_id, cid)
         state.session = s
         s.point_size = default_point_size(s.obj.points)
         state.shading = lambert(s.normals())
@@ -523,6 +526,25 @@ class AnnotatorApp:
             s.save("create")  # after drawing (first view is faster); the points are fixed from now on
         if read_only and not self.cfg.reviewer:
             self._notify(state, "Read-only", f"object {obj_id} is being edited in another browser")
+
+    def _release(self, obj_id: int, client_id: int) -> None:
+        """Give up the edit lock; the next browser viewing the object read-only reloads it editable."""
+        if self.locks.holder(obj_id) != client_id:
+            return
+        self.locks.release(obj_id, client_id)
+        if self.cfg.reviewer:
+            return
+        for other in list(self.states.values()):
+            if (other.client.client_id != client_id and other.session is not None
+                    and other.session.obj.obj_id == obj_id and other.session.read_only):
+
+                def reopen(st: ClientState) -> None:
+                    self._open_object(st, obj_id, reload=True)
+                    if not st.session.read_only:
+                        self._notify(st, "Editable", f"object {obj_id:03d} was released; you can edit it now")
+
+                self._enqueue(other, reopen)
+                break
 
     # ------------------------------------------------------------------ drawing
 
