@@ -159,6 +159,10 @@ class ClientState:
     last_rect: tuple[sel.Camera, tuple[float, float], tuple[float, float]] | None = None
     stroke_log: list[tuple[sel.Camera, tuple]] = field(default_factory=list)
     last_lasso: tuple[sel.Camera, list] | None = None
+    seeds_cloud: Any = None
+    plane_sign: float = 1.0
+    plane_scope: np.ndarray | None = None
+    suppress_dropdown: bool = False
     framed: bool = False
     shading: np.ndarray | None = None
     lock: threading.RLock = field(default_factory=threading.RLock)
@@ -468,15 +472,15 @@ class AnnotatorApp:
                 dd = state.gui["object"]
                 state.gui["object_map"] = mapping
                 value = next((k for k, v in mapping.items() if v == current), options[0])
-                state.gui["_suppress"] = True
+                state.suppress_dropdown = True
                 dd.options = options
                 dd.value = value
-                state.gui["_suppress"] = False
+                state.suppress_dropdown = False
 
     # ------------------------------------------------------------------ opening
 
     def _open_from_dropdown(self, state: ClientState) -> None:
-        if state.gui.get("_suppress"):
+        if state.suppress_dropdown:
             return
         label = state.gui["object"].value
         obj_id = state.gui["object_map"].get(label)
@@ -599,13 +603,13 @@ class AnnotatorApp:
             state.overlay = state.client.scene.add_point_cloud(
                 "/selection", s.obj.points[idx], SELECTED, point_size=self._size(state) * 1.4, point_shape="circle",
                 precision="float32")
-        seeds = state.gui.pop("_seeds", None)
+        seeds, state.seeds_cloud = state.seeds_cloud, None
         if seeds is not None:
             seeds.remove()
         if s.seeds:
             ids = np.fromiter(s.seeds.keys(), dtype=np.int64)
             colors = np.array([part_color(s.seeds[i]) for i in ids], dtype=np.uint8)
-            state.gui["_seeds"] = state.client.scene.add_point_cloud(
+            state.seeds_cloud = state.client.scene.add_point_cloud(
                 "/seeds", s.obj.points[ids], colors, point_size=self._size(state) * 4, point_shape="diamond",
                 precision="float32")
         if "selected" in state.gui:
@@ -845,8 +849,8 @@ class AnnotatorApp:
             scene.add_mesh_simple("/plane/quad", quad, np.array([[0, 1, 2], [0, 2, 3]], np.int32),
                                   color=(80, 160, 255), opacity=0.35, side="double")
             state.gizmo.on_update(self._bind(state, lambda st, e: self._plane_preview(st) if e.phase == "end" else None))
-            state.gui["_plane_sign"] = 1.0
-            state.gui["_plane_scope"] = s.selection.copy() if s.selection.any() else None  # cut within this
+            state.plane_sign = 1.0
+            state.plane_scope = s.selection.copy() if s.selection.any() else None  # cut within this
             self._plane_preview(state)
             return
         if action == "Done":
@@ -855,16 +859,16 @@ class AnnotatorApp:
             state.gizmo = None
             return
         if action == "Flip":
-            state.gui["_plane_sign"] = -state.gui.get("_plane_sign", 1.0)
+            state.plane_sign = -state.plane_sign
             self._plane_preview(state)
             return
         origin, normal = self._plane_pose(state)
-        s.plane_select(origin, normal, state.gui.get("_plane_scope"), "replace" if state.mode == "add" else "subtract")
+        s.plane_select(origin, normal, state.plane_scope, "replace" if state.mode == "add" else "subtract")
         self._draw_selection(state)
 
     def _plane_pose(self, state: ClientState) -> tuple[np.ndarray, np.ndarray]:
         rotation = sel.quat_to_matrix(np.asarray(state.gizmo.wxyz))
-        return np.asarray(state.gizmo.position, dtype=np.float64), rotation[:, 2] * state.gui.get("_plane_sign", 1.0)
+        return np.asarray(state.gizmo.position, dtype=np.float64), rotation[:, 2] * state.plane_sign
 
     def _plane_preview(self, state: ClientState) -> None:
         if state.gizmo is None:

@@ -362,7 +362,7 @@ def test_browser_choices_are_validated(sample_root, tmp_path):
     from annotator.app import AnnotateConfig, AnnotatorApp
 
     app = AnnotatorApp(AnnotateConfig(root=sample_root, workspace=tmp_path / "ws", objects=[0]))
-    state = SimpleNamespace(session=None, gui={"object": SimpleNamespace(value="../../etc/passwd 0"),
+    state = SimpleNamespace(session=None, suppress_dropdown=False, gui={"object": SimpleNamespace(value="../../etc/passwd 0"),
                                                "object_map": {"000 mug": 0}})
     with pytest.raises(ConfigError, match="unknown choice"):
         app._open_from_dropdown(state)
