@@ -81,6 +81,9 @@ def main(argv: list[str] | None = None) -> None:
     """
     try:
         app(args=argv, standalone_mode=True)
+    except SystemExit as exc:
+        if exc.code not in (0, None):
+            raise  # usage errors (2), commands that exit 1
     except RgtoolsError as exc:
         if _state["debug"]:
             raise
