@@ -63,15 +63,17 @@ class DemoConfig:
     models: tuple[str, ...] = DEFAULT_MODELS
     """Models to train and evaluate."""
     epochs: int = 4
-    """Training epochs per model."""
-    image_size: int = 224
-    """Input crop size in pixels."""
-    channels: int = 16
-    """GR-ConvNet channel width (16 trains about 4× faster than the paper's 32 on a CPU)."""
+    """Training epochs per model (the reasoning model freezes its backend from the third)."""
+    image_size: int = 128
+    """Input crop size in pixels (the paper: 224; 128 keeps the demo's training within minutes on a CPU)."""
+    channels: int = 8
+    """GR-ConvNet channel width (the paper: 32; 8 trains about 16× faster on a CPU)."""
     batch_size: int = 8
-    """Training batch size."""
-    max_steps_per_epoch: int = 0
-    """Cap on optimiser steps per epoch (0 = the whole training split)."""
+    """Training batch size (the paper: 8)."""
+    lr: float = 2e-3
+    """Peak learning rate (cosine-annealed)."""
+    max_steps_per_epoch: int = 75
+    """Optimiser steps per epoch (0 = the whole training split, about 2,500 steps on the default export)."""
     depth: bool = False
     """Feed depth to the grasp module as well as RGB."""
     workers: int = 0
@@ -190,7 +192,7 @@ def run_demo(cfg: DemoConfig) -> DemoResult:
                                 use_depth=cfg.depth)
             result = train.train(train.TrainConfig(
                 data=str(shards), model=model, out=str(out / "runs" / name), epochs=cfg.epochs,
-                batch_size=cfg.batch_size, seed=cfg.seed, max_steps_per_epoch=cfg.max_steps_per_epoch,
+                batch_size=cfg.batch_size, lr=cfg.lr, seed=cfg.seed, max_steps_per_epoch=cfg.max_steps_per_epoch,
                 resume=(out / "runs" / name / "config.json").is_file()))
             runs.append(result)
     with timer.stage("eval"):

@@ -39,6 +39,10 @@ def demo(
     model: Annotated[list[str] | None, typer.Option(
         "--model", help="Model to train (repeatable); default grconvnet, text-grconvnet, reasoning-grconvnet.")] = None,
     epochs: Annotated[int, typer.Option("--epochs", help="Training epochs per model.")] = 4,
+    steps: Annotated[int, typer.Option(
+        "--steps-per-epoch", help="Optimiser steps per epoch (0 = the whole training split).")] = 75,
+    image_size: Annotated[int, typer.Option("--image-size", help="Input crop size in pixels.")] = 128,
+    channels: Annotated[int, typer.Option("--channels", help="GR-ConvNet channel width.")] = 8,
     depth: Annotated[bool, typer.Option("--depth", help="Feed depth to the grasp module too.")] = False,
     workers: Annotated[int, typer.Option("--workers", help="Processes for parallel stages (0 = all cores).")] = 0,
 ) -> None:
@@ -46,6 +50,7 @@ def demo(
 
     cfg = DemoConfig(out=out, root=root, workspace=workspace, scenes=scenes, frames=frames, seed=seed,
                      instructions=list(instructions or []), models=tuple(model or DEFAULT_MODELS), epochs=epochs,
+                     max_steps_per_epoch=steps, image_size=image_size, channels=channels,
                      depth=depth, workers=workers)
     result = run_demo(cfg)
     typer.echo("\nStage times:")
