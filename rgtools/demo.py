@@ -70,9 +70,11 @@ class DemoConfig:
     """GR-ConvNet channel width (the paper: 32; 8 trains about 16× faster on a CPU)."""
     batch_size: int = 8
     """Training batch size (the paper: 8)."""
+    quality_weight: float = 20.0
+    """Weight of grasp pixels in the map losses: learns in hundreds of steps instead of thousands."""
     lr: float = 2e-3
     """Peak learning rate (cosine-annealed)."""
-    max_steps_per_epoch: int = 75
+    max_steps_per_epoch: int = 150
     """Optimiser steps per epoch (0 = the whole training split, about 2,500 steps on the default export)."""
     depth: bool = False
     """Feed depth to the grasp module as well as RGB."""
@@ -189,7 +191,7 @@ def run_demo(cfg: DemoConfig) -> DemoResult:
     for name in cfg.models:
         with timer.stage(f"train {name}"):
             model = ModelConfig(name=name, image_size=cfg.image_size, channels=cfg.channels,
-                                use_depth=cfg.depth)
+                                use_depth=cfg.depth, quality_weight=cfg.quality_weight)
             result = train.train(train.TrainConfig(
                 data=str(shards), model=model, out=str(out / "runs" / name), epochs=cfg.epochs,
                 batch_size=cfg.batch_size, lr=cfg.lr, seed=cfg.seed, max_steps_per_epoch=cfg.max_steps_per_epoch,

@@ -215,3 +215,22 @@ def test_offline_reasoner_constrained_to_candidates():
     names_rev, _, _ = reasoner.generate({"instruction": ["c", "b", "a"]},
                                         candidates=["mug", "knife handle", "toy dog head"])
     assert names_rev == names[::-1]
+
+
+def test_quality_weight_emphasises_grasp_pixels():
+    import torch
+
+    from rgtools.models.grconvnet import grasp_loss
+
+    target = torch.zeros(2, 4, 16, 16)
+    target[:, 0, 4:6, 4:6] = 1.0  # a few grasp pixels
+    zeros = torch.zeros_like(target)
+    plain, _ = grasp_loss(zeros, target)
+    same, _ = grasp_loss(zeros, target, quality_weight=1.0)
+    weighted, parts = grasp_loss(zeros, target, quality_weight=20.0)
+    assert torch.isclose(plain, same)
+    # predicting "no grasp anywhere" costs more once grasp pixels weigh more
+    assert weighted > plain
+    assert parts["quality"] > float(plain)
+    # a perfect prediction costs nothing either way
+    assert float(grasp_loss(target, target, quality_weight=20.0)[0]) == 0.0

@@ -67,6 +67,8 @@ def train_command(
     channels: Annotated[int, typer.Option("--channels", help="GR-ConvNet channel width C.")] = 32,
     feature_dim: Annotated[int, typer.Option("--feature-dim", help="Size D of the fused target feature.")] = 64,
     dropout: Annotated[float, typer.Option("--dropout", help="Dropout before the heads.")] = 0.0,
+    quality_weight: Annotated[float, typer.Option(
+        "--quality-weight", help="Weight of grasp pixels in the map losses (1 = GR-ConvNet's plain mean).")] = 1.0,
     text_encoder: Annotated[str, typer.Option("--text-encoder", help="minilm (bundled) or clip.")] = "minilm",
     clip_weights: Annotated[str | None, typer.Option("--clip-weights", help="Local open_clip checkpoint.")] = None,
     clip_arch: Annotated[str, typer.Option("--clip-arch", help="open_clip architecture.")] = "ViT-B-32",
@@ -90,7 +92,7 @@ def train_command(
     if no_rgb and not depth:
         raise ConfigError("--no-rgb needs --depth (the grasp module needs an input)")
     mcfg = ModelConfig(name=model, image_size=image_size, channels=channels, use_rgb=not no_rgb, use_depth=depth,
-                       dropout=dropout, feature_dim=feature_dim, text_encoder=text_encoder, clip_weights=clip_weights,
+                       dropout=dropout, quality_weight=quality_weight, feature_dim=feature_dim, text_encoder=text_encoder, clip_weights=clip_weights,
                        clip_arch=clip_arch, backend=backend, decoder_hidden=decoder_hidden, llava_path=llava_path,
                        lora_rank=lora_rank, lora_alpha=2 * lora_rank)
     cfg = TrainConfig(data=data, model=mcfg, out=out or "", epochs=epochs, batch_size=batch_size, lr=lr, seed=seed,

@@ -32,6 +32,8 @@ class ModelConfig:
     """Feed the RGB image to the grasp module."""
     use_depth: bool = False
     """Feed the depth image to the grasp module (depth never enters the reasoning module)."""
+    quality_weight: float = 1.0
+    """Weight of grasp pixels in the quality loss (1 = GR-ConvNet's plain mean over pixels)."""
     dropout: float = 0.0
     """Dropout before the four heads."""
     feature_dim: int = 64

@@ -96,13 +96,18 @@ class GRConvNet(nn.Module):
         return self.decode(self.encode(x), cond)
 
 
-def grasp_loss(pred: torch.Tensor, target: torch.Tensor) -> tuple[torch.Tensor, dict[str, float]]:
+def grasp_loss(pred: torch.Tensor, target: torch.Tensor, quality_weight: float = 1.0
+               ) -> tuple[torch.Tensor, dict[str, float]]:
     """GR-ConvNet's loss: the sum of the smooth-L1 losses of the four maps (each a mean over pixels).
 
     Parameters
     ----------
     pred, target : (B, 4, S, S) float
         quality, cos 2θ, sin 2θ, width.
+    quality_weight : float
+        Weight of the grasp pixels (target quality > 0) against the background in each map's mean;
+        1 is GR-ConvNet's plain mean. Grasp pixels are well under 1 % of a cluttered crop, so a plain mean
+        is minimised early by predicting 0 everywhere; a weight > 1 shortens that phase.
 
     Returns
     -------
@@ -111,7 +116,12 @@ def grasp_loss(pred: torch.Tensor, target: torch.Tensor) -> tuple[torch.Tensor, 
         ``quality``, ``cos``, ``sin``, ``width`` loss values (floats, for logging).
     """
     names = ("quality", "cos", "sin", "width")
-    losses = [F.smooth_l1_loss(pred[:, i], target[:, i]) for i in range(4)]
+    if quality_weight == 1.0:
+        losses = [F.smooth_l1_loss(pred[:, i], target[:, i]) for i in range(4)]
+    else:
+        weights = 1.0 + (quality_weight - 1.0) * (target[:, 0] > 0).to(pred.dtype)
+        losses = [(weights * F.smooth_l1_loss(pred[:, i], target[:, i], reduction="none")).sum() / weights.sum()
+                  for i in range(4)]
     return sum(losses), {n: float(v.detach()) for n, v in zip(names, losses, strict=True)}
 
 

@@ -61,7 +61,7 @@ class GraspModel(nn.Module):
     def training_loss(self, batch: dict, epoch: int = 0) -> tuple[torch.Tensor, dict[str, float]]:
         f, text_loss, _, _ = self.target_feature(batch, train=True, epoch=epoch)
         pred = self.grasp(self.grasp_input(batch), f)
-        loss, parts = grasp_loss(pred, batch["maps"].float())
+        loss, parts = grasp_loss(pred, batch["maps"].float(), self.cfg.quality_weight)
         parts["grasp"] = float(loss.detach())
         if text_loss is not None:
             parts["text"] = float(text_loss.detach())
