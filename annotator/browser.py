@@ -8,37 +8,15 @@ Uses the system browser (Debian ``chromium`` at ``/usr/bin/chromium``) through P
 
 from __future__ import annotations
 
-import contextlib
 import logging
 import sys
 import tempfile
 import time
-from collections.abc import Iterator
 from pathlib import Path
 
-from rgtools._optional import require
+from rgtools.browser import CHROMIUM, CHROMIUM_ARGS, chromium_page  # noqa: F401  (re-exported for tests)
 
 log = logging.getLogger(__name__)
-
-CHROMIUM = "/usr/bin/chromium"
-#: Headless flags: no sandbox (containers), software WebGL through SwiftShader, no background traffic.
-#: (``--disable-gpu --disable-software-rasterizer`` together would disable WebGL.)
-CHROMIUM_ARGS = ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
-                 "--disable-background-networking", "--disable-dev-shm-usage", "--no-first-run",
-                 "--disable-extensions", "--disable-component-update"]
-
-
-@contextlib.contextmanager
-def chromium_page(width: int = 1280, height: int = 800) -> Iterator:
-    """A Playwright ``Page`` in headless Debian Chromium (closed on exit)."""
-    sync_api = require("playwright.sync_api")
-    with sync_api.sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS)
-        try:
-            page = browser.new_page(viewport={"width": width, "height": height})
-            yield page
-        finally:
-            browser.close()
 
 
 def wait_for(predicate, timeout_s: float = 30.0, interval_s: float = 0.05, what: str = "condition"):

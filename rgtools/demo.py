@@ -74,7 +74,7 @@ class DemoConfig:
     """Weight of grasp pixels in the map losses: learns in hundreds of steps instead of thousands."""
     lr: float = 2e-3
     """Peak learning rate (cosine-annealed)."""
-    max_steps_per_epoch: int = 150
+    max_steps_per_epoch: int = 300
     """Optimiser steps per epoch (0 = the whole training split, about 2,500 steps on the default export)."""
     depth: bool = False
     """Feed depth to the grasp module as well as RGB."""

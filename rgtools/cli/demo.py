@@ -40,7 +40,7 @@ def demo(
         "--model", help="Model to train (repeatable); default grconvnet, text-grconvnet, reasoning-grconvnet.")] = None,
     epochs: Annotated[int, typer.Option("--epochs", help="Training epochs per model.")] = 4,
     steps: Annotated[int, typer.Option(
-        "--steps-per-epoch", help="Optimiser steps per epoch (0 = the whole training split).")] = 150,
+        "--steps-per-epoch", help="Optimiser steps per epoch (0 = the whole training split).")] = 300,
     image_size: Annotated[int, typer.Option("--image-size", help="Input crop size in pixels.")] = 128,
     channels: Annotated[int, typer.Option("--channels", help="GR-ConvNet channel width.")] = 8,
     depth: Annotated[bool, typer.Option("--depth", help="Feed depth to the grasp module too.")] = False,
