@@ -267,6 +267,8 @@ def main() -> None:
             rates[workers] = count / dt
             print(f"reader 224 px, DataLoader workers={workers}: {rates[workers]:7.1f} samples/s "
                   f"({ds.count()} train samples in one pass)")
+        if args.train_steps <= 0:  # --train-steps 0 skips the comparison with training
+            return
         # The model stage's training rate on this machine, right now (benchmarks/bench_model.py).
         sys.path.insert(0, str(Path(__file__).resolve().parent))
         from bench_model import bench_train
