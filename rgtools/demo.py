@@ -3,7 +3,7 @@
 The whole pipeline on the embedded synthetic dataset (or on any GraspNet-1Billion-layout root with
 ``--root``), one stage after another, each stage the same library call its own command makes::
 
-    synth → parts import-gt ("auto") → assign → project → stats → instructions merge + validate
+    synth → parts import-gt ("auto") → assign → project → instructions merge + validate → stats
           → export → train (each model) → eval → report
 
 Every stage is resumable, so a second ``rgtools demo`` reuses what is done. Output layout::
