@@ -102,7 +102,8 @@ def test_rect_commit_undo_redo_save(app):
         # Ctrl+Alt+drag draws a lasso: the selection lies inside the polygon's bounding box
         page.keyboard.press("Escape")
         wait_for(lambda: not s.selection.any(), 10, what="clear")
-        corners = [(bx - 40, by - 40), (bx + 30, by - 30), (bx + 20, by + 40), (bx - 35, by + 30), (bx - 40, by - 40)]
+        # the drag must start on the (transparent) object proxy, so start and end at the object's centre
+        corners = [(bx, by), (bx - 40, by - 40), (bx + 30, by - 30), (bx + 20, by + 40), (bx - 35, by + 30), (bx, by)]
         page.mouse.move(*corners[0])
         page.wait_for_timeout(400)
         page.keyboard.down("Control")
