@@ -520,6 +520,68 @@ def test_load_scene_grasps_on_a_root(tiny_graspnet_root):
     assert len(only) == len(expected[1])
 
 
+def test_scene_grasps_chunk_boundaries_give_the_same_rows(monkeypatch):
+    """Select and fill chunks far smaller than one object's grasps, and the huge-page growth path."""
+    from rgtools.grasps import scene
+
+    rng = np.random.default_rng(8)
+    labels = [tiny_label(n, rng, on_grid=False) for n in (2, 1)]
+    poses = [random_pose(rng) for _ in labels]
+    collisions = [rng.random(lab.scores.shape) < 0.3 for lab in labels]
+
+    def run():
+        objects = (
+            (3 + i, lab, p, c) for i, (lab, p, c) in enumerate(zip(labels, poses, collisions, strict=True))
+        )
+        return G.scene_grasps(objects, 0.4, return_label_index=True)
+
+    group, index = run()
+    assert len(group) > 1000
+    monkeypatch.setattr(scene, "_FILL_CHUNK", 97)
+    monkeypatch.setattr(scene, "_SELECT_CHUNK", 1000)
+    monkeypatch.setattr(scene, "_HUGE_PAGE_MIN_BYTES", 1)
+    small, small_index = run()
+    np.testing.assert_array_equal(small.array.view(np.uint32), group.array.view(np.uint32))
+    np.testing.assert_array_equal(small_index, index)
+    expected = [
+        naive_object_grasps(lab, p, c, 0.4, 3 + i)
+        for i, (lab, p, c) in enumerate(zip(labels, poses, collisions, strict=True))
+    ]
+    np.testing.assert_allclose(small.array, np.concatenate(expected), atol=2e-6)
+
+
+def test_growing_array_keeps_rows_and_advises_huge_pages():
+    import sys
+
+    from rgtools.grasps import scene
+
+    grown = scene._GrowingArray((17,), np.float32)
+    assert grown.grow(3).shape == (3, 17)
+    grown.array[:] = 1
+    rows = 600_000  # 40.8 MB: its own memory mapping
+    grown.grow(rows)[:] = 2
+    grown.grow(2 * rows)[:] = 3
+    assert grown.array.shape == (2 * rows, 17) and grown.array.flags.c_contiguous
+    assert (grown.array[:3] == 1).all() and (grown.array[3:rows] == 2).all()
+    assert (grown.array[rows:] == 3).all()
+    if not sys.platform.startswith("linux") or scene._madvise is None:
+        return
+    # one advised mapping holds the whole buffer: realloc can keep growing it in place
+    start, stop = grown.array.ctypes.data, grown.array.ctypes.data + grown.array.nbytes
+    with open("/proc/self/smaps") as smaps:
+        text = smaps.read()
+    mapping = None
+    for line in text.splitlines():
+        head = line.split()[0]
+        if "-" in head and ":" not in head:
+            low, high = (int(x, 16) for x in head.split("-"))
+            mapping = (low, high) if low <= start < high else None
+        elif mapping is not None and line.startswith("VmFlags:"):
+            assert mapping[1] >= stop and "hg" in line.split()
+            return
+    raise AssertionError("no mapping holds the grown buffer")
+
+
 # --- groups ---------------------------------------------------------------------------------------------
 
 

@@ -9,12 +9,20 @@ For each object with pose ``X = T_cam←obj`` and labels over (point, view, angl
 rows in C order over (point, view, angle, depth), objects in the order given. The output is float32 and is
 filled in place object after object (it grows with ``ndarray.resize``), so at any time only the output and
 one object's labels are held.
+
+Speed (one frame is ~27M rows, 1.9 GB): rows are filled in blocks that stay in cache; each row starts as a
+whole-row copy of its (view, angle) template (rotation, height), then gets its score, width and depth and,
+in one 16-byte copy, its point's translation and the object id. The growing output is backed by
+transparent huge pages on Linux (with 4 KiB pages, page faults were about half the time).
 """
 
 from __future__ import annotations
 
+import ctypes
 import logging
-from collections.abc import Iterable
+import mmap
+import sys
+from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Protocol
 
@@ -43,7 +51,19 @@ log = logging.getLogger(__name__)
 _SELECT_CHUNK = 1 << 16
 """Candidates per chunk when masking (keeps temporaries in cache)."""
 _FILL_CHUNK = 1 << 14
-"""Output rows per chunk when filling."""
+"""Output rows per chunk when filling (~1 MiB of rows: the strided column writes of a chunk hit the cache)."""
+_HUGE_PAGE_MIN_BYTES = 1 << 25
+"""Output buffers from this size (32 MiB) are advised as transparent huge pages: glibc always gives blocks
+this large a memory mapping of their own."""
+
+_TAIL = slice(TRANSLATION.start, OBJECT_ID + 1)
+"""Columns written per point in one 16-byte copy: translation (3) and object id."""
+assert _TAIL.stop == GRASP_ARRAY_LEN and _TAIL.stop - _TAIL.start == 4
+_ROW_TAIL = np.dtype(
+    {"names": ["tail"], "formats": ["V16"], "offsets": [4 * _TAIL.start], "itemsize": 4 * GRASP_ARRAY_LEN}
+)
+"""A float32 grasp row seen as a record whose one field is its 16-byte tail (a 1-D strided copy is ~4×
+faster than the same bytes as an (n, 4) float32 block)."""
 ANGLE_TOLERANCE = 1e-5
 """Radians: an offsets angle this close to k·π/A uses the cached template rotation."""
 
@@ -119,43 +139,59 @@ def select_label_grasps(
 def _fill_rows(
     out: np.ndarray, flat: np.ndarray, label: GraspLabelArrays, pose: np.ndarray, obj_id: int
 ) -> None:
-    """Write the rows of the label entries ``flat`` into ``out`` (len(flat), 17)."""
+    """Write the rows of the label entries ``flat`` into ``out``.
+
+    Parameters
+    ----------
+    out : (len(flat), 17) float32, C-contiguous
+    flat : (M,) int
+        Flat (point, view, angle, depth) indices into the label arrays (from :func:`select_label_grasps`).
+    label, pose, obj_id
+        As in :func:`object_grasps`; ``pose`` (4, 4) float64.
+    """
     num_points, num_views, num_angles, num_depths = label.scores.shape
-    per_point = num_views * num_angles * num_depths
+    num_view_angles = num_views * num_angles
     x_rot = pose[:3, :3].astype(np.float64)
     x_t = pose[:3, 3].astype(np.float64)
     templates = template_rotations(num_views, num_angles).reshape(-1, 3, 3)
-    # One row per (view, angle) with everything that does not vary per label entry; each output row starts
-    # as a copy of its template row (a fast whole-row take), then gets its own score, width, depth and point.
-    row_templates = np.zeros((len(templates), GRASP_ARRAY_LEN), dtype=np.float32)
+    # One row per (view, angle) with the columns that do not vary per label entry; each output row starts
+    # as a copy of its template row (a fast whole-row take), then gets its own head and tail.
+    row_templates = np.zeros((num_view_angles, GRASP_ARRAY_LEN), dtype=np.float32)
     row_templates[:, ROTATION] = np.matmul(x_rot, templates).reshape(-1, 9)  # camera frame
     row_templates[:, HEIGHT] = GRASP_HEIGHT
-    row_templates[:, OBJECT_ID] = obj_id
-    points = (np.asarray(label.points, dtype=np.float64) @ x_rot.T + x_t).astype(np.float32)
+    # One tail per label point: its camera-frame translation and the object id (columns 13–16).
+    point_tails = np.empty((num_points, 4), dtype=np.float32)
+    point_tails[:, :3] = np.asarray(label.points, dtype=np.float64) @ x_rot.T + x_t
+    point_tails[:, 3] = obj_id
     offsets = np.ascontiguousarray(label.offsets).reshape(-1, 3)
     mu = np.ascontiguousarray(label.scores).reshape(-1)
     grid_angle = np.arange(num_angles) * (np.pi / num_angles)
     grid_angles = np.tile(grid_angle, num_views).astype(offsets.dtype)  # indexed by view·A + angle
-    num_view_angles = num_views * num_angles
+    tails = out.view(_ROW_TAIL).reshape(-1)["tail"]  # (M,) 16-byte fields, stride 68 bytes
     views = None
+    # mode="clip" everywhere: the indices are in range by construction, and with out= a "raise" take
+    # would first copy into a buffer.
     for start in range(0, len(flat), _FILL_CHUNK):
         f = flat[start : start + _FILL_CHUNK]
-        rows = out[start : start + len(f)]
-        point_idx = f // per_point
+        stop = start + len(f)
+        rows = out[start:stop]
         view_angle = f // num_depths  # (point·V + view)·A + angle
+        point_idx = view_angle // num_view_angles
         view_angle -= point_idx * num_view_angles  # view·A + angle
         np.take(row_templates, view_angle, axis=0, out=rows, mode="clip")
-        np.subtract(SCORE_BASE, np.take(mu, f), out=rows[:, SCORE])
-        off = np.take(offsets, f, axis=0)
+        tails[start:stop] = np.take(point_tails, point_idx, axis=0, mode="clip").view("V16").reshape(-1)
+        np.subtract(SCORE_BASE, np.take(mu, f, mode="clip"), out=rows[:, SCORE])
+        off = np.take(offsets, f, axis=0, mode="clip")  # (n, 3): angle, depth, width
         rows[:, WIDTH] = off[:, 2]
         rows[:, DEPTH] = off[:, 1]
-        rows[:, TRANSLATION] = np.take(points, point_idx, axis=0)
         # The rotation uses the offsets' angle. Labels store k·π/A there, which the template has; any other
         # angle is computed directly.
         angle = off[:, 0]
-        angle -= np.take(grid_angles, view_angle)
-        off_grid = np.flatnonzero(np.abs(angle) > ANGLE_TOLERANCE)
-        if off_grid.size:
+        angle -= np.take(grid_angles, view_angle, mode="clip")
+        np.abs(angle, out=angle)
+        off_grid = angle > ANGLE_TOLERANCE
+        if off_grid.any():
+            off_grid = np.flatnonzero(off_grid)
             if views is None:
                 views = generate_views(num_views)
             towards = -views[view_angle[off_grid] // num_angles]
@@ -213,6 +249,84 @@ def _check_pose(pose: ArrayLike) -> np.ndarray:
     return pose
 
 
+def _load_madvise() -> Callable[[int, int, int], int] | None:
+    """libc ``madvise`` on Linux (None elsewhere or when it cannot be loaded)."""
+    if not sys.platform.startswith("linux") or not hasattr(mmap, "MADV_HUGEPAGE"):
+        return None
+    try:
+        madvise = ctypes.CDLL(None, use_errno=True).madvise
+    except (OSError, AttributeError):
+        return None
+    madvise.argtypes = [ctypes.c_void_p, ctypes.c_size_t, ctypes.c_int]
+    madvise.restype = ctypes.c_int
+    return madvise
+
+
+_madvise = _load_madvise()
+
+
+def _advise_huge_pages(array: np.ndarray) -> bool:
+    """Advise the memory mappings that hold ``array``'s buffer as transparent huge pages (Linux).
+
+    Only whole anonymous mappings are advised, never part of one: a mapping split by a partial advice
+    could no longer be grown in place by realloc (mremap), so a later ``resize`` would copy the buffer and
+    hold it twice. The advice carries over when the mapping grows. Returns whether it was given.
+    """
+    if _madvise is None or array.nbytes == 0:
+        return False
+    start = array.ctypes.data
+    stop = start + array.nbytes
+    first = last = None
+    try:
+        with open("/proc/self/maps") as maps:
+            for line in maps:
+                fields = line.split()
+                low, high = (int(x, 16) for x in fields[0].split("-"))
+                if high <= start:
+                    continue
+                if low >= stop:
+                    break
+                if len(fields) > 5 or (last is not None and low != last):  # named (heap, file) or a hole
+                    return False
+                first = low if first is None else first
+                last = high
+    except (OSError, ValueError, IndexError):
+        return False
+    if first is None or last is None or first > start or last < stop:
+        return False
+    return _madvise(first, last - first, mmap.MADV_HUGEPAGE) == 0
+
+
+class _GrowingArray:
+    """A C-contiguous array that grows along axis 0 in place, without ever holding two copies.
+
+    ``ndarray.resize`` reallocates; for a block this large realloc moves its pages (mremap) instead of
+    copying them. The buffer is advised as transparent huge pages once it is large (2 MiB pages: ~500×
+    fewer page faults while the new rows are first written).
+    """
+
+    def __init__(self, row_shape: tuple[int, ...], dtype: type):
+        self.array = np.empty((0, *row_shape), dtype=dtype)
+        self._huge = False
+
+    def grow(self, length: int) -> np.ndarray:
+        """Grow to ``length`` rows; returns the new rows (zeros or uninitialised)."""
+        start = len(self.array)
+        shape = (length, *self.array.shape[1:])
+        if start == 0 and length * self.array[:1].nbytes >= _HUGE_PAGE_MIN_BYTES:
+            # A fresh block, advised before its pages are touched; numpy's own advice on it leaves the
+            # first page out, so without ours (False) drop it and let realloc make an unsplit one.
+            fresh = np.empty(shape, dtype=self.array.dtype)
+            if _advise_huge_pages(fresh):
+                self.array, self._huge = fresh, True
+                return fresh
+            del fresh
+        self.array.resize(shape, refcheck=False)
+        if not self._huge and self.array.nbytes >= _HUGE_PAGE_MIN_BYTES:
+            self._huge = _advise_huge_pages(self.array)  # for the rows still to come
+        return self.array[start:]
+
+
 SceneObject = tuple[int, GraspLabelArrays, ArrayLike, "np.ndarray | None"]
 """``(obj_id, label, pose T_cam←obj (4, 4), collision (Np, V, A, D) bool or None)``."""
 
@@ -239,25 +353,22 @@ def scene_grasps(
     label_index : (M,) int64, only with ``return_label_index``
         See :func:`object_grasps`; the object is the row's object-id column.
     """
-    out = np.empty((0, GRASP_ARRAY_LEN), dtype=np.float32)
-    index = np.empty(0, dtype=np.int64)
+    out = _GrowingArray((GRASP_ARRAY_LEN,), np.float32)
+    index = _GrowingArray((), np.int64)
     for item in objects:
         obj_id, label, pose, collision = item
         del item
         collision = None if collision is None else np.asarray(collision)
         _check_label(label, collision)
         flat = select_label_grasps(label.scores, collision, fric_coef_thresh)
-        start = len(out)
-        # ndarray.resize reallocates in place (mremap for large blocks): no second copy of the output.
-        out.resize((start + len(flat), GRASP_ARRAY_LEN), refcheck=False)
-        _fill_rows(out[start:], flat, label, _check_pose(pose), int(obj_id))
+        end = len(out.array) + len(flat)
+        _fill_rows(out.grow(end), flat, label, _check_pose(pose), int(obj_id))
         if return_label_index:
-            index.resize(start + len(flat), refcheck=False)
-            index[start:] = flat
+            index.grow(end)[:] = flat
         log.debug("object %d: %d grasps", obj_id, len(flat))
         del label, collision, flat  # drop this object's labels before the next one is read
-    group = GraspGroup(out)
-    return (group, index) if return_label_index else group
+    group = GraspGroup(out.array)
+    return (group, index.array) if return_label_index else group
 
 
 def load_scene_grasps(
