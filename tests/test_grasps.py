@@ -327,6 +327,33 @@ def test_grasps_to_rects_key_points_and_filter():
     assert empty.shape == (0, 7) and none_kept.shape == (0,)
 
 
+def test_grasps_to_rects_chunks_filtered_as_converted(monkeypatch):
+    """The one-pass path (first chunk all kept) with later chunks partly or wholly rejected."""
+    from rgtools.grasps import rects as rect_module
+
+    rng = np.random.default_rng(12)
+    g = make_grasps(400, rng, top_down=True)
+    g[:, G.ROTATION.start + 6] = np.maximum(g[:, G.ROTATION.start + 6], 0.995)  # R[2, 0]: all kept ...
+    g[40:400:7, G.ROTATION.start + 6] = 0.5  # ... except every 7th row after the first chunk
+    g[96:128, G.ROTATION.start + 6] = 0.5  # and a whole chunk
+    expected_kept = np.flatnonzero(g[:, G.ROTATION.start + 6] > 0.99)
+    reference, _ = G.grasps_to_rects(g[expected_kept], "kinect")  # every row kept: no filtering involved
+    monkeypatch.setattr(rect_module, "_CHUNK", 32)
+    for grasps in (g, g.astype(np.float64)):
+        rects, kept = G.grasps_to_rects(grasps, "kinect")
+        np.testing.assert_array_equal(kept, expected_kept)
+        assert kept.dtype == np.int64 and rects.dtype == np.float32 and rects.shape == (len(kept), 7)
+        if grasps.dtype == np.float32:
+            np.testing.assert_array_equal(rects.view(np.uint32), reference.view(np.uint32))
+        else:
+            np.testing.assert_allclose(rects, reference, rtol=1e-5, atol=1e-3)
+    # the first row rejected: the filter is applied first, with the same rects
+    g[0, G.ROTATION.start + 6] = 0.5
+    rects, kept = G.grasps_to_rects(g, "kinect")
+    np.testing.assert_array_equal(kept, expected_kept[1:])
+    np.testing.assert_array_equal(rects.view(np.uint32), reference[1:].view(np.uint32))
+
+
 @pytest.mark.parametrize("camera", ["kinect", "realsense"])
 def test_rect_round_trip_is_the_grasp_turned_about_its_approach(camera):
     """6D → rect → 6D: same centre pixel and width; approach kept, closing/height axes flipped (180°)."""

@@ -86,50 +86,104 @@ def grasps_to_rects(
         Index of each rect's grasp in ``grasps``.
     """
     g = _grasp_array(grasps)
+    if g.dtype not in (np.float32, np.float64):
+        g = g.astype(np.float64)
     K = camera_matrix(camera, hardcoded_intrinsics)
-    keep = g[:, _r(2, 0)] > approach_thresh
-    if keep.all():
-        kept = np.arange(len(g))
-    else:
-        kept = np.flatnonzero(keep)
-        g = g[kept]
-    dtype = np.float32 if g.dtype == np.float32 else np.float64
+    dtype = g.dtype.type
     intrinsics = tuple(dtype(v) for v in (K[0, 0], K[1, 1], K[0, 2], K[1, 2]))
-    rects = np.empty((len(g), RECT_ARRAY_LEN), dtype=np.float32)
-    for start in range(0, len(g), _CHUNK):  # row chunks keep the strided columns in cache
-        _grasps_to_rects_into(rects[start : start + _CHUNK], g[start : start + _CHUNK], intrinsics, dtype)
+    num = len(g)
+    chunk = max(1, min(_CHUNK, num))
+    work = np.empty((10, chunk), dtype=dtype)
+    picked = np.empty((chunk, GRASP_ARRAY_LEN), dtype=dtype)  # the kept rows of a chunk
+    approach = g[:, _r(2, 0)]
+    if not (approach[:chunk] > approach_thresh).all():
+        # Filtered grasps (most real ones): find the kept rows first, then convert only those, gathered
+        # chunk by chunk (no copy of all kept grasps).
+        kept = np.flatnonzero(approach > approach_thresh)
+        rects = np.empty((len(kept), RECT_ARRAY_LEN), dtype=np.float32)
+        for start in range(0, len(kept), chunk):
+            rows = kept[start : start + chunk]
+            block = np.take(g, rows, axis=0, out=picked[: len(rows)], mode="clip")
+            _grasps_to_rects_into(rects[start : start + len(rows)], block, intrinsics, work[:, : len(rows)])
+        return rects, kept
+    # The first chunk is all kept, so probably all are: one pass, each chunk filtered as it is converted
+    # (reading the filter column brings the chunk into cache; a separate filter pass would read all of the
+    # grasps from memory twice). A chunk with rejected rows converts only its kept rows, and the rects are
+    # cut to size at the end (in place).
+    rects = np.empty((num, RECT_ARRAY_LEN), dtype=np.float32)
+    keep = np.empty(chunk, dtype=bool)
+    parts = []
+    done = 0
+    for start in range(0, num, chunk):
+        block = g[start : start + chunk]
+        np.greater(approach[start : start + chunk], approach_thresh, out=keep[: len(block)])
+        if keep[: len(block)].all():
+            parts.append(np.arange(start, start + len(block)))
+        else:
+            rows = np.flatnonzero(keep[: len(block)])
+            block = np.take(block, rows, axis=0, out=picked[: len(rows)], mode="clip")
+            parts.append(rows + start)
+        _grasps_to_rects_into(rects[done : done + len(block)], block, intrinsics, work[:, : len(block)])
+        done += len(block)
+    if done < num:
+        rects.resize((done, RECT_ARRAY_LEN), refcheck=False)  # realloc to a smaller size: no copy
+    kept = np.concatenate(parts) if len(parts) > 1 else (parts[0] if parts else np.arange(0))
     return rects, kept
 
 
-_CHUNK = 1 << 13
+_CHUNK = 1 << 15
+"""Grasps per chunk: the chunk's rows (2.2 MB in float32) and temporaries (1.3 MB) stay in cache."""
 
 
-def _grasps_to_rects_into(rects: np.ndarray, g: np.ndarray, intrinsics: tuple, dtype: type) -> None:
+def _grasps_to_rects_into(rects: np.ndarray, g: np.ndarray, intrinsics: tuple, work: np.ndarray) -> None:
+    """Rects (n, 7) of the grasp rows ``g`` (n, 17), computed in the dtype of ``g`` and ``work`` (10, n).
+
+    Each grasp column is read once, straight from the rows (a transposed copy would cost as much as
+    these strided reads, ~1 ns per value, and then be read again); everything else is contiguous
+    arithmetic into ``work`` or straight into a rect column, with no temporary arrays.
+    """
     fx, fy, cx, cy = intrinsics
-    col = g[:, : TRANSLATION.stop].T.astype(dtype)  # (16, n) contiguous copy of the chunk: fast arithmetic
-    ax, ay, az = col[_r(0, 0)], col[_r(1, 0)], col[_r(2, 0)]  # R[:, 0], approach
-    bx, by, bz = col[_r(0, 1)], col[_r(1, 1)], col[_r(2, 1)]  # R[:, 1], closing
-    hx, hy, hz = col[_r(0, 2)], col[_r(1, 2)], col[_r(2, 2)]  # R[:, 2], height
-    tx, ty, tz = col[_T], col[_T + 1], col[_T + 2]
-    half_w = col[WIDTH] * dtype(0.5)
+    dtype = g.dtype.type
+    x0, y0, z0, x1, y1, z1, t0, t1, du, dv = work
     base = dtype(DEPTH_BASE)
     half_h = dtype(GRASP_HEIGHT / 2)
-    x0, y0, z0 = tx - base * ax, ty - base * ay, tz - base * az  # k0
-    rects[:, 0] = x0 / z0 * fx + cx
-    rects[:, 1] = y0 / z0 * fy + cy
-    x1, y1, z1 = x0 - half_w * bx, y0 - half_w * by, z0 - half_w * bz  # k1
-    rects[:, 2] = x1 / z1 * fx + cx
-    rects[:, 3] = y1 / z1 * fy + cy
-    # height = |π(k1 + d) − π(k1 − d)|, d = 0.01·ẑ, in closed form (fewer operations, less float32 rounding):
-    # x2/z2 − x3/z3 = 2(d_x·z1 − x1·d_z)/(z1² − d_z²), the same for y
-    dz = half_h * hz
-    du = (half_h * hx) * z1 - x1 * dz
+
+    def project(x: np.ndarray, z: np.ndarray, f: np.generic, c: np.generic, out: np.ndarray) -> None:
+        """``out = x / z · f + c``."""
+        np.divide(x, z, out=t0)
+        np.multiply(t0, f, out=t0)
+        np.add(t0, c, out=out)
+
+    # k0 = t − 0.02·a (a = R[:, 0], the approach)
+    np.subtract(g[:, _T], np.multiply(base, g[:, _r(0, 0)], out=t0), out=x0)
+    np.subtract(g[:, _T + 1], np.multiply(base, g[:, _r(1, 0)], out=t0), out=y0)
+    np.subtract(g[:, _T + 2], np.multiply(base, g[:, _r(2, 0)], out=t0), out=z0)
+    project(x0, z0, fx, cx, rects[:, 0])
+    project(y0, z0, fy, cy, rects[:, 1])
+    # k1 = k0 − w/2·b (b = R[:, 1], the closing direction)
+    half_w = np.multiply(g[:, WIDTH], dtype(0.5), out=t1)
+    np.subtract(x0, np.multiply(half_w, g[:, _r(0, 1)], out=t0), out=x1)
+    np.subtract(y0, np.multiply(half_w, g[:, _r(1, 1)], out=t0), out=y1)
+    np.subtract(z0, np.multiply(half_w, g[:, _r(2, 1)], out=t0), out=z1)
+    project(x1, z1, fx, cx, rects[:, 2])
+    project(y1, z1, fy, cy, rects[:, 3])
+    # height = |π(k1 + d) − π(k1 − d)|, d = 0.01·ẑ (ẑ = R[:, 2]), in closed form (fewer operations, less
+    # float32 rounding): x2/z2 − x3/z3 = 2(d_x·z1 − x1·d_z)/(z1² − d_z²), the same for y
+    dz = np.multiply(half_h, g[:, _r(2, 2)], out=x0)
+    np.multiply(np.multiply(half_h, g[:, _r(0, 2)], out=t0), z1, out=du)
+    du -= np.multiply(x1, dz, out=t0)
     du *= fx
-    dv = (half_h * hy) * z1 - y1 * dz
+    np.multiply(np.multiply(half_h, g[:, _r(1, 2)], out=t0), z1, out=dv)
+    dv -= np.multiply(y1, dz, out=t0)
     dv *= fy
-    height = np.sqrt(du * du + dv * dv)
-    height *= 2 / np.abs(z1 * z1 - dz * dz)
-    rects[:, RECT_HEIGHT] = height
+    height = np.multiply(du, du, out=du)
+    height += np.multiply(dv, dv, out=dv)
+    np.sqrt(height, out=height)
+    np.multiply(z1, z1, out=t0)
+    t0 -= np.multiply(dz, dz, out=t1)
+    np.abs(t0, out=t0)
+    np.divide(2, t0, out=t0)
+    np.multiply(height, t0, out=rects[:, RECT_HEIGHT])
     rects[:, RECT_SCORE] = g[:, SCORE]
     rects[:, RECT_OBJECT_ID] = g[:, OBJECT_ID]
 
