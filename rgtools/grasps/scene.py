@@ -48,8 +48,8 @@ from rgtools.grasps.rotations import generate_views, template_rotations, viewpoi
 
 log = logging.getLogger(__name__)
 
-_SELECT_CHUNK = 1 << 16
-"""Candidates per chunk when masking (keeps temporaries in cache)."""
+_SELECT_CHUNK = 1 << 18
+"""Candidates per chunk when masking (the chunk and its masks stay in cache; larger chunks, fewer calls)."""
 _FILL_CHUNK = 1 << 14
 """Output rows per chunk when filling (~1 MiB of rows: the strided column writes of a chunk hit the cache)."""
 _HUGE_PAGE_MIN_BYTES = 1 << 25
@@ -114,6 +114,14 @@ def select_label_grasps(
     flat : (M,) int64
         Ascending C-order flat indices into ``scores`` (point, view, angle, depth).
     """
+    parts = _selected_parts(scores, collision, fric_coef_thresh)
+    return np.concatenate(parts) if parts else np.zeros(0, dtype=np.int64)
+
+
+def _selected_parts(
+    scores: np.ndarray, collision: np.ndarray | None, fric_coef_thresh: float
+) -> list[np.ndarray]:
+    """:func:`select_label_grasps` as per-chunk (M_i,) int64 parts (to concatenate where they go)."""
     mu = np.ascontiguousarray(scores).reshape(-1)
     coll = None if collision is None else np.ascontiguousarray(collision, dtype=bool).reshape(-1)
     if coll is not None and coll.size != mu.size:
@@ -133,7 +141,7 @@ def select_label_grasps(
         idx = np.flatnonzero(m)
         idx += start
         parts.append(idx)
-    return np.concatenate(parts) if parts else np.zeros(0, dtype=np.int64)
+    return parts
 
 
 def _fill_rows(
@@ -360,11 +368,16 @@ def scene_grasps(
         del item
         collision = None if collision is None else np.asarray(collision)
         _check_label(label, collision)
-        flat = select_label_grasps(label.scores, collision, fric_coef_thresh)
-        end = len(out.array) + len(flat)
+        parts = _selected_parts(label.scores, collision, fric_coef_thresh)
+        end = len(out.array) + sum(len(part) for part in parts)
+        if return_label_index:  # the flat indices are the label index: concatenated straight into it
+            flat = index.grow(end)
+            if parts:
+                np.concatenate(parts, out=flat)
+        else:
+            flat = np.concatenate(parts) if parts else np.zeros(0, dtype=np.int64)
+        del parts
         _fill_rows(out.grow(end), flat, label, _check_pose(pose), int(obj_id))
-        if return_label_index:
-            index.grow(end)[:] = flat
         log.debug("object %d: %d grasps", obj_id, len(flat))
         del label, collision, flat  # drop this object's labels before the next one is read
     group = GraspGroup(out.array)
