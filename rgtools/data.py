@@ -449,6 +449,21 @@ class ReasoningGraspDataset(_torch_dataset_base()):  # type: ignore[misc]
                 return
             cycle += 1
 
+    def instruction_pairs(self) -> list[tuple[str, str]]:
+        """The distinct (instruction text, target name) pairs of this split and its scenarios, sorted.
+
+        Read from the export's target index (no images are decoded); used to warm up a reasoning
+        backend on text alone. Empty without an index.
+        """
+        if self.folder is None or not (self.folder / "index" / "targets.jsonl").is_file():
+            return []
+        pairs: set[tuple[str, str]] = set()
+        with open(self.folder / "index" / "targets.jsonl", encoding="utf-8") as f:
+            for row in map(json.loads, f):
+                if row["split"] == self.split:
+                    pairs.update((self.instructions[i]["text"], row["target_name"]) for i in self._target_ids(row))
+        return sorted(pairs)
+
     def count(self) -> int | None:
         """Samples of one full pass over all ranks and workers, from the export's index (None without one).
 

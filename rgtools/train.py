@@ -83,6 +83,13 @@ class TrainConfig:
     """Only these scenarios ("object/explicit", …); None: all."""
     max_steps_per_epoch: int = 0
     """Stop each epoch after this many optimiser steps (0: the whole split)."""
+    instructions_per_target: int = 0
+    """Use at most this many of a target's instructions per frame and epoch, drawn anew each epoch
+    (0: all). A frame has about 130 (target, instruction) samples on the default export, so a step budget
+    spent on all of them sees few frames; 1 shows every frame once per epoch."""
+    text_warmup_steps: int = 0
+    """``reasoning-grconvnet`` with the offline backend: text-only steps on the split's (instruction, target
+    name) pairs before the joint training (batches of 32; no images, about 0.1 s a step on a CPU)."""
     num_workers: int = 0
     """DataLoader worker processes."""
     device: str = "auto"
@@ -100,6 +107,9 @@ class TrainConfig:
         self.model.validate()
         if not self.data:
             raise ConfigError("--data: a shard folder is required")
+        if self.instructions_per_target < 0 or self.text_warmup_steps < 0:
+            raise ConfigError(f"--instructions-per-target and --text-warmup-steps must be ≥ 0, got "
+                              f"{self.instructions_per_target}, {self.text_warmup_steps}")
         if self.epochs < 1 or self.batch_size < 1:
             raise ConfigError(f"--epochs and --batch-size must be ≥ 1, got {self.epochs}, {self.batch_size}")
         if self.lr <= 0:
@@ -153,7 +163,7 @@ def collate_fn():
 
 
 def open_dataset(path: str, *, split: str, image_size: int, scenarios: list[str] | None = None,
-                 shuffle: bool = False, seed: int = 0, world: int = 1):
+                 shuffle: bool = False, seed: int = 0, world: int = 1, instructions_per_target: int = 0):
     """The export's ``split`` as a ``rgtools.data.ReasoningGraspDataset``.
 
     Under DDP (``world`` > 1) every rank yields the same number of samples per epoch
@@ -163,13 +173,15 @@ def open_dataset(path: str, *, split: str, image_size: int, scenarios: list[str]
 
     if not Path(path).exists():
         raise DataError(path, "shard folder not found (expected the output of `rgtools export`)")
+    per_target = instructions_per_target or None
     ds = data.ReasoningGraspDataset(path, split=split, scenarios=scenarios, image_size=image_size,
-                                    shuffle=shuffle, seed=seed)
+                                    shuffle=shuffle, seed=seed, instructions_per_target=per_target)
     if world > 1:
         total = ds.count()
         if total:
             ds = data.ReasoningGraspDataset(path, split=split, scenarios=scenarios, image_size=image_size,
-                                            shuffle=shuffle, seed=seed, samples_per_epoch=math.ceil(total / world))
+                                            shuffle=shuffle, seed=seed, instructions_per_target=per_target,
+                                            samples_per_epoch=math.ceil(total / world))
     return ds
 
 
@@ -338,7 +350,8 @@ def train(cfg: TrainConfig, *, dataset=None, collate=None) -> TrainResult:
     # -- data ---------------------------------------------------------------------------------------
     if dataset is None:
         dataset = open_dataset(cfg.data, split=cfg.split, image_size=cfg.model.image_size,
-                               scenarios=cfg.scenarios, shuffle=True, seed=cfg.seed, world=world)
+                               scenarios=cfg.scenarios, shuffle=True, seed=cfg.seed, world=world,
+                               instructions_per_target=cfg.instructions_per_target)
         collate = collate or collate_fn()
     if collate is None:
         collate = collate_fn()
@@ -352,6 +365,15 @@ def train(cfg: TrainConfig, *, dataset=None, collate=None) -> TrainResult:
     history: dict = {"steps": [], "epochs": [], "title": f"{cfg.model.label} ({cfg.model.image_size} px)"}
     if cfg.resume:
         start_epoch, step, history = _resume(run, model, optimizer, cfg, device)
+    if cfg.text_warmup_steps and start_epoch == 0 and step == 0 and hasattr(model, "warm_up_text"):
+        pairs = dataset.instruction_pairs() if hasattr(dataset, "instruction_pairs") else []
+        if not pairs:
+            raise DataError(cfg.data, "--text-warmup-steps needs the export's instruction index (index/targets.jsonl)")
+        losses = model.warm_up_text(pairs, cfg.text_warmup_steps, lr=cfg.lr, seed=cfg.seed)
+        history["warmup"] = {"pairs": len(pairs), "steps": len(losses), "first_loss": losses[0] if losses else None,
+                             "final_loss": float(np.mean(losses[-20:])) if losses else None}
+        log.info("reasoner warm-up: %d steps on %d pairs, text loss %.3f → %.3f", len(losses), len(pairs),
+                 losses[0] if losses else float("nan"), history["warmup"]["final_loss"] or float("nan"))
     instruct = None
     if cfg.instruct_json:
         from rgtools.models.llava import InstructMixer

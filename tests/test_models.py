@@ -234,3 +234,15 @@ def test_quality_weight_emphasises_grasp_pixels():
     assert parts["quality"] > float(plain)
     # a perfect prediction costs nothing either way
     assert float(grasp_loss(target, target, quality_weight=20.0)[0]) == 0.0
+
+
+def test_offline_reasoner_warm_up_learns_names_from_text_alone():
+    torch.manual_seed(0)
+    reasoner = OfflineReasoner(hidden=32, max_answer_tokens=8)
+    pairs = [("I would like to drink coffee", "mug"), ("I need to cut the bread", "knife handle"),
+             ("peel the fruit", "banana")]
+    losses = reasoner.warm_up(pairs, 200, lr=1e-2, batch_size=6)
+    assert len(losses) == 200 and min(losses[-10:]) < 0.1 * losses[0]
+    names, _, ok = reasoner.generate({"instruction": [p[0] for p in pairs]})
+    assert names == [p[1] for p in pairs] and all(ok)
+    assert reasoner.warm_up([], 10) == [] and reasoner.warm_up(pairs, 0) == []

@@ -102,3 +102,23 @@ def test_ddp_two_processes_gloo(tiny_shards, tmp_path):
     assert (out / "model.safetensors").is_file()
     model, doc = load_model(out)
     assert doc["step"] > 0
+
+
+def test_instructions_per_target_and_text_warm_up_on_shards(tiny_shards, tmp_path):
+    from rgtools.data import ReasoningGraspDataset
+
+    full = ReasoningGraspDataset(tiny_shards.path, split="train")
+    one = ReasoningGraspDataset(tiny_shards.path, split="train", instructions_per_target=1)
+    pairs = full.instruction_pairs()
+    assert pairs == sorted(set(pairs)) and all(isinstance(t, str) and n for t, n in pairs)
+    assert {n for _, n in pairs} <= {s["target_name"] for s in full}
+    assert 0 < one.count() < full.count()
+
+    cfg = TrainConfig(data=str(tiny_shards.path), model=ModelConfig(name="reasoning-grconvnet", **TINY),
+                      out=str(tmp_path / "w"), epochs=1, batch_size=8, instructions_per_target=1,
+                      text_warmup_steps=5)
+    result = train(cfg)
+    assert result.history["warmup"]["steps"] == 5 and result.history["warmup"]["pairs"] == len(pairs)
+    assert result.steps == -(-one.count() // 8)  # one epoch over one instruction per target
+    with pytest.raises(ConfigError):
+        TrainConfig(data="x", instructions_per_target=-1).validate()

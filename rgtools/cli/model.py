@@ -23,6 +23,8 @@ def register(app: typer.Typer) -> None:
         "model.safetensors, config.json, training_state.pt (for --resume), history.json and loss.png.",
         epilog=examples(
             "rgtools train --data shards/synth --model reasoning-grconvnet --out runs/reasoning",
+            "rgtools train --data shards/synth --model reasoning-grconvnet --instructions-per-target 1 "
+            "--text-warmup-steps 400 --quality-weight 20 --lr 2e-3",
             "rgtools train --data shards/synth --model text-grconvnet --depth --image-size 112 --channels 16",
             "rgtools train --data shards/synth --model grconvnet --epochs 10 --resume --out runs/grconvnet",
             "rgtools train --data shards/rg --model reasoning-grconvnet --backend llava --llava-path llava-7b/",
@@ -79,6 +81,11 @@ def train_command(
     instruct_json: Annotated[str | None, typer.Option(
         "--instruct-json", help="LLaVA-Instruct-style conversations mixed in for the first two epochs.")] = None,
     max_steps: Annotated[int, typer.Option("--max-steps", help="Steps per epoch at most (0: all).")] = 0,
+    per_target: Annotated[int, typer.Option(
+        "--instructions-per-target", help="At most this many instructions per target and frame each epoch, "
+        "drawn anew (0: all); 1 sees every frame once per epoch.")] = 0,
+    warmup: Annotated[int, typer.Option(
+        "--text-warmup-steps", help="Offline reasoning backend: text-only warm-up steps before training.")] = 0,
     scenario: Annotated[list[str] | None, typer.Option("--scenario", help="Train on these scenarios only.")] = None,
     seed: Annotated[int, typer.Option("--seed", help="Random seed.")] = 0,
     workers: Annotated[int, typer.Option("--workers", help="DataLoader worker processes.")] = 0,
@@ -97,7 +104,8 @@ def train_command(
                        lora_rank=lora_rank, lora_alpha=2 * lora_rank)
     cfg = TrainConfig(data=data, model=mcfg, out=out or "", epochs=epochs, batch_size=batch_size, lr=lr, seed=seed,
                       scenarios=scenario or None, max_steps_per_epoch=max_steps, num_workers=workers, device=device,
-                      resume=resume, instruct_json=instruct_json)
+                      resume=resume, instruct_json=instruct_json, instructions_per_target=per_target,
+                      text_warmup_steps=warmup)
     result = train(cfg)
     summary = {"run": str(result.run_dir), "checkpoint": str(result.checkpoint), "loss_png": str(result.loss_png),
                "epochs": result.epochs, "steps": result.steps, "final_loss": result.final_loss,

@@ -175,6 +175,42 @@ class OfflineReasoner(nn.Module):
         names = [self.tokenizer.decode(seq[i][mask[i]].tolist()).strip() for i in range(len(seq))]
         return names, masked_mean(states, mask, valid), ok.tolist()
 
+    def warm_up(self, pairs: list[tuple[str, str]], steps: int, *, lr: float = 2e-3, batch_size: int = 32,
+                seed: int = 0) -> list[float]:
+        """Text-only pre-training on (instruction, target name) pairs; returns the per-step text losses.
+
+        The paper's reasoning module is a pre-trained LLaVA that already reads instructions; this backend's
+        decoder starts from random weights, and learning to name targets only inside the joint training
+        would spend most of its steps on a decoder that answers wrongly (so that the fused feature is
+        noise). A warm-up costs milliseconds per step (no images), samples pairs uniformly, and uses
+        its own Adam with a cosine-annealed learning rate.
+        """
+        if not pairs or steps <= 0:
+            return []
+        import math
+        import random
+
+        from rgtools import progress
+
+        rng = random.Random(seed)
+        params = [p for p in self.parameters() if p.requires_grad]
+        optimizer = torch.optim.Adam(params, lr=lr)
+        losses: list[float] = []
+        was_training = self.training
+        self.train()
+        for step in progress.track(range(steps), "reasoner warm-up", unit="step"):
+            for group in optimizer.param_groups:
+                group["lr"] = lr * 0.5 * (1.0 + math.cos(math.pi * step / steps))
+            chosen = [pairs[rng.randrange(len(pairs))] for _ in range(batch_size)]
+            loss, _ = self.teacher_forced({"instruction": [c[0] for c in chosen],
+                                           "target_name": [c[1] for c in chosen]})
+            optimizer.zero_grad(set_to_none=True)
+            loss.backward()
+            optimizer.step()
+            losses.append(float(loss.detach()))
+        self.train(was_training)
+        return losses
+
     def name_ids(self, name: str) -> list[int]:
         return self.tokenizer(name, add_special_tokens=False)["input_ids"]
 

@@ -142,6 +142,11 @@ class ReasoningGRConvNet(GraspModel):
         #: Target names generation is constrained to (offline backend; None: free greedy decoding).
         self.candidates: list[str] | None = None
 
+    def warm_up_text(self, pairs: list[tuple[str, str]], steps: int, *, lr: float, seed: int = 0) -> list[float]:
+        """Text-only warm-up of a backend that needs one (the offline decoder); a no-op for LLaVA."""
+        warm_up = getattr(self.reasoner, "warm_up", None)
+        return warm_up(pairs, steps, lr=lr, seed=seed) if warm_up is not None else []
+
     def lambda_text(self, epoch: int) -> float:
         return 1.0 if epoch < self.freeze_epoch else 0.0
 
