@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import ctypes
 import logging
+import math
 import mmap
 import sys
 from collections.abc import Callable, Iterable
@@ -315,13 +316,14 @@ class _GrowingArray:
 
     def __init__(self, row_shape: tuple[int, ...], dtype: type):
         self.array = np.empty((0, *row_shape), dtype=dtype)
+        self._row_nbytes = self.array.itemsize * math.prod(row_shape)
         self._huge = False
 
     def grow(self, length: int) -> np.ndarray:
         """Grow to ``length`` rows; returns the new rows (zeros or uninitialised)."""
         start = len(self.array)
         shape = (length, *self.array.shape[1:])
-        if start == 0 and length * self.array[:1].nbytes >= _HUGE_PAGE_MIN_BYTES:
+        if start == 0 and length * self._row_nbytes >= _HUGE_PAGE_MIN_BYTES:
             # A fresh block, advised before its pages are touched; numpy's own advice on it leaves the
             # first page out, so without ours (False) drop it and let realloc make an unsplit one.
             fresh = np.empty(shape, dtype=self.array.dtype)
