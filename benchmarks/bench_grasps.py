@@ -5,7 +5,8 @@ Run on one core (the script sets ``OMP_NUM_THREADS=1`` before NumPy loads):
     .venv/bin/python benchmarks/bench_grasps.py            # full sizes (needs ~3 GB of RAM)
     .venv/bin/python benchmarks/bench_grasps.py --quick    # small sizes, a smoke run
 
-Each figure is the best of ``--repeat`` runs (the median is printed beside it). The scene benchmark builds
+Each figure is the best of ``--repeat`` runs (the median is printed beside it); the header gives the load
+average, as other jobs on the machine slow the wall-clock figures. The scene benchmark builds
 one synthetic object label in memory (2,000 points × 300 × 12 × 4; μ = −1 for 70 % of the entries and
 0.1/0.2/0.4/0.6/0.8/1.0 for 5 % each; widths random; angles and depths on the label grid), and streams it as
 9 objects with different poses and different random collision masks (30 % in collision); the threshold
@@ -205,6 +206,7 @@ def main() -> None:
         help="grasp points per object of the on-disk load_scene_grasps run (0 skips it)",
     )
     args = parser.parse_args()
+    load_at_start = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     rng = np.random.default_rng(0)
     n = 10_000 if args.quick else 1_000_000
     num_points = 50 if args.quick else 2_000
@@ -243,7 +245,11 @@ def main() -> None:
 
     header = ("benchmark", "wall best", "wall median", "CPU best", "target")
     widths = [max(len(r[i]) for r in [header, *rows] if not r[0].startswith("  ")) for i in range(5)]
-    print(f"rgtools.grasps benchmark (one core, OMP_NUM_THREADS={os.environ['OMP_NUM_THREADS']})")
+    load_at_end = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    print(
+        f"rgtools.grasps benchmark (one core, OMP_NUM_THREADS={os.environ['OMP_NUM_THREADS']}; "
+        f"load average {load_at_start:.1f} at start, {load_at_end:.1f} at end on {os.cpu_count()} CPUs)"
+    )
     print(" | ".join(h.ljust(w) for h, w in zip(header, widths, strict=True)))
     print("-+-".join("-" * w for w in widths))
     for r in rows:

@@ -577,19 +577,20 @@ def test_scene_grasps_chunk_boundaries_give_the_same_rows(monkeypatch):
     np.testing.assert_allclose(small.array, np.concatenate(expected), atol=2e-6)
 
 
-def test_growing_array_keeps_rows_and_advises_huge_pages():
+@pytest.mark.parametrize("first_rows", [3, 600_000])  # a small first block, or one of 40.8 MB
+def test_growing_array_keeps_rows_and_advises_huge_pages(first_rows):
     import sys
 
     from rgtools.grasps import scene
 
     grown = scene._GrowingArray((17,), np.float32)
-    assert grown.grow(3).shape == (3, 17)
+    assert grown.grow(first_rows).shape == (first_rows, 17)
     grown.array[:] = 1
-    rows = 600_000  # 40.8 MB: its own memory mapping
+    rows = 600_000 + first_rows  # over 32 MiB: a memory mapping of its own
     grown.grow(rows)[:] = 2
     grown.grow(2 * rows)[:] = 3
     assert grown.array.shape == (2 * rows, 17) and grown.array.flags.c_contiguous
-    assert (grown.array[:3] == 1).all() and (grown.array[3:rows] == 2).all()
+    assert (grown.array[:first_rows] == 1).all() and (grown.array[first_rows:rows] == 2).all()
     assert (grown.array[rows:] == 3).all()
     if not sys.platform.startswith("linux") or scene._madvise is None:
         return
