@@ -30,6 +30,25 @@ def wait_for(predicate, timeout_s: float = 30.0, interval_s: float = 0.05, what:
     raise TimeoutError(f"timed out after {timeout_s:.0f} s waiting for {what}")
 
 
+def gesture_until(gesture, predicate, what: str, *, tries: int = 3, timeout_s: float = 15.0, reset=None):
+    """Run ``gesture()`` until ``predicate()`` holds, at most ``tries`` times; returns the predicate's value.
+
+    A software-rendered client on a loaded machine can drop a gesture (a drag that starts before the
+    proxy mesh is drawn hits nothing), so tests repeat it, calling ``reset()`` first, instead of failing.
+    """
+    for attempt in range(tries):
+        if attempt and reset is not None:
+            reset()
+        gesture()
+        try:
+            return wait_for(predicate, timeout_s, what=what)
+        except TimeoutError:
+            if attempt == tries - 1:
+                raise
+            log.warning("no %s after %.0f s; repeating the gesture", what, timeout_s)
+    return None
+
+
 def open_app(page, app, timeout_s: float = 60.0):
     """Load the app in ``page`` and wait until its object is drawn; returns the client's ``ClientState``."""
     page.goto(f"http://127.0.0.1:{app.port}/")

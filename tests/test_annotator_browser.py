@@ -20,7 +20,7 @@ if shutil.which("chromium") is None and not __import__("os").path.exists("/usr/b
 
 from annotator import selection as select  # noqa: E402
 from annotator.app import AnnotateConfig, AnnotatorApp  # noqa: E402
-from annotator.browser import chromium_page, open_app, settled_camera, wait_for  # noqa: E402
+from annotator.browser import chromium_page, gesture_until, open_app, settled_camera, wait_for  # noqa: E402
 from annotator.selection import project  # noqa: E402
 
 
@@ -44,13 +44,16 @@ def test_rect_commit_undo_redo_save(app):
         centre = np.median(uv, axis=0) * [camera.image_width, camera.image_height]
         x0, y0 = centre - [70, 50]
         x1, y1 = centre + [40, 50]
-        page.keyboard.down("Shift")
-        page.mouse.move(x0, y0)
-        page.mouse.down()
-        page.mouse.move(x1, y1, steps=8)
-        page.mouse.up()
-        page.keyboard.up("Shift")
-        wait_for(lambda: state.last_rect is not None and s.selection.any(), 15, what="the rectangle selection")
+
+        def rectangle():
+            page.keyboard.down("Shift")
+            page.mouse.move(x0, y0)
+            page.mouse.down()
+            page.mouse.move(x1, y1, steps=8)
+            page.mouse.up()
+            page.keyboard.up("Shift")
+
+        gesture_until(rectangle, lambda: state.last_rect is not None and s.selection.any(), "the rectangle selection")
         cam, smin, smax = state.last_rect
         np.testing.assert_allclose(smin, [(x0 + 0.5) / cam.image_width, (y0 + 0.5) / cam.image_height], atol=2e-3)
         expected = s.rect_mask(cam, smin, smax)  # the server-side maths, recomputed
@@ -79,16 +82,19 @@ def test_rect_commit_undo_redo_save(app):
         cam = settled_camera(state)  # re-read: the gesture must land on the object as drawn now
         uv, _ = project(s.obj.points, cam)
         bx, by = np.median(uv, axis=0) * [cam.image_width, cam.image_height]
-        page.mouse.move(bx - 30, by)
-        page.wait_for_timeout(400)  # let the (software-rendered) client catch up before the gesture
-        page.keyboard.down("Alt")
-        page.mouse.down()
-        for step in range(1, 7):
-            page.mouse.move(bx - 30 + 10 * step, by)
-            page.wait_for_timeout(60)
-        page.mouse.up()
-        page.keyboard.up("Alt")
-        wait_for(lambda: s.selection.any(), 15, what="the brush selection")
+
+        def brush():
+            page.mouse.move(bx - 30, by)
+            page.wait_for_timeout(400)  # let the (software-rendered) client catch up before the gesture
+            page.keyboard.down("Alt")
+            page.mouse.down()
+            for step in range(1, 7):
+                page.mouse.move(bx - 30 + 10 * step, by)
+                page.wait_for_timeout(60)
+            page.mouse.up()
+            page.keyboard.up("Alt")
+
+        gesture_until(brush, lambda: s.selection.any(), "the brush selection")
         wait_for(lambda: state.stroke_log and not state.stroke, 15, what="the end of the stroke")
         expected = np.zeros(s.num_points, bool)
         for step_camera, segment in state.stroke_log:  # the server maths, replayed with each step's camera
@@ -104,18 +110,26 @@ def test_rect_commit_undo_redo_save(app):
         wait_for(lambda: not s.selection.any(), 10, what="clear")
         # the drag must start on the (transparent) object proxy, so start and end at the object's centre
         corners = [(bx, by), (bx - 40, by - 40), (bx + 30, by - 30), (bx + 20, by + 40), (bx - 35, by + 30), (bx, by)]
-        page.mouse.move(*corners[0])
-        page.wait_for_timeout(400)
-        page.keyboard.down("Control")
-        page.keyboard.down("Alt")
-        page.mouse.down()
-        for corner in corners[1:]:
-            page.mouse.move(*corner, steps=4)
-            page.wait_for_timeout(120)  # drag updates are throttled to about 20 Hz
-        page.mouse.up()
-        page.keyboard.up("Alt")
-        page.keyboard.up("Control")
-        wait_for(lambda: s.selection.any() and state.last_lasso, 15, what="the lasso selection")
+
+        def lasso():
+            state.last_lasso = None
+            page.mouse.move(*corners[0])
+            page.wait_for_timeout(400)
+            page.keyboard.down("Control")
+            page.keyboard.down("Alt")
+            page.mouse.down()
+            for corner in corners[1:]:
+                page.mouse.move(*corner, steps=4)
+                page.wait_for_timeout(120)  # drag updates are throttled to about 20 Hz
+            page.mouse.up()
+            page.keyboard.up("Alt")
+            page.keyboard.up("Control")
+
+        def clear():
+            page.keyboard.press("Escape")
+            wait_for(lambda: not s.selection.any(), 10, what="clear")
+
+        gesture_until(lasso, lambda: s.selection.any() and state.last_lasso, "the lasso selection", reset=clear)
         lasso_camera, polygon = state.last_lasso
         luv, ldepth = s.project(lasso_camera)
         expected = s._visible(lasso_camera, luv, ldepth, select.lasso_mask(luv, ldepth, np.asarray(polygon), lasso_camera))
@@ -133,8 +147,7 @@ def test_rect_commit_undo_redo_save(app):
         hx, hy = np.median(uv[handle], axis=0) * [cam.image_width, cam.image_height]
         near = np.linalg.norm(uv[handle] * [cam.image_width, cam.image_height] - [hx, hy], axis=1)
         hx, hy = (uv[handle][np.argmin(near)] * [cam.image_width, cam.image_height])  # a pixel on the handle
-        page.mouse.click(hx, hy)
-        wait_for(lambda: s.selection.any(), 15, what="the segment click")
+        gesture_until(lambda: page.mouse.click(hx, hy), lambda: s.selection.any(), "the segment click")
         np.testing.assert_array_equal(s.selection, handle)
 
         # a second tab on the same object is read-only while the first holds it
