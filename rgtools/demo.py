@@ -72,8 +72,16 @@ class DemoConfig:
     """Training batch size (the paper: 8)."""
     quality_weight: float = 20.0
     """Weight of grasp pixels in the map losses: learns in hundreds of steps instead of thousands."""
-    lr: float = 2e-3
+    lr: float = 1e-3
     """Peak learning rate (cosine-annealed)."""
+    grad_clip: float = 1.0
+    """Gradient-norm clip (2e-3 without a clip made the text baseline diverge to an empty quality map)."""
+    instructions_per_target: int = 1
+    """Instructions per target, frame and epoch (drawn anew each epoch): the step budget then covers
+    every training frame instead of a fifth of them with every instruction."""
+    text_warmup_steps: int = 0
+    """Text-only warm-up steps of the offline reasoning backend before the joint training (400 raised its
+    text accuracy from 69 % to 72 % on the default export, with no clear change in R@k)."""
     max_steps_per_epoch: int = 300
     """Optimiser steps per epoch (0 = the whole training split, about 2,500 steps on the default export)."""
     depth: bool = False
@@ -195,6 +203,8 @@ def run_demo(cfg: DemoConfig) -> DemoResult:
             result = train.train(train.TrainConfig(
                 data=str(shards), model=model, out=str(out / "runs" / name), epochs=cfg.epochs,
                 batch_size=cfg.batch_size, lr=cfg.lr, seed=cfg.seed, max_steps_per_epoch=cfg.max_steps_per_epoch,
+                grad_clip=cfg.grad_clip, instructions_per_target=cfg.instructions_per_target,
+                text_warmup_steps=cfg.text_warmup_steps if name == "reasoning-grconvnet" else 0,
                 resume=(out / "runs" / name / "config.json").is_file()))
             runs.append(result)
     with timer.stage("eval"):

@@ -30,7 +30,7 @@ def annotated_root(tiny_dataset, tmp_path_factory):
 def test_demo_on_a_graspnet_layout_root(annotated_root, tmp_path):
     out = tmp_path / "demo"
     cfg = DemoConfig(out=out, root=annotated_root, models=("grconvnet", "reasoning-grconvnet"), epochs=1,
-                     image_size=64, channels=8, batch_size=4, max_steps_per_epoch=2, workers=1)
+                     image_size=64, channels=8, batch_size=4, max_steps_per_epoch=2, text_warmup_steps=3, workers=1)
     result = run_demo(cfg)
 
     # every stage ran, on the user's root (nothing synthesised), and each took measurable time

@@ -24,7 +24,7 @@ def register(app: typer.Typer) -> None:
         epilog=examples(
             "rgtools train --data shards/synth --model reasoning-grconvnet --out runs/reasoning",
             "rgtools train --data shards/synth --model reasoning-grconvnet --instructions-per-target 1 "
-            "--text-warmup-steps 400 --quality-weight 20 --lr 2e-3",
+            "--text-warmup-steps 400 --quality-weight 20 --lr 1e-3 --grad-clip 1",
             "rgtools train --data shards/synth --model text-grconvnet --depth --image-size 112 --channels 16",
             "rgtools train --data shards/synth --model grconvnet --epochs 10 --resume --out runs/grconvnet",
             "rgtools train --data shards/rg --model reasoning-grconvnet --backend llava --llava-path llava-7b/",
@@ -65,6 +65,7 @@ def train_command(
     epochs: Annotated[int, typer.Option("--epochs", help="Passes over the training split.")] = 5,
     batch_size: Annotated[int, typer.Option("--batch-size", help="Samples per step and process.")] = 8,
     lr: Annotated[float, typer.Option("--lr", help="Peak learning rate (cosine annealing).")] = 5e-4,
+    grad_clip: Annotated[float, typer.Option("--grad-clip", help="Clip the gradient norm to this (0: off).")] = 0.0,
     image_size: Annotated[int, typer.Option("--image-size", help="Input crop size in pixels.")] = 224,
     channels: Annotated[int, typer.Option("--channels", help="GR-ConvNet channel width C.")] = 32,
     feature_dim: Annotated[int, typer.Option("--feature-dim", help="Size D of the fused target feature.")] = 64,
@@ -102,7 +103,8 @@ def train_command(
                        dropout=dropout, quality_weight=quality_weight, feature_dim=feature_dim, text_encoder=text_encoder, clip_weights=clip_weights,
                        clip_arch=clip_arch, backend=backend, decoder_hidden=decoder_hidden, llava_path=llava_path,
                        lora_rank=lora_rank, lora_alpha=2 * lora_rank)
-    cfg = TrainConfig(data=data, model=mcfg, out=out or "", epochs=epochs, batch_size=batch_size, lr=lr, seed=seed,
+    cfg = TrainConfig(data=data, model=mcfg, out=out or "", epochs=epochs, batch_size=batch_size, lr=lr,
+                      grad_clip=grad_clip, seed=seed,
                       scenarios=scenario or None, max_steps_per_epoch=max_steps, num_workers=workers, device=device,
                       resume=resume, instruct_json=instruct_json, instructions_per_target=per_target,
                       text_warmup_steps=warmup)

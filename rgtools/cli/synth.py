@@ -32,7 +32,7 @@ def _cameras(value: str) -> tuple[str, ...]:
 
 def synth(
     out: Annotated[Path, typer.Option("--out", help="Dataset root to create.")],
-    scenes: Annotated[int, typer.Option("--scenes", help="Number of scenes.")] = 12,
+    scenes: Annotated[int, typer.Option("--scenes", help="Number of scenes.")] = 15,
     frames: Annotated[int, typer.Option("--frames", help="Frames per camera and scene.")] = 16,
     seed: Annotated[int, typer.Option("--seed", help="Seed of every random choice.")] = 0,
     objects: Annotated[str | None, typer.Option(
@@ -41,7 +41,7 @@ def synth(
     cameras: Annotated[str, typer.Option(
         "--cameras", help="Comma-separated cameras: kinect, realsense.")] = "kinect,realsense",
     grasp_points: Annotated[int, typer.Option(
-        "--grasp-points", help="Grasp points per object (each labelled over 300×12×4 grasps).")] = 32,
+        "--grasp-points", help="Grasp points per object (each labelled over 300×12×4 grasps).")] = 96,
     min_objects: Annotated[int, typer.Option("--min-objects", help="Fewest objects per scene.")] = 4,
     max_objects: Annotated[int, typer.Option("--max-objects", help="Most objects per scene.")] = 10,
     depth_noise: Annotated[bool, typer.Option(

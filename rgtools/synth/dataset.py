@@ -62,8 +62,8 @@ class SynthConfig:
 
     out: Path
     """Dataset root to create (must not exist or be empty, unless ``overwrite``)."""
-    scenes: int = 12
-    """Number of scenes (``scene_0000`` ...)."""
+    scenes: int = 15
+    """Number of scenes (``scene_0000`` ...); the paper's split makes the last 10 % (2 of 15) the test scenes."""
     frames: int = 16
     """Frames per camera and scene (GraspNet-1Billion has 256)."""
     seed: int = 0
@@ -74,8 +74,10 @@ class SynthConfig:
     """Only these ids of the built-in library (ids and names are kept); None = all."""
     cameras: tuple[str, ...] = ("kinect", "realsense")
     """Cameras to render (GraspNet-1Billion intrinsics, 1280×720)."""
-    grasp_points: int = 32
-    """Grasp points per object (each has 300 views × 12 angles × 4 depths of labels)."""
+    grasp_points: int = 96
+    """Grasp points per object (each has 300 views × 12 angles × 4 depths of labels). After the friction,
+    collision and top-down filters a frame keeps a few percent of them as rectangles: 96 gives a median of
+    14 rectangles per visible object (32 gives 5, too sparse a target for a grasp model)."""
     min_objects: int = 4
     """Fewest objects per scene (fewer if the library is smaller)."""
     max_objects: int = 10
