@@ -21,6 +21,7 @@ def readme_commands() -> list[str]:
     text = README.read_text(encoding="utf-8")
     commands = []
     for block in re.findall(r"```bash\n(.*?)```", text, flags=re.S):
+        block = re.sub(r"\\\n\s*", " ", block)  # join continuation lines
         for line in block.splitlines():
             line = line.split("  #")[0].strip()
             if "rgtools " in line and not line.startswith(("make", "pip")):
