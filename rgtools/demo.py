@@ -83,7 +83,8 @@ class DemoConfig:
     """Text-only warm-up steps of the offline reasoning backend before the joint training (400 raised its
     text accuracy from 69 % to 72 % on the default export, with no clear change in R@k)."""
     max_steps_per_epoch: int = 300
-    """Optimiser steps per epoch (0 = the whole training split, about 2,500 steps on the default export)."""
+    """Optimiser steps per epoch (0 = the whole training split: about 520 steps with one instruction per
+    target on the default export)."""
     depth: bool = False
     """Feed depth to the grasp module as well as RGB."""
     workers: int = 0

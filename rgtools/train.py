@@ -89,7 +89,7 @@ class TrainConfig:
     spent on all of them sees few frames; 1 shows every frame once per epoch."""
     text_warmup_steps: int = 0
     """``reasoning-grconvnet`` with the offline backend: text-only steps on the split's (instruction, target
-    name) pairs before the joint training (batches of 32; no images, about 0.1 s a step on a CPU)."""
+    name) pairs before the joint training (batches of 32; no images, a fraction of a second a step on a CPU)."""
     num_workers: int = 0
     """DataLoader worker processes."""
     device: str = "auto"

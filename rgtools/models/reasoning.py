@@ -180,10 +180,9 @@ class OfflineReasoner(nn.Module):
         """Text-only pre-training on (instruction, target name) pairs; returns the per-step text losses.
 
         The paper's reasoning module is a pre-trained LLaVA that already reads instructions; this backend's
-        decoder starts from random weights, and learning to name targets only inside the joint training
-        would spend most of its steps on a decoder that answers wrongly (so that the fused feature is
-        noise). A warm-up costs milliseconds per step (no images), samples pairs uniformly, and uses
-        its own Adam with a cosine-annealed learning rate.
+        decoder starts from random weights and otherwise learns to name targets only during the first
+        two epochs of the joint training. The warm-up needs no images (a step costs a fraction of a second
+        on a CPU), samples pairs uniformly, and uses its own Adam with a cosine-annealed learning rate.
         """
         if not pairs or steps <= 0:
             return []
