@@ -9,7 +9,7 @@ approves or rejects.
 Rendering. One point cloud per part plus one for unlabelled points, so hiding, isolating and recolouring
 a part are cheap; the live selection is a small overlay cloud; a transparent proxy (the mesh itself, or
 a sphere around a point cloud) receives brush and lasso drags. All picking happens on the server in NumPy
-(:mod:`annotator.selection`) from the browser's camera.
+(:mod:`rgtools.annotator.selection`) from the browser's camera.
 
 Gestures: Shift+drag rectangle (Ctrl+Shift+drag subtracts), Alt+drag brush, Ctrl+Alt+drag lasso, click =
 click tool (segment / region / seed), Ctrl+click removes the segment. Keys: 1–9 active part, Enter commit,
@@ -31,8 +31,8 @@ from typing import Any
 
 import numpy as np
 
-from annotator import selection as sel
-from annotator.session import AnnotationSession
+from rgtools.annotator import selection as sel
+from rgtools.annotator.session import AnnotationSession
 from rgtools import parts as P
 from rgtools._optional import require
 from rgtools.errors import ConfigError, RgtoolsError

@@ -1,7 +1,7 @@
 """Geometric assists: turn a few clicks into whole parts.
 
 All functions take arrays and return arrays (labels or masks over the N annotation points); the session
-(:mod:`annotator.session`) turns their output into one undoable edit.
+(:mod:`rgtools.annotator.session`) turns their output into one undoable edit.
 
 - over-segmentation: :func:`mesh_components` (connected components of a mesh, mapped to its points) and
   :func:`supervoxels` (k-means-like clustering on position + weighted normal),

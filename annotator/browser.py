@@ -75,8 +75,8 @@ def settled_camera(state, timeout_s: float = 30.0, quiet_s: float = 1.5):
 
 def screenshot(path: str | Path, width: int = 1280, height: int = 800) -> Path:
     """Serve the sample data (mug with imported ground truth), open it headless, write a PNG."""
-    from annotator.app import AnnotateConfig, AnnotatorApp
-    from annotator.sample_data import make_sample_root
+    from rgtools.annotator.app import AnnotateConfig, AnnotatorApp
+    from rgtools.annotator.sample_data import make_sample_root
     from rgtools import parts
     from rgtools.workspace import Workspace
 
@@ -108,7 +108,7 @@ def screenshot(path: str | Path, width: int = 1280, height: int = 800) -> Path:
 
 
 def _camera_or_none(state):
-    from annotator.selection import Camera
+    from rgtools.annotator.selection import Camera
 
     try:
         return Camera.from_viser(state.client.camera)

@@ -1,10 +1,10 @@
 """One object being annotated: selection, edits with unlimited undo/redo, assists, review, autosave.
 
-:class:`AnnotationSession` is the whole annotator without a browser. The viser app (:mod:`annotator.app`)
+:class:`AnnotationSession` is the whole annotator without a browser. The viser app (:mod:`rgtools.annotator.app`)
 calls exactly these methods from its callbacks, and scripts and tests call them directly::
 
-    from annotator.session import AnnotationSession
-    from annotator.selection import Camera
+    from rgtools.annotator.session import AnnotationSession
+    from rgtools.annotator.selection import Camera
 
     s = AnnotationSession.open(root, ws, obj_id=0, user="ana")
     cam = Camera.looking_at(eye=(0.3, 0, 0.2), target=(0, 0, 0.05))
@@ -29,8 +29,8 @@ from typing import Any
 
 import numpy as np
 
-from annotator import assists
-from annotator import selection as sel
+from rgtools.annotator import assists
+from rgtools.annotator import selection as sel
 from rgtools import parts as P
 from rgtools.errors import ConfigError
 from rgtools.workspace import Workspace

@@ -24,9 +24,9 @@ from PIL import Image
 
 
 def bench_server(num_points: int = 1_000_000, repeats: int = 5) -> None:
-    from annotator.sample_data import make_sample_root
-    from annotator.selection import Camera, project
-    from annotator.session import AnnotationSession
+    from rgtools.annotator.sample_data import make_sample_root
+    from rgtools.annotator.selection import Camera, project
+    from rgtools.annotator.session import AnnotationSession
     from rgtools import parts
     from rgtools.workspace import Workspace
 
@@ -71,9 +71,9 @@ def bench_server(num_points: int = 1_000_000, repeats: int = 5) -> None:
 
 
 def bench_first_view(num_points: int = 200_000, repeats: int = 3) -> None:
-    from annotator.app import AnnotateConfig, AnnotatorApp
-    from annotator.browser import chromium_page, wait_for
-    from annotator.sample_data import make_sample_root
+    from rgtools.annotator.app import AnnotateConfig, AnnotatorApp
+    from rgtools.annotator.browser import chromium_page, wait_for
+    from rgtools.annotator.sample_data import make_sample_root
 
     with tempfile.TemporaryDirectory() as tmp:
         root = make_sample_root(Path(tmp) / "root")

@@ -17,9 +17,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from rgtools.errors import DataError
+from rgtools.resources import manifests_dir
 
-#: The repository's ``manifests/`` folder (bundled catalogs, lexicons, instruction files).
-MANIFESTS_DIR = Path(__file__).resolve().parent.parent / "manifests"
+#: The bundled ``manifests/`` folder (catalogs, lexicons, instruction files); see :mod:`rgtools.resources`.
+MANIFESTS_DIR = manifests_dir()
 
 
 @dataclass(frozen=True)

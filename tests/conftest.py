@@ -113,7 +113,7 @@ def _tiny_dataset_key(cfg_json: dict) -> str:
     repo = Path(__file__).resolve().parent.parent
     h = hashlib.sha256(json.dumps(cfg_json, sort_keys=True).encode())
     files = sorted([*(repo / "rgtools" / "synth").glob("*.py"), *(repo / "rgtools" / "grasps").glob("*.py"),
-                    repo / "rgtools" / "graspnet.py", repo / "manifests" / "synthetic" / "catalog.json"])
+                    *(repo / "rgtools" / "graspnet").glob("*.py"), repo / "manifests" / "synthetic" / "catalog.json"])
     for f in files:
         h.update(f.name.encode() + f.read_bytes())
     return h.hexdigest()[:16]

@@ -11,10 +11,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from annotator import assists
-from annotator import selection as sel
-from annotator.sample_data import make_sample_root, mug_mesh
-from annotator.session import AnnotationSession, ReadOnlyError
+from rgtools.annotator import assists
+from rgtools.annotator import selection as sel
+from rgtools.annotator.sample_data import make_sample_root, mug_mesh
+from rgtools.annotator.session import AnnotationSession, ReadOnlyError
 from rgtools import parts
 from rgtools.errors import ConfigError
 from rgtools.workspace import Workspace
@@ -320,7 +320,7 @@ def test_sigkill_after_commit_loses_nothing(sample_root, tmp_path):
     ws_path = tmp_path / "ws"
     script = textwrap.dedent(f"""
         import sys, time, numpy as np
-        from annotator.session import AnnotationSession
+        from rgtools.annotator.session import AnnotationSession
         from rgtools.workspace import Workspace
         s = AnnotationSession.open({str(sample_root)!r}, Workspace.for_root({str(sample_root)!r}, {str(ws_path)!r}), 0,
                                    num_points=3000)
@@ -346,7 +346,7 @@ def test_sigkill_after_commit_loses_nothing(sample_root, tmp_path):
 
 
 def test_host_warning_and_config(sample_root, tmp_path):
-    from annotator.app import AnnotateConfig, host_warning
+    from rgtools.annotator.app import AnnotateConfig, host_warning
 
     assert host_warning("127.0.0.1") is None and host_warning("localhost") is None
     assert "no authentication" in host_warning("0.0.0.0")
@@ -359,7 +359,7 @@ def test_host_warning_and_config(sample_root, tmp_path):
 def test_browser_choices_are_validated(sample_root, tmp_path):
     from types import SimpleNamespace
 
-    from annotator.app import AnnotateConfig, AnnotatorApp
+    from rgtools.annotator.app import AnnotateConfig, AnnotatorApp
 
     app = AnnotatorApp(AnnotateConfig(root=sample_root, workspace=tmp_path / "ws", objects=[0]))
     state = SimpleNamespace(session=None, suppress_dropdown=False, gui={"object": SimpleNamespace(value="../../etc/passwd 0"),
@@ -373,7 +373,7 @@ def test_browser_choices_are_validated(sample_root, tmp_path):
 
 
 def test_edit_locks():
-    from annotator.app import EditLocks
+    from rgtools.annotator.app import EditLocks
 
     locks = EditLocks()
     assert locks.acquire(3, client_id=1) and locks.acquire(3, client_id=1)

@@ -7,7 +7,7 @@ import shutil
 import numpy as np
 import pytest
 
-from annotator.sample_data import make_sample_root
+from rgtools.annotator.sample_data import make_sample_root
 from rgtools import parts
 from rgtools.workspace import Workspace
 
@@ -18,10 +18,10 @@ pytest.importorskip("playwright")
 if shutil.which("chromium") is None and not __import__("os").path.exists("/usr/bin/chromium"):
     pytest.skip("Debian chromium is not installed", allow_module_level=True)
 
-from annotator import selection as select  # noqa: E402
-from annotator.app import AnnotateConfig, AnnotatorApp  # noqa: E402
-from annotator.browser import chromium_page, gesture_until, open_app, settled_camera, wait_for  # noqa: E402
-from annotator.selection import project  # noqa: E402
+from rgtools.annotator import selection as select  # noqa: E402
+from rgtools.annotator.app import AnnotateConfig, AnnotatorApp  # noqa: E402
+from rgtools.annotator.browser import chromium_page, gesture_until, open_app, settled_camera, wait_for  # noqa: E402
+from rgtools.annotator.selection import project  # noqa: E402
 
 
 @pytest.fixture(scope="module")

@@ -5,7 +5,7 @@ import json
 import numpy as np
 import pytest
 
-from annotator.sample_data import MUG_PARTS, make_sample_root, mug_mesh
+from rgtools.annotator.sample_data import MUG_PARTS, make_sample_root, mug_mesh
 from rgtools import parts
 from rgtools.errors import ConfigError, DataError
 from rgtools.workspace import Workspace

@@ -37,7 +37,7 @@ def annotate(
         "--num-points", help="Points sampled from a mesh the first time it is opened.")] = 20_000,
 ) -> None:
     """Serve the annotator until Ctrl+C."""
-    from annotator.app import AnnotateConfig, serve
+    from rgtools.annotator.app import AnnotateConfig, serve
     from rgtools.parts import parse_obj_ids
 
     # a --host other than localhost logs a warning: viser has no authentication

@@ -18,9 +18,10 @@ from pathlib import Path
 import yaml
 
 from rgtools.errors import DataError
+from rgtools.resources import prompts_dir
 
-#: The repository's ``prompts/`` folder.
-PROMPTS_DIR = Path(__file__).resolve().parent.parent.parent / "prompts"
+#: The bundled ``prompts/`` folder; see :mod:`rgtools.resources`.
+PROMPTS_DIR = prompts_dir()
 DEFAULT_GENERATION_PROMPT = PROMPTS_DIR / "generation" / "instructions.v1.yaml"
 DEFAULT_DESCRIPTION_PROMPT = PROMPTS_DIR / "description" / "description.v1.yaml"
 DEFAULT_EXPLICIT_TEMPLATES = PROMPTS_DIR / "explicit" / "explicit.v1.yaml"
