@@ -77,6 +77,7 @@ def screenshot(path: str | Path, width: int = 1280, height: int = 800) -> Path:
     """Serve the sample data (mug with imported ground truth), open it headless, write a PNG."""
     from rgtools.annotator.app import AnnotateConfig, AnnotatorApp
     from rgtools.annotator.sample_data import make_sample_root
+
     from rgtools import parts
     from rgtools.workspace import Workspace
 

@@ -27,6 +27,7 @@ def bench_server(num_points: int = 1_000_000, repeats: int = 5) -> None:
     from rgtools.annotator.sample_data import make_sample_root
     from rgtools.annotator.selection import Camera, project
     from rgtools.annotator.session import AnnotationSession
+
     from rgtools import parts
     from rgtools.workspace import Workspace
 

@@ -10,11 +10,11 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-
 from rgtools.annotator import assists
 from rgtools.annotator import selection as sel
 from rgtools.annotator.sample_data import make_sample_root, mug_mesh
 from rgtools.annotator.session import AnnotationSession, ReadOnlyError
+
 from rgtools import parts
 from rgtools.errors import ConfigError
 from rgtools.workspace import Workspace

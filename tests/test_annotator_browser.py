@@ -6,8 +6,8 @@ import shutil
 
 import numpy as np
 import pytest
-
 from rgtools.annotator.sample_data import make_sample_root
+
 from rgtools import parts
 from rgtools.workspace import Workspace
 

@@ -4,8 +4,8 @@ import json
 
 import numpy as np
 import pytest
-
 from rgtools.annotator.sample_data import MUG_PARTS, make_sample_root, mug_mesh
+
 from rgtools import parts
 from rgtools.errors import ConfigError, DataError
 from rgtools.workspace import Workspace
