@@ -132,10 +132,10 @@ def cpu_accounting(cfg, workers: int) -> None:
     On a shared machine the wall-clock speed-up depends on the other jobs; the CPU seconds a job needs
     do not, so these figures show whether the pool loses anything per frame.
     """
-    from rgtools.export.executors import run_jobs
     from rgtools.export.pipeline import instruction_table, instructions_by_target, plan_export
     from rgtools.export.sample import SampleSettings
     from rgtools.export.writer import ShardJob
+    from rgtools.jobs import run_jobs
 
     cfg.validate()
     source, _, _, plans = plan_export(cfg)
@@ -149,7 +149,7 @@ def cpu_accounting(cfg, workers: int) -> None:
     serial_cpu = 0.0
     for executor in ("serial", "process"):
         t0 = time.perf_counter()
-        results = list(run_jobs(timed_shard_job, jobs, executor, workers))
+        results = [r for _, r in run_jobs(timed_shard_job, jobs, executor, workers)]
         wall = time.perf_counter() - t0
         cpu = sum(c for _, c, _ in results)
         if executor == "serial":

@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import hashlib
 import logging
-import zipfile
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -36,13 +35,18 @@ from rgtools import fileio, graspnet, grasps
 from rgtools import parts as parts_mod
 from rgtools.catalog import catalog_for_root
 from rgtools.errors import ConfigError, DataError
+from rgtools.formats import (  # noqa: F401  (the format lives in rgtools.formats; these names stay importable here)
+    ASSIGN_FORMAT_VERSION,
+    PartAssignment,
+    assignment_source_hash,
+    load_assignment,
+    save_assignment,
+)
 from rgtools.progress import track
 from rgtools.workspace import Workspace
 
 log = logging.getLogger(__name__)
 
-#: Version of the ``assign/%03d.npz`` format (bumped on incompatible changes).
-ASSIGN_FORMAT_VERSION = 1
 
 
 # ----------------------------------------------------------------------------- maths (arrays in, arrays out)
@@ -140,109 +144,6 @@ def grasp_centres(points: np.ndarray, approaches: np.ndarray, depths: np.ndarray
 
 
 # ----------------------------------------------------------------------------- stored result
-
-
-@dataclass(frozen=True)
-class PartAssignment:
-    """The part of every grasp of one object's grasp label (``<ws>/assign/%03d.npz``).
-
-    Attributes
-    ----------
-    obj_id : int
-    parts : list of str
-        Part names; index k in the arrays means ``parts[k - 1]``, 0 = no part.
-    label_shape : tuple of int
-        (Np, V, A, D) of the object's grasp label.
-    point_parts : (Np,) int16
-        Nearest part of each grasp point.
-    grasp_parts : (Np, V, D) int16
-        Nearest part of each grasp centre ``point + depth · approach`` (independent of the angle).
-    point_ambiguous : (Np,) bool
-        The runner-up part of the grasp point is within the margin.
-    grasp_ambiguous : (Np, V, D) bool
-        The runner-up part of the grasp centre is within the margin.
-    """
-
-    obj_id: int
-    parts: list[str]
-    label_shape: tuple[int, int, int, int]
-    point_parts: np.ndarray
-    grasp_parts: np.ndarray
-    point_ambiguous: np.ndarray
-    grasp_ambiguous: np.ndarray
-    source_hash: str = ""
-    parts_hash: str = ""
-
-    def parts_of(self, flat_index: np.ndarray, per_grasp: bool = True) -> np.ndarray:
-        """Part index of grasps given by their flat (point, view, angle, depth) index.
-
-        Parameters
-        ----------
-        flat_index : (M,) int
-            C-order index into the (Np, V, A, D) label arrays (what ``rgtools.grasps`` returns per row).
-        per_grasp : bool
-            Use the grasp centre (default) or the grasp point.
-
-        Returns
-        -------
-        parts : (M,) int16
-        """
-        flat_index = np.asarray(flat_index, np.int64)
-        _, num_views, num_angles, num_depths = self.label_shape
-        if not per_grasp:
-            return self.point_parts[flat_index // (num_views * num_angles * num_depths)]
-        # flat = ((p·V + v)·A + a)·D + d  →  the (p, v, d) cell is (flat // (A·D))·D + flat % D.
-        cell = (flat_index // (num_angles * num_depths)) * num_depths + flat_index % num_depths
-        return self.grasp_parts.reshape(-1)[cell]
-
-
-def save_assignment(path: str | Path, assignment: PartAssignment) -> None:
-    """Write an assignment atomically as a compressed npz."""
-    def writer(f):
-        np.savez_compressed(
-            f,
-            format_version=np.int64(ASSIGN_FORMAT_VERSION),
-            obj_id=np.int64(assignment.obj_id),
-            parts=np.array(assignment.parts, dtype=np.str_),
-            label_shape=np.array(assignment.label_shape, np.int64),
-            point_parts=assignment.point_parts.astype(np.int16),
-            grasp_parts=assignment.grasp_parts.astype(np.int16),
-            point_ambiguous=assignment.point_ambiguous.astype(bool),
-            grasp_ambiguous=assignment.grasp_ambiguous.astype(bool),
-            source_hash=np.array(assignment.source_hash),
-            parts_hash=np.array(assignment.parts_hash),
-        )
-
-    fileio.write_with(path, writer)
-
-
-def load_assignment(path: str | Path) -> PartAssignment:
-    """Read ``<ws>/assign/%03d.npz``; a missing or malformed file raises a one-line :class:`DataError`."""
-    path = Path(path)
-    if not path.is_file():
-        raise DataError(path, "assignment file not found (run `rgtools assign` first)")
-    try:
-        with np.load(path, allow_pickle=False) as z:
-            version = int(z["format_version"])
-            if version != ASSIGN_FORMAT_VERSION:
-                raise ValueError(f"format_version {version}, expected {ASSIGN_FORMAT_VERSION}")
-            shape = tuple(int(x) for x in z["label_shape"])
-            out = PartAssignment(
-                obj_id=int(z["obj_id"]),
-                parts=[str(p) for p in z["parts"]],
-                label_shape=shape,  # type: ignore[arg-type]
-                point_parts=z["point_parts"],
-                grasp_parts=z["grasp_parts"],
-                point_ambiguous=z["point_ambiguous"],
-                grasp_ambiguous=z["grasp_ambiguous"],
-                source_hash=str(z["source_hash"]),
-                parts_hash=str(z["parts_hash"]),
-            )
-    except (KeyError, ValueError, OSError, EOFError, zipfile.BadZipFile) as exc:
-        raise DataError(path, f"malformed assignment file ({exc})") from exc
-    if len(shape) != 4 or out.point_parts.shape != shape[:1] or out.grasp_parts.shape != (shape[0], shape[1], shape[3]):
-        raise DataError(path, f"grasp_parts has shape {out.grasp_parts.shape}, expected {(shape[0], shape[1], shape[3])}")
-    return out
 
 
 # ----------------------------------------------------------------------------- the stage
@@ -387,14 +288,6 @@ def _source_hash(settings: dict[str, Any], ann_points: np.ndarray, ann_labels: n
     return h.hexdigest()
 
 
-def _stored_hash(path: Path) -> str | None:
-    try:
-        with np.load(path, allow_pickle=False) as z:
-            return str(z["source_hash"])
-    except (OSError, KeyError, ValueError, EOFError, zipfile.BadZipFile):
-        return None
-
-
 def run_assign(cfg: AssignConfig) -> AssignReport:
     """Assign the grasps of every object with usable part labels; write ``<ws>/assign/``.
 
@@ -421,7 +314,7 @@ def run_assign(cfg: AssignConfig) -> AssignReport:
         out_path = ws.assign(obj_id)
         label = graspnet.read_grasp_label(cfg.root, obj_id, collision=False)
         scores = np.asarray(label.scores)
-        if not cfg.force and out_path.is_file() and _stored_hash(out_path) == source_hash:
+        if not cfg.force and out_path.is_file() and assignment_source_hash(out_path) == source_hash:
             assignment = load_assignment(out_path)
             report = summarise_assignment(assignment, scores, name)
             report.skipped = True

@@ -58,12 +58,12 @@ import cv2
 import numpy as np
 
 from rgtools._optional import require
+from rgtools.constants import DEPTH_SCALE, SCENARIOS
 from rgtools.errors import ConfigError, DataError
 from rgtools.export.sample import decode_sample
 
 log = logging.getLogger(__name__)
 
-SCENARIOS: tuple[str, ...] = ("object/explicit", "object/implicit", "part/explicit", "part/implicit")
 #: Tensor fields stacked by :func:`collate`; every other field stays a list.
 STACKED: tuple[str, ...] = ("rgb", "depth", "maps", "bbox", "crop")
 
@@ -202,7 +202,7 @@ def _instruction_rows(instructions: Any, folder: Path | None, dataset: str | Non
         return rows, False
     if isinstance(instructions, (str, Path)) or (
             isinstance(instructions, Sequence) and instructions and isinstance(instructions[0], (str, Path))):
-        from rgtools.instructions.records import load_approved
+        from rgtools.instructions.merge import load_approved
 
         if dataset is None:
             raise ConfigError("instructions: files given but the dataset is unknown; pass dataset=")
@@ -374,7 +374,7 @@ class ReasoningGraspDataset(_torch_dataset_base()):  # type: ignore[misc]
         rgb = torch.from_numpy(np.ascontiguousarray(
             crop_square(frame["rgb"], x0, y0, side, size, nearest=False).transpose(2, 0, 1))).float().div_(255.0)
         depth_m = crop_square(frame["depth"], x0, y0, side, size, nearest=True).astype(np.float32)
-        depth_m /= np.float32(meta.get("depth_scale", 1000.0))
+        depth_m /= np.float32(meta.get("depth_scale", DEPTH_SCALE))
         depth = torch.from_numpy(depth_m[None])
         crop_t = torch.tensor(crop, dtype=torch.float32)
         rects_all, rect_parts = frame["rects"], frame["rect_parts"]

@@ -31,6 +31,7 @@ import numpy as np
 
 from rgtools import catalog as catalog_mod
 from rgtools import graspnet
+from rgtools.constants import SCENARIOS
 from rgtools.errors import ConfigError
 from rgtools.workspace import Workspace
 
@@ -311,7 +312,7 @@ def write_demo_report(path: Path, root: Path, ws: Workspace, dataset_stats, merg
     r_rows = []
     for r in metric_rows:
         row = {"model": r["label"]}
-        for s in ("object/explicit", "object/implicit", "part/explicit", "part/implicit"):
+        for s in SCENARIOS:
             sc = r["scenarios"][s]
             row[f"{s} R@1"] = "–" if sc["r1"] is None else f"{100 * sc['r1']:.1f}%"
             row[f"{s} R@3"] = "–" if sc["r3"] is None else f"{100 * sc['r3']:.1f}%"

@@ -46,6 +46,7 @@ import numpy as np
 
 from rgtools import progress
 from rgtools._optional import require
+from rgtools.constants import SCENARIOS
 from rgtools.errors import ConfigError, DataError
 from rgtools.fileio import atomic_path, write_json, write_text
 from rgtools.grasps import angle_difference, rect_angles, rect_corners, rect_iou
@@ -53,7 +54,6 @@ from rgtools.maps import maps_to_rects
 
 log = logging.getLogger(__name__)
 
-SCENARIOS: tuple[str, ...] = ("object/explicit", "object/implicit", "part/explicit", "part/implicit")
 KS = (1, 3)
 
 

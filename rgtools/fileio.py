@@ -7,6 +7,7 @@ version. Every writer in rgtools goes through these helpers.
 from __future__ import annotations
 
 import contextlib
+import hashlib
 import json
 import os
 import tempfile
@@ -75,3 +76,12 @@ def write_with(path: str | Path, writer: Callable[[IO[bytes]], None]) -> None:
             writer(f)
             f.flush()
             os.fsync(f.fileno())
+
+
+def sha256_file(path: str | Path, chunk: int = 1 << 20) -> str:
+    """Hex sha256 of a file, read in ``chunk``-byte blocks (bounded memory for multi-GB shards)."""
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        while block := f.read(chunk):
+            h.update(block)
+    return h.hexdigest()

@@ -35,6 +35,7 @@ from pathlib import Path
 
 import numpy as np
 
+from rgtools.constants import DEPTH_SCALE
 from rgtools.errors import ConfigError, DataError
 from rgtools.fileio import write_json
 
@@ -118,7 +119,7 @@ def read_depth_mm(path: str | Path) -> np.ndarray:
     if path.suffix == ".npy":
         arr = np.load(path)
         if np.issubdtype(arr.dtype, np.floating):
-            arr = np.round(np.nan_to_num(arr) * 1000.0)
+            arr = np.round(np.nan_to_num(arr) * DEPTH_SCALE)
     else:
         arr = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
         if arr is None:
@@ -188,7 +189,7 @@ def predict(cfg: PredictConfig | None = None, /, **kwargs) -> PredictResult:
     batch = {"rgb": torch.from_numpy(rgb_crop.transpose(2, 0, 1).copy()).float().div(255.0)[None].to(device),
              "instruction": [cfg.instruction], "target_name": [""]}
     if depth_mm is not None:
-        d = crop_square(depth_mm, x0, y0, side, size, nearest=True).astype(np.float32) / 1000.0
+        d = crop_square(depth_mm, x0, y0, side, size, nearest=True).astype(np.float32) / DEPTH_SCALE
         batch["depth"] = torch.from_numpy(d)[None, None].to(device)
     else:
         batch["depth"] = torch.zeros(1, 1, size, size, device=device)

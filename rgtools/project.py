@@ -27,9 +27,6 @@ from __future__ import annotations
 
 import hashlib
 import logging
-import multiprocessing as mp
-import os
-import zipfile
 from collections import OrderedDict
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -41,149 +38,25 @@ from scipy.spatial import cKDTree
 
 from rgtools import fileio, graspnet, parts
 from rgtools.assign import labels_hash, load_assignment
-from rgtools.errors import ConfigError, DataError, RgtoolsError
+from rgtools.constants import DEPTH_SCALE, part_key
+from rgtools.errors import ConfigError, DataError
+from rgtools.formats import (  # noqa: F401  (the format lives in rgtools.formats; these names stay importable here)
+    FRAME_FORMAT_VERSION,
+    FrameLabels,
+    frame_settings_hash,
+    load_frame_labels,
+    save_frame_labels,
+)
 from rgtools.graspnet import CAMERAS, read_grasp_label
 from rgtools.grasps import OBJECT_ID, grasps_to_rects, object_grasps
+from rgtools.jobs import run_jobs
 from rgtools.progress import bar
 from rgtools.workspace import Workspace
 
 log = logging.getLogger(__name__)
 
 #: Version of the per-frame npz format (bumped on incompatible changes).
-FRAME_FORMAT_VERSION = 1
 _MISS = np.iinfo(np.uint32).max
-
-
-# ----------------------------------------------------------------------------- per-frame labels (the format)
-
-
-@dataclass(frozen=True)
-class FrameLabels:
-    """Part-level labels of one frame (``<ws>/frames/scene_%04d/<cam>/%04d.npz``).
-
-    Per-object arrays are parallel to ``obj_ids``; per-part arrays are parallel to ``part_obj_ids``
-    (one row per part of every kept object that has part labels, visible or not).
-
-    Attributes
-    ----------
-    scene_id, ann_id : int
-    camera : str
-    obj_ids : (K,) int32
-        Objects present in the frame and kept by the filters, in meta.mat order (= the XML order).
-    obj_has_parts : (K,) bool
-        The object has usable part labels (otherwise it is usable at object level only).
-    obj_mask_areas : (K,) int32
-        Visible pixels of each object in the label png.
-    obj_num_grasps, obj_num_rects : (K,) int32
-        6D grasps (before the cap) and rect grasps of each object.
-    dropped_obj_ids : (J,) int32
-        Objects present in the frame but removed by the filters (drop list, minimum mask area).
-    part_mask : (H, W) uint8
-        1-based part index of the object under each pixel (the object is the label png's), 0 = none.
-    rects : (M, 7) float32
-        Rect grasps (centre x, centre y, open x, open y, height px, score, obj_id), centres in the image.
-    rect_parts : (M,) int16
-        Part index of each rect (0 = its centre is not on a labelled, visible part of its object).
-    grasps : (G, 17) float32
-        6D grasps in the camera frame (rgtools.grasps columns), capped per (object, part).
-    grasp_parts : (G,) int16
-        Part index of each 6D grasp (0 = no part).
-    part_obj_ids : (P,) int32, part_indices : (P,) int16, part_names : (P,) str
-        The (object, part) rows of the per-part tables.
-    part_areas, part_num_grasps, part_num_rects : (P,) int32
-        Mask pixels, 6D grasps (before the cap) and rect grasps of each part.
-    settings_hash : str
-        Hash of the settings and inputs that produced the file (resuming compares it).
-    """
-
-    scene_id: int
-    camera: str
-    ann_id: int
-    obj_ids: np.ndarray
-    obj_has_parts: np.ndarray
-    obj_mask_areas: np.ndarray
-    obj_num_grasps: np.ndarray
-    obj_num_rects: np.ndarray
-    dropped_obj_ids: np.ndarray
-    part_mask: np.ndarray
-    rects: np.ndarray
-    rect_parts: np.ndarray
-    grasps: np.ndarray
-    grasp_parts: np.ndarray
-    part_obj_ids: np.ndarray
-    part_indices: np.ndarray
-    part_names: np.ndarray
-    part_areas: np.ndarray
-    part_num_grasps: np.ndarray
-    part_num_rects: np.ndarray
-    settings_hash: str = ""
-
-    def part_pixels(self, label: np.ndarray, obj_id: int, part: int) -> np.ndarray:
-        """(H, W) bool mask of one object's part, given the frame's label png."""
-        return (np.asarray(label) == obj_id + 1) & (self.part_mask == part)
-
-
-#: name → (dtype, number of dimensions) of every array in a frame file.
-_FRAME_ARRAYS: dict[str, tuple[Any, int]] = {
-    "obj_ids": (np.int32, 1), "obj_has_parts": (np.bool_, 1), "obj_mask_areas": (np.int32, 1),
-    "obj_num_grasps": (np.int32, 1), "obj_num_rects": (np.int32, 1), "dropped_obj_ids": (np.int32, 1),
-    "part_mask": (np.uint8, 2), "rects": (np.float32, 2), "rect_parts": (np.int16, 1),
-    "grasps": (np.float32, 2), "grasp_parts": (np.int16, 1), "part_obj_ids": (np.int32, 1),
-    "part_indices": (np.int16, 1), "part_names": (np.str_, 1), "part_areas": (np.int32, 1),
-    "part_num_grasps": (np.int32, 1), "part_num_rects": (np.int32, 1),
-}
-
-
-def save_frame_labels(path: str | Path, labels: FrameLabels) -> None:
-    """Write a frame's labels atomically (compressed npz)."""
-    arrays = {name: np.asarray(getattr(labels, name)).astype(dtype) for name, (dtype, _) in _FRAME_ARRAYS.items()}
-
-    def writer(f):
-        np.savez_compressed(f, format_version=np.int64(FRAME_FORMAT_VERSION), scene_id=np.int64(labels.scene_id),
-                            camera=np.array(labels.camera), ann_id=np.int64(labels.ann_id),
-                            settings_hash=np.array(labels.settings_hash), **arrays)
-
-    fileio.write_with(path, writer)
-
-
-def load_frame_labels(path: str | Path) -> FrameLabels:
-    """Read one frame's part labels; a missing or malformed file raises a one-line :class:`DataError`."""
-    path = Path(path)
-    if not path.is_file():
-        raise DataError(path, "frame labels not found (run `rgtools project` first)")
-    try:
-        with np.load(path, allow_pickle=False) as z:
-            version = int(z["format_version"])
-            if version != FRAME_FORMAT_VERSION:
-                raise ValueError(f"format_version {version}, expected {FRAME_FORMAT_VERSION}")
-            arrays = {name: z[name] for name in _FRAME_ARRAYS}
-            meta = {"scene_id": int(z["scene_id"]), "camera": str(z["camera"]), "ann_id": int(z["ann_id"]),
-                    "settings_hash": str(z["settings_hash"])}
-    except (KeyError, ValueError, OSError, EOFError, zipfile.BadZipFile) as exc:
-        raise DataError(path, f"malformed frame labels ({exc})") from exc
-    for name, (dtype, ndim) in _FRAME_ARRAYS.items():
-        a = arrays[name]
-        if a.ndim != ndim or (dtype is not np.str_ and a.dtype != dtype):
-            raise DataError(path, f"{name} is {a.dtype} with {a.ndim} dims, expected {np.dtype(dtype)} with {ndim}")
-    checks = [("rects", arrays["rects"].shape[1:] == (7,) or len(arrays["rects"]) == 0),
-              ("grasps", arrays["grasps"].shape[1:] == (17,) or len(arrays["grasps"]) == 0),
-              ("rect_parts", len(arrays["rect_parts"]) == len(arrays["rects"])),
-              ("grasp_parts", len(arrays["grasp_parts"]) == len(arrays["grasps"]))]
-    for name, ok in checks:
-        if not ok:
-            raise DataError(path, f"{name} has shape {arrays[name].shape}, inconsistent with the other arrays")
-    return FrameLabels(**meta, **arrays)
-
-
-def frame_settings_hash(path: str | Path) -> str | None:
-    """The ``settings_hash`` of an existing frame file, or None if it is missing or unreadable."""
-    try:
-        with np.load(path, allow_pickle=False) as z:
-            if int(z["format_version"]) != FRAME_FORMAT_VERSION:
-                return None
-            return str(z["settings_hash"])
-    except (OSError, KeyError, ValueError, EOFError, zipfile.BadZipFile):
-        return None
 
 
 # ----------------------------------------------------------------------------- part models and ray casting
@@ -359,7 +232,7 @@ def render_part_mask(label: np.ndarray, K: np.ndarray, obj_ids: Sequence[int], p
         if model is None:
             continue
         rows, cols = np.nonzero(label == int(obj_id) + 1)
-        depth_m = None if depth_mm is None else np.asarray(depth_mm)[rows, cols] / 1000.0
+        depth_m = None if depth_mm is None else np.asarray(depth_mm)[rows, cols] / DEPTH_SCALE
         parts = object_pixel_parts(model, np.stack([cols, rows], axis=1), K, pose, depth_m)
         part_mask[rows, cols] = parts.astype(np.uint8)
     return part_mask
@@ -495,9 +368,9 @@ def project_frame(label: np.ndarray, K: np.ndarray, obj_ids: Sequence[int], pose
                  for k, name in enumerate(models[int(o)].parts, start=1)]
     part_obj = np.array([r[0] for r in part_rows], np.int64)
     part_idx = np.array([r[1] for r in part_rows], np.int64)
-    flat_key = label.astype(np.int64) * 256 + part_mask  # (obj_id + 1, part) per pixel
+    flat_key = part_key(label.astype(np.int64) - 1, part_mask)  # (object, part) per pixel
     key_areas = np.bincount(flat_key.ravel(), minlength=int(flat_key.max(initial=0)) + 1)
-    row_key = (part_obj + 1) * 256 + part_idx
+    row_key = part_key(part_obj, part_idx)
     part_areas = np.where(row_key < len(key_areas), key_areas[np.minimum(row_key, len(key_areas) - 1)], 0)
     small = part_areas < filters.min_part_area
     if small.any():
@@ -521,14 +394,14 @@ def project_frame(label: np.ndarray, K: np.ndarray, obj_ids: Sequence[int], pose
     def counts(objs: np.ndarray, parts: np.ndarray | None = None) -> np.ndarray:
         if parts is None:
             return np.bincount(objs, minlength=int(kept_ids.max(initial=0)) + 1)[kept_ids].astype(np.int32)
-        keys = (objs + 1) * 256 + parts  # the same (obj_id + 1, part) key as row_key
+        keys = part_key(objs, parts)  # the same key as row_key
         per_key = np.bincount(keys, minlength=int(row_key.max(initial=0)) + 1)
         return per_key[row_key].astype(np.int32)
 
     obj_num_grasps, obj_num_rects = counts(grasp_obj), counts(rect_obj)
     part_num_grasps = counts(grasp_obj, grasp_parts.astype(np.int64))
     part_num_rects = counts(rect_obj, rect_parts.astype(np.int64))
-    keep = cap_per_group(grasp_obj * 256 + grasp_parts, filters.max_grasps_per_part, seed)
+    keep = cap_per_group(part_key(grasp_obj, grasp_parts), filters.max_grasps_per_part, seed)
     return FrameLabels(
         scene_id=scene_id, camera=camera, ann_id=ann_id,
         obj_ids=kept_ids.astype(np.int32),
@@ -721,28 +594,13 @@ def _frame_seed(scene_id: int, camera: str, ann_id: int) -> int:
     return int.from_bytes(hashlib.sha256(f"{scene_id}/{camera}/{ann_id}".encode()).digest()[:8], "little")
 
 
-def _run_frame_safely(task: tuple[int, str, int, str]) -> str | None:
-    """Worker entry point: the one-line message of a user error instead of the exception (``DataError``
-    does not survive pickling back to the parent), None on success."""
-    try:
-        _run_frame(task)
-    except RgtoolsError as exc:
-        return str(exc)
-    return None
-
-
 def _run_frame(task: tuple[int, str, int, str]) -> None:
     """Project one frame in a worker and write its file."""
     scene_id, camera, ann_id, out = task
     inputs: _Inputs = _worker["inputs"]
     root = inputs.root
-    label = graspnet.read_label(graspnet.frame_path(root, scene_id, camera, "label", ann_id))
-    depth = graspnet.read_depth(graspnet.frame_path(root, scene_id, camera, "depth", ann_id))
-    # Poses from meta.mat (float32; the XML rounds to 4 decimals, which moves part boundaries seen at
-    # grazing angles by a pixel or more); the same objects and order as the XML.
-    meta = graspnet.read_meta(graspnet.frame_path(root, scene_id, camera, "meta", ann_id))
-    obj_ids, poses = meta.obj_ids, meta.poses
-    K = graspnet.read_camK(graspnet.camera_file(root, scene_id, camera, "camK"))
+    frame = graspnet.load_frame(root, scene_id, camera, ann_id, images=("depth", "label"))  # poses: meta.mat
+    label, depth, obj_ids, poses, K = frame.label, frame.depth, frame.obj_ids, frame.poses, frame.K
     f = inputs.filters
     areas = np.bincount(label.ravel().astype(np.int64), minlength=int(np.max(obj_ids, initial=0)) + 2)
     keep = [int(o) for o in obj_ids if int(o) not in f.drop_objects and areas[int(o) + 1] >= f.min_mask_area]
@@ -851,17 +709,7 @@ def run_project(cfg: ProjectConfig) -> ProjectReport:
                      fric_thresh=cfg.fric_thresh, models=models, assign_paths=assign_paths)
     log.info("project: %d frames to write, %d up to date", len(tasks), skipped)
     with bar(len(tasks), "project", unit="frame") as progress:
-        if cfg.workers == 1 or len(tasks) <= 1:
-            _init_worker(inputs)
-            for task in tasks:
-                _run_frame(task)
-                progress.update()
-        else:
-            method = "fork" if "fork" in mp.get_all_start_methods() and os.name == "posix" else "spawn"
-            chunksize = max(1, len(tasks) // (8 * cfg.workers))
-            with mp.get_context(method).Pool(cfg.workers, initializer=_init_worker, initargs=(inputs,)) as pool:
-                for error in pool.imap_unordered(_run_frame_safely, tasks, chunksize=chunksize):
-                    if error is not None:
-                        raise RgtoolsError(error)
-                    progress.update()
+        executor = "serial" if cfg.workers == 1 or len(tasks) <= 1 else "process"
+        for _ in run_jobs(_run_frame, tasks, executor, cfg.workers, initializer=_init_worker, initargs=(inputs,)):
+            progress.update()
     return ProjectReport(len(tasks), skipped, sorted(models), without, settings_hash)

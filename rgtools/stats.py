@@ -22,7 +22,6 @@ import csv
 import io
 import json
 import logging
-import zipfile
 from collections import defaultdict
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -33,6 +32,7 @@ import numpy as np
 from rgtools import fileio
 from rgtools.catalog import catalog_for_root
 from rgtools.errors import ConfigError, DataError
+from rgtools.formats import FRAME_FORMAT_VERSION, load_versioned
 from rgtools.progress import track
 from rgtools.workspace import Workspace
 
@@ -129,11 +129,7 @@ def read_instruction_counts(path: str | Path) -> tuple[int, dict[tuple[int, str 
 
 
 def _frame_counts(path: Path) -> dict[str, np.ndarray]:
-    try:
-        with np.load(path, allow_pickle=False) as z:
-            return {k: z[k] for k in _COUNT_KEYS}
-    except (KeyError, ValueError, OSError, EOFError, zipfile.BadZipFile) as exc:
-        raise DataError(path, f"malformed frame labels ({exc}); re-run `rgtools project`") from exc
+    return load_versioned(path, FRAME_FORMAT_VERSION, _COUNT_KEYS, "frame labels", "project")
 
 
 def frame_files(ws: Workspace) -> list[Path]:

@@ -26,6 +26,7 @@ NCCL on CUDA).
 
 from __future__ import annotations
 
+import contextlib
 import json
 import logging
 import math
@@ -33,7 +34,7 @@ import os
 import random
 import subprocess
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -46,93 +47,13 @@ torch = require("torch")
 from rgtools import __version__, progress  # noqa: E402
 from rgtools.errors import ConfigError, DataError  # noqa: E402
 from rgtools.fileio import atomic_path, write_json  # noqa: E402
-from rgtools.models.config import ModelConfig  # noqa: E402
+from rgtools.models.config import ModelConfig, TrainConfig  # noqa: E402,F401  (TrainConfig lives with ModelConfig: importable without torch)
 
 log = logging.getLogger(__name__)
 
 CHECKPOINT = "model.safetensors"
 CONFIG = "config.json"
 STATE = "training_state.pt"
-
-
-@dataclass
-class TrainConfig:
-    """Options of ``rgtools train``; saved as ``config.json["train"]``."""
-
-    data: str = ""
-    """Exported shards: a folder written by ``rgtools export`` (or what ``rgtools.data`` accepts)."""
-    model: ModelConfig = field(default_factory=ModelConfig)
-    """The architecture (name, image size, channels, depth, backend, …)."""
-    out: str = ""
-    """Run folder (default ``runs/<model name>``)."""
-    epochs: int = 5
-    """Passes over the training split."""
-    batch_size: int = 8
-    """Samples per optimiser step and process (the paper: 8)."""
-    lr: float = 5e-4
-    """Peak learning rate of Adam (the paper: 5e-4), annealed with a cosine to 0."""
-    weight_decay: float = 0.0
-    """Adam weight decay."""
-    grad_clip: float = 0.0
-    """Clip the gradient norm to this value (0: off)."""
-    seed: int = 0
-    """Seed of every RNG (each DDP rank adds its rank)."""
-    split: str = "train"
-    """Split of the export to train on."""
-    scenarios: list[str] | None = None
-    """Only these scenarios ("object/explicit", …); None: all."""
-    max_steps_per_epoch: int = 0
-    """Stop each epoch after this many optimiser steps (0: the whole split)."""
-    instructions_per_target: int = 0
-    """Use at most this many of a target's instructions per frame and epoch, drawn anew each epoch
-    (0: all). A frame has about 130 (target, instruction) samples on the default export, so a step budget
-    spent on all of them sees few frames; 1 shows every frame once per epoch."""
-    text_warmup_steps: int = 0
-    """``reasoning-grconvnet`` with the offline backend: text-only steps on the split's (instruction, target
-    name) pairs before the joint training (batches of 32; no images, a fraction of a second a step on a CPU)."""
-    num_workers: int = 0
-    """DataLoader worker processes."""
-    device: str = "auto"
-    """``auto`` (CUDA when present), ``cpu`` or ``cuda[:N]``."""
-    resume: bool = False
-    """Continue the run in ``out`` from its last completed epoch."""
-    instruct_json: str | None = None
-    """LLaVA backend only: LLaVA-Instruct-style JSON conversations mixed in during the first two epochs."""
-    instruct_every: int = 2
-    """Mix one conversation batch every this many steps (with ``instruct_json``)."""
-    log_every: int = 10
-    """Log the running loss every this many steps."""
-
-    def validate(self) -> TrainConfig:
-        self.model.validate()
-        if not self.data:
-            raise ConfigError("--data: a shard folder is required")
-        if self.instructions_per_target < 0 or self.text_warmup_steps < 0:
-            raise ConfigError(f"--instructions-per-target and --text-warmup-steps must be ≥ 0, got "
-                              f"{self.instructions_per_target}, {self.text_warmup_steps}")
-        if self.epochs < 1 or self.batch_size < 1:
-            raise ConfigError(f"--epochs and --batch-size must be ≥ 1, got {self.epochs}, {self.batch_size}")
-        if self.lr <= 0:
-            raise ConfigError(f"--lr must be positive, got {self.lr}")
-        if self.instruct_json and self.model.backend != "llava":
-            raise ConfigError("--instruct-json mixes LLaVA-Instruct conversations; it needs --backend llava")
-        if self.instruct_json and not Path(self.instruct_json).is_file():
-            raise ConfigError(f"--instruct-json {self.instruct_json}: file not found")
-        if not self.out:
-            self.out = str(Path("runs") / self.model.name)
-        return self
-
-    def to_dict(self) -> dict:
-        d = asdict(self)
-        d["model"] = self.model.to_dict()
-        return d
-
-    @classmethod
-    def from_dict(cls, d: dict) -> TrainConfig:
-        d = dict(d)
-        model = ModelConfig.from_dict(d.pop("model", {}))
-        known = {f for f in cls.__dataclass_fields__}
-        return cls(model=model, **{k: v for k, v in d.items() if k in known})
 
 
 @dataclass
@@ -397,7 +318,7 @@ def train(cfg: TrainConfig, *, dataset=None, collate=None) -> TrainResult:
         sums: dict[str, float] = {}
         count = 0
         t0 = time.perf_counter()
-        join = ddp_model.join() if distributed else _nullcontext()
+        join = ddp_model.join() if distributed else contextlib.nullcontext()
         with join, progress.bar(steps_per_epoch or 0, f"epoch {epoch + 1}/{cfg.epochs}", unit="batch") as pbar:
             for i, batch in enumerate(loader):
                 if cfg.max_steps_per_epoch and i >= cfg.max_steps_per_epoch:
@@ -457,14 +378,6 @@ def train(cfg: TrainConfig, *, dataset=None, collate=None) -> TrainResult:
     final = history["epochs"][-1]["loss"] if history["epochs"] else float("nan")
     return TrainResult(run_dir=run, checkpoint=run / CHECKPOINT, config=run / CONFIG, loss_png=loss_png,
                        history=history, samples_per_s=throughput, epochs=cfg.epochs, steps=step, final_loss=final)
-
-
-class _nullcontext:
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        return False
 
 
 def _known_len(dataset, batch_size: int, world: int) -> int:

@@ -177,8 +177,9 @@ def test_scene_selection_and_missing_folders(root):
     report = check(root, scenes=(0,))
     assert problems_at(report, "grasp_label") == ["missing folder"]
     assert len(problems_at(report, "grasp_label/000_labels.npz")) == 1
-    assert g.parse_scene_ids("0-3,7, 5") == (0, 1, 2, 3, 5, 7)
-    assert g.parse_scene_ids("test_novel") == tuple(range(160, 190))
+    assert g.parse_scene_ids("0-3,7, 5") == [0, 1, 2, 3, 5, 7]
+    assert g.parse_scene_ids("train,160") == [*range(100), 160]
+    assert g.parse_scene_ids("test_novel") == list(range(160, 190))
     with pytest.raises(ConfigError, match="--scenes"):
         g.parse_scene_ids("a-b")
     with pytest.raises(ConfigError, match="--root"):

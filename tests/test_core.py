@@ -7,6 +7,7 @@ import pytest
 from rgtools import catalog, fileio
 from rgtools.cli import main
 from rgtools.errors import DataError
+from typer.testing import CliRunner
 
 
 def test_atomic_write_replaces_and_leaves_no_temp(tmp_path):
@@ -72,3 +73,25 @@ def test_data_error_pickles():
 
     err = pickle.loads(pickle.dumps(DataError("a/b.npz", "truncated")))
     assert isinstance(err, DataError) and str(err) == "a/b.npz: truncated"
+
+
+def test_one_id_parser_for_every_command():
+    from rgtools.errors import ConfigError
+    from rgtools.ids import parse_ids, parse_obj_ids, parse_scene_ids
+
+    assert parse_ids("3, 0-2,2") == [0, 1, 2, 3]
+    assert parse_scene_ids("test_seen") == list(range(100, 130))
+    assert parse_obj_ids(None) is None and parse_obj_ids(" ") is None
+    for bad in ("1-x", "3-1", ",", "test_seen"):
+        with pytest.raises(ConfigError, match="--objects"):
+            parse_obj_ids(bad)
+
+
+def test_export_and_project_take_split_names(tmp_path):
+    """`--scenes test_seen` parses the same way for every command (it used to fail for export)."""
+    from rgtools.cli import app
+
+    for command in ("project", "export", "check"):
+        extra = ["--out", str(tmp_path / "o")] if command == "export" else []
+        result = CliRunner().invoke(app, [command, "--root", str(tmp_path / "missing"), "--scenes", "test_seen", *extra])
+        assert "cannot parse" not in (result.output + str(result.exception)), command

@@ -30,7 +30,8 @@ from rgtools.export import (
 from rgtools.export.cornell import cpos_text, rect_corners
 from rgtools.export.encode import decode_image, encode_png, read_tar, write_tar
 from rgtools.export.sample import SampleSettings, bound_grasps, encode_frame
-from rgtools.export.units import parse_scene_ids, plan_shards
+from rgtools.export.units import plan_shards
+from rgtools.ids import parse_scene_ids
 
 TESTS_DIR = Path(__file__).resolve().parent
 
@@ -81,7 +82,6 @@ def test_uint16_mask_and_json_schema_is_the_same_for_every_frame():
     keys = None
     for a in range(3):
         frame = src.load(FrameId(0, "kinect", a))
-        frame.inst = frame.inst.copy()
         frame.inst[0, 0] = 300
         fields, meta = encode_frame(frame, "test", SampleSettings(), {**CATALOG, 299: ("big", [])}, {})
         assert decode_image(fields["inst.png"]).dtype == np.uint16
@@ -93,12 +93,10 @@ def test_malformed_frames_raise_one_line_data_errors():
     from rgtools.errors import DataError
 
     frame = FakeSource().load(FrameId(0, "kinect", 0))
-    frame.K = frame.K.copy()
     frame.K[0, 0] = np.nan
     with pytest.raises(DataError, match="s0000_kinect_0000: K has non-finite"):
         encode_frame(frame, "train", SampleSettings(), CATALOG, {})
     frame = FakeSource().load(FrameId(0, "kinect", 0))
-    frame.rect_parts = frame.rect_parts.copy()
     frame.rect_parts[0] = 7
     with pytest.raises(DataError, match="part index 7 of object 0"):
         encode_frame(frame, "train", SampleSettings(), CATALOG, {})
@@ -374,7 +372,8 @@ def test_cli_reports_bad_options_in_one_line(tmp_path):
     (tmp_path / "root").mkdir()
     result = CliRunner().invoke(app, ["export", "--root", str(tmp_path / "root"), "--out", str(tmp_path / "o"),
                                       "--executor", "dask"])
-    assert result.exit_code != 0 and "--executor" in str(result.exception)
+    # a Literal choice: click rejects it as a usage error naming the option and the choices
+    assert result.exit_code == 2 and "--executor" in result.output and "serial" in result.output
     result = CliRunner().invoke(app, ["export", "--help"])
     assert result.exit_code == 0 and "rgtools export --root" in result.output
 

@@ -12,8 +12,10 @@ from pathlib import Path
 
 import numpy as np
 
-from rgtools.export.sample import Frame
+from rgtools import graspnet as g
+from rgtools.export.sample import LabelledFrame
 from rgtools.export.units import FrameId
+from rgtools.formats import FrameLabels
 from rgtools.instructions.records import InstructionRecord, write_records
 
 CATALOG = {0: ("mug", ["handle", "body"]), 3: ("box", [])}
@@ -45,7 +47,7 @@ class FakeSource:
     def dataset_name(self) -> str:
         return "synthetic"
 
-    def load(self, frame: FrameId) -> Frame:
+    def load(self, frame: FrameId) -> LabelledFrame:
         if frame.key == self.fail_key:
             from rgtools.errors import DataError
 
@@ -70,18 +72,23 @@ class FakeSource:
         rects = np.array(rects, np.float32)
         grasps = rng.normal(size=(30, 17)).astype(np.float32)
         grasps[:, 16] = rng.choice([0, 3], 30)
-        return Frame(
-            id=frame,
-            rgb=rng.integers(0, 256, (h, w, 3), dtype=np.uint8),
-            depth=rng.integers(300, 60000, (h, w)).astype(np.uint16),
-            inst=inst, part=part,
-            K=np.array([[100.0, 0, w / 2], [0, 100.0, h / 2], [0, 0, 1]]),
-            camera_pose=np.eye(4),
-            obj_ids=np.array([0, 3]),
-            object_poses=np.tile(np.eye(4), (2, 1, 1)),
-            rects=rects[:, :7], rect_parts=rects[:, 7].astype(np.int16),
-            grasps=grasps, grasp_parts=rng.integers(0, 3, 30).astype(np.int16),
-        )
+        K = np.array([[100.0, 0, w / 2], [0, 100.0, h / 2], [0, 0, 1]])
+        obj_ids, poses = np.array([0, 3]), np.tile(np.eye(4), (2, 1, 1))
+        image = g.Frame(scene_id=frame.scene_id, camera=frame.camera, ann_id=frame.ann_id,
+                        rgb=rng.integers(0, 256, (h, w, 3), dtype=np.uint8),
+                        depth=rng.integers(300, 60000, (h, w)).astype(np.uint16), label=inst,
+                        meta=g.Meta(poses=poses, obj_ids=obj_ids, intrinsics=K, factor_depth=1000.0),
+                        K=K, obj_ids=obj_ids, poses=poses, camera_pose=np.eye(4))
+        none_i, none_s = np.zeros(0, np.int32), np.zeros(0, np.int16)
+        labels = FrameLabels(
+            scene_id=frame.scene_id, camera=frame.camera, ann_id=frame.ann_id, obj_ids=obj_ids.astype(np.int32),
+            obj_has_parts=np.array([True, False]), obj_mask_areas=np.zeros(2, np.int32),
+            obj_num_grasps=np.zeros(2, np.int32), obj_num_rects=np.zeros(2, np.int32), dropped_obj_ids=none_i,
+            part_mask=part, rects=rects[:, :7], rect_parts=rects[:, 7].astype(np.int16),
+            grasps=grasps, grasp_parts=rng.integers(0, 3, 30).astype(np.int16), part_obj_ids=none_i,
+            part_indices=none_s, part_names=np.zeros(0, np.str_), part_areas=none_i, part_num_grasps=none_i,
+            part_num_rects=none_i)
+        return LabelledFrame(image, labels)
 
 
 def instruction_records() -> list[InstructionRecord]:

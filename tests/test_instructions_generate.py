@@ -247,3 +247,24 @@ def test_generate_review_merge_validate_loop(tmp_path):
     assert len(result.records) == len(drafts) - 1 and len(result.status_conflicts) == 1
     report = run_validation(ValidateConfig(files=(tmp_path / "merged.jsonl",), coverage=False))
     assert report.ok, report.errors
+
+
+def test_response_cache_appends_and_survives_a_torn_last_line(tmp_path):
+    from rgtools.errors import DataError
+    from rgtools.instructions.client import ResponseCache
+
+    path = tmp_path / "cache.jsonl"
+    cache = ResponseCache(path)
+    cache.add({"key": "a", "response": "1"})
+    first = path.read_bytes()
+    cache.add({"key": "b", "response": "2"})
+    assert path.read_bytes().startswith(first)  # appended, not rewritten
+    with open(path, "ab") as f:
+        f.write(b'{"key": "c", "resp')  # killed mid-write
+    reopened = ResponseCache(path)
+    assert sorted(reopened.entries) == ["a", "b"]
+    reopened.add({"key": "c", "response": "3"})
+    assert sorted(ResponseCache(path).entries) == ["a", "b", "c"]
+    path.write_text('{"key": "a"}\nnot json\n{"key": "b"}\n')
+    with pytest.raises(DataError, match="cache.jsonl:2"):
+        ResponseCache(path)

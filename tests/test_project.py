@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import trimesh
 
-from rgtools import project
+from rgtools import formats, project
 from rgtools.cli import main
 from rgtools.project import PartModel, ProjectFilters
 
@@ -149,7 +149,7 @@ def test_frame_labels_round_trip(tmp_path):
     path = tmp_path / "f.npz"
     project.save_frame_labels(path, labels)
     back = project.load_frame_labels(path)
-    for name in project._FRAME_ARRAYS:
+    for name in formats.FRAME_ARRAYS:
         np.testing.assert_array_equal(getattr(back, name), getattr(labels, name))
     assert (back.scene_id, back.camera, back.ann_id, back.settings_hash) == (3, "kinect", 7, "abc")
     assert project.frame_settings_hash(path) == "abc"

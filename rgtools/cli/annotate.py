@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from rgtools.cli import examples
+from rgtools.cli.options import examples
 
 
 def register(app: typer.Typer) -> None:

@@ -8,7 +8,8 @@ from typing import Annotated
 
 import typer
 
-from rgtools.cli import examples
+from rgtools.cli.options import config_command, examples
+from rgtools.graspnet.check import CheckConfig
 
 RootOpt = Annotated[Path, typer.Option("--root", help="Dataset root (holds scenes/, models/, grasp_label/, ...).")]
 
@@ -27,20 +28,13 @@ def register(app: typer.Typer) -> None:
     )(check)
 
 
+@config_command(CheckConfig, required=("root",))
 def check(
-    root: RootOpt,
-    scenes: Annotated[str | None, typer.Option(
-        "--scenes", help="Scene ids and ranges (0-3,7) or a split name (train, test_seen, ...); default: all.")] = None,
-    deep: Annotated[bool, typer.Option("--deep", help="Decode every file completely, not just headers.")] = False,
-    poses: Annotated[bool, typer.Option(
-        "--poses", help="Check pose invariants: C_0 = I, meta = XML poses, cls_indexes = ids + 1, static scene.")] = False,
+    cfg: CheckConfig,
     as_json: Annotated[bool, typer.Option("--json", help="Print the report as JSON on stdout.")] = False,
-    workers: Annotated[int, typer.Option("--workers", help="Threads checking frames in parallel; 0 = one per CPU with --deep, else 1.")] = 0,
 ) -> None:
-    from rgtools.graspnet import CheckConfig, check_root, parse_scene_ids
+    from rgtools.graspnet import check_root
 
-    cfg = CheckConfig(root=root, scenes=parse_scene_ids(scenes) if scenes is not None else None,
-                      deep=deep, poses=poses, workers=workers)
     report = check_root(cfg)
     if as_json:
         typer.echo(json.dumps(report.to_json(), indent=2))

@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from rgtools.cli import examples
+from rgtools.cli.options import examples
 
 DatasetOpt = Annotated[str, typer.Option("--dataset", help="Catalog and lexicon to use: synthetic or graspnet.")]
 CatalogOpt = Annotated[Path | None, typer.Option(
@@ -83,6 +83,7 @@ def register(app: typer.Typer) -> None:
         epilog=examples(
             "rgtools instructions validate manifests/synthetic/instructions.jsonl",
             "rgtools instructions validate merged.jsonl --no-coverage --strict",
+            "rgtools instructions validate --bundled graspnet",
         ))(validate)
     app.add_typer(group)
 
@@ -216,7 +217,9 @@ def review(
 
 
 def validate(
-    files: Annotated[list[Path], typer.Argument(help="Instruction files, checked together.")],
+    files: Annotated[list[Path] | None, typer.Argument(help="Instruction files, checked together.")] = None,
+    bundled: Annotated[str | None, typer.Option(
+        "--bundled", help="Check the instruction files shipped for this dataset (synthetic or graspnet).")] = None,
     catalog: CatalogOpt = None,
     lexicon: Annotated[Path | None, typer.Option(
         "--lexicon", help="Lexicon JSON (default: manifests/<dataset>/lexicon.json).")] = None,
@@ -226,8 +229,13 @@ def validate(
     strict: Annotated[bool, typer.Option("--strict", help="Fail on warnings too.")] = False,
     quiet_warnings: Annotated[bool, typer.Option("--no-warnings", help="Do not print warnings.")] = False,
 ) -> None:
+    from rgtools.errors import ConfigError
+    from rgtools.instructions.records import bundled_instruction_files
     from rgtools.instructions.validate import ValidateConfig, run_validation
 
+    if bool(files) == bool(bundled):
+        raise ConfigError("give instruction FILES or --bundled DATASET (one of the two)")
+    files = files or bundled_instruction_files(bundled)
     cfg = ValidateConfig(files=tuple(files), catalog=catalog, lexicon=lexicon, min_per_kind=min_per_kind,
                          coverage=not no_coverage, strict=strict)
     report = run_validation(cfg)

@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from rgtools.cli import examples
+from rgtools.cli.options import examples
 
 RootOpt = Annotated[Path, typer.Option("--root", help="Dataset root (holds models/, parts_gt/, catalog.json).")]
 WorkspaceOpt = Annotated[Path | None, typer.Option(

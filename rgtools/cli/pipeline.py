@@ -7,8 +7,11 @@ from typing import Annotated
 
 import typer
 
-from rgtools.cli import examples
+from rgtools.assign import AssignConfig
+from rgtools.cli.options import config_command, examples
 from rgtools.errors import ConfigError
+from rgtools.project import ProjectConfig
+from rgtools.stats import StatsConfig
 
 RootOpt = Annotated[Path, typer.Option("--root", help="Dataset root (GraspNet-1Billion layout).")]
 WorkspaceOpt = Annotated[Path | None, typer.Option(
@@ -64,19 +67,11 @@ def register(app: typer.Typer) -> None:
     )(stats)
 
 
-def assign(
-    root: RootOpt,
-    workspace: WorkspaceOpt = None,
-    margin: Annotated[float, typer.Option(
-        "--margin", help="Metres: report a grasp as ambiguous when its two nearest parts are this close.")] = 0.005,
-    objects: Annotated[str | None, typer.Option("--objects", help="Object ids, e.g. 0,3,5-7; default all.")] = None,
-    workers: Annotated[int, typer.Option("--workers", help="Threads for the KD-tree queries (-1 = all).")] = 1,
-    force: ForceOpt = False,
-) -> None:
-    from rgtools.assign import AssignConfig, run_assign
+@config_command(AssignConfig, required=("root",))
+def assign(cfg: AssignConfig) -> None:
+    from rgtools.assign import run_assign
 
-    cfg = AssignConfig(root=root, workspace=workspace, margin=margin, objects=_ids(objects, "--objects"),
-                       workers=workers, force=force)
+    root = cfg.root
     report = run_assign(cfg)
     for o in report.objects:
         counts = ", ".join(f"{k} {v:,}" for k, v in o.grasp_counts.items() if k != "none")
@@ -90,35 +85,11 @@ def assign(
                    + _named(root, report.objects_without_parts))
 
 
-def project(
-    root: RootOpt,
-    workspace: WorkspaceOpt = None,
-    fric_thresh: Annotated[float, typer.Option(
-        "--fric-thresh", help="Keep 6D grasps with friction coefficient 0 < mu <= this.")] = 0.4,
-    min_mask_area: Annotated[int, typer.Option(
-        "--min-mask-area", help="Pixels: drop objects whose visible mask is smaller.")] = 100,
-    min_part_area: Annotated[int, typer.Option(
-        "--min-part-area", help="Pixels: parts with a smaller visible mask get no pixels and no rects.")] = 20,
-    drop_objects: Annotated[str | None, typer.Option(
-        "--drop-objects", help="Object ids to drop everywhere (no semantic information), e.g. 12,19.")] = None,
-    max_grasps_per_part: Annotated[int, typer.Option(
-        "--max-grasps-per-part", help="6D grasps stored per object part and frame (<= 0: all).")] = 256,
-    scenes: Annotated[str | None, typer.Option(
-        "--scenes", help="Scene ids and ranges (0-3,7) or a split name; default all.")] = None,
-    cameras: Annotated[str | None, typer.Option("--cameras", help="kinect, realsense or both (comma list).")] = None,
-    workers: Annotated[int, typer.Option("--workers", help="Processes.")] = 1,
-    force: ForceOpt = False,
-) -> None:
-    from rgtools.graspnet import parse_scene_ids
-    from rgtools.project import ProjectConfig, run_project
+@config_command(ProjectConfig, required=("root",))
+def project(cfg: ProjectConfig) -> None:
+    from rgtools.project import run_project
 
-    cfg = ProjectConfig(
-        root=root, workspace=workspace, fric_thresh=fric_thresh, min_mask_area=min_mask_area,
-        min_part_area=min_part_area, drop_objects=_ids(drop_objects, "--drop-objects") or [],
-        max_grasps_per_part=max_grasps_per_part,
-        scenes=list(parse_scene_ids(scenes)) if scenes is not None else None,
-        cameras=[c.strip() for c in cameras.split(",") if c.strip()] if cameras else None,
-        workers=workers, force=force)
+    root = cfg.root
     report = run_project(cfg)
     typer.echo(f"project: {report.frames_written} frame(s) written, {report.frames_skipped} up to date; "
                f"objects with parts: {len(report.objects_with_parts)}")
@@ -127,17 +98,13 @@ def project(
                    + _named(root, report.objects_without_parts))
 
 
-def stats(
-    root: RootOpt,
-    workspace: WorkspaceOpt = None,
-    instructions: Annotated[Path | None, typer.Option(
-        "--instructions", help="Instruction JSONL (records with id, object_id, part, ...).")] = None,
-    plots: Annotated[bool, typer.Option("--plots/--no-plots", help="Write PNG plots.")] = True,
-) -> None:
-    from rgtools.stats import StatsConfig, run_stats, stats_tables
+@config_command(StatsConfig, required=("root",))
+def stats(cfg: StatsConfig) -> None:
+    from rgtools.stats import run_stats, stats_tables
     from rgtools.workspace import Workspace
 
-    result = run_stats(StatsConfig(root=root, workspace=workspace, instructions=instructions, plots=plots))
+    root, workspace = cfg.root, cfg.workspace
+    result = run_stats(cfg)
     header, rows = stats_tables(result)["dataset"]
     typer.echo("  ".join(f"{h}: {v}" for h, v in zip(header, rows[0], strict=True)))
     typer.echo(f"tables and plots in {Workspace.for_root(root, workspace).stats_dir}")

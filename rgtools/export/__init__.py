@@ -4,19 +4,18 @@
 - :mod:`rgtools.export.sample`: what one sample holds and how it is encoded (:func:`decode_sample`).
 - :mod:`rgtools.export.units`: frame ids, the scene split, the frame → shard mapping.
 - :mod:`rgtools.export.writer`: one job → one atomic, verified, resumable shard.
-- :mod:`rgtools.export.executors`: serial, process pool, Ray.
 - :mod:`rgtools.export.cornell`: Cornell-style grasp rectangle files for GR-ConvNet trainers.
 
 The reader is :mod:`rgtools.data`. Formats and commands: ``docs/shards.md``.
 """
 
 from rgtools.export.pipeline import ExportConfig, export, read_manifest, verify_shards
-from rgtools.export.sample import Frame, SampleSettings, decode_sample, encode_frame
+from rgtools.export.sample import LabelledFrame, SampleSettings, decode_sample, encode_frame
 from rgtools.export.units import FrameId, SceneSplit, ShardPlan, paper_split, plan_shards
 
 __all__ = [
     "ExportConfig",
-    "Frame",
+    "LabelledFrame",
     "FrameId",
     "SampleSettings",
     "SceneSplit",

@@ -35,9 +35,9 @@ import numpy as np
 
 from rgtools import fileio, progress
 from rgtools.export.encode import encode_json, encode_png
-from rgtools.export.executors import run_jobs
 from rgtools.export.sample import frame_targets
 from rgtools.export.units import SPLITS, ShardPlan
+from rgtools.jobs import run_jobs
 
 if TYPE_CHECKING:
     from rgtools.export.pipeline import ExportConfig, FrameSource
@@ -134,7 +134,7 @@ def export_cornell(config: ExportConfig, source: FrameSource | None = None) -> d
     jobs = [CornellJob(plan, config.out, source, config.cornell_level, catalog) for plan in plans]
     rows: list[dict[str, Any]] = []
     with progress.bar(len(jobs), "frame groups", unit="group") as pbar:
-        for part in run_jobs(run_cornell_job, jobs, config.executor, config.workers, config.address):
+        for _, part in run_jobs(run_cornell_job, jobs, config.executor, config.workers, config.address):
             rows.extend(part)
             pbar.update()
     rows.sort(key=lambda r: (SPLITS.index(r["split"]), r["name"]))

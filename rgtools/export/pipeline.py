@@ -22,16 +22,16 @@ import logging
 from collections import Counter
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any, Protocol
+from typing import Any, Literal, Protocol
 
 import cv2
 import numpy as np
 
 from rgtools import __version__, fileio, progress
+from rgtools.constants import SCENARIOS
 from rgtools.errors import ConfigError
 from rgtools.export.encode import encode_json
-from rgtools.export.executors import EXECUTORS, run_jobs
-from rgtools.export.sample import FORMAT_VERSION, Frame, SampleSettings
+from rgtools.export.sample import FORMAT_VERSION, LabelledFrame, SampleSettings
 from rgtools.export.source import DatasetSource
 from rgtools.export.units import (
     PAPER_NUM_SCENES,
@@ -40,17 +40,19 @@ from rgtools.export.units import (
     SceneSplit,
     ShardPlan,
     paper_split,
-    parse_scene_ids,
     plan_shards,
 )
 from rgtools.export.writer import ShardJob, run_shard_job
+from rgtools.ids import parse_scene_ids
+from rgtools.jobs import EXECUTORS, run_jobs
 
 log = logging.getLogger(__name__)
 
 MANIFEST = "manifest.json"
+#: Modules the process executor's fork server imports once for the export's workers.
+EXPORT_PRELOAD = ("rgtools.export.writer", "rgtools.export.source", "rgtools.export.cornell", "rgtools.project")
 INDEX_DIR = "index"
 FORMATS = ("webdataset", "cornell")
-SCENARIOS = ("object/explicit", "object/implicit", "part/explicit", "part/implicit")
 
 
 class FrameSource(Protocol):
@@ -60,7 +62,7 @@ class FrameSource(Protocol):
 
     def frames(self, scene_ids: list[int], cameras: list[str] | None = None) -> list[FrameId]: ...
 
-    def load(self, frame: FrameId) -> Frame: ...
+    def load(self, frame: FrameId) -> LabelledFrame: ...
 
     def catalog(self) -> dict[int, tuple[str, list[str]]]: ...
 
@@ -88,13 +90,13 @@ class ExportConfig:
     #: cameras to export (default: every camera present)
     cameras: tuple[str, ...] | None = None
     #: ``serial``, ``process`` or ``ray``
-    executor: str = "process"
+    executor: Literal["serial", "process", "ray"] = "process"
     #: worker processes / local Ray CPUs (default: the CPU count)
     workers: int | None = None
     #: Ray cluster address (``auto``, ``ray://host:10001``); None starts a private local instance
     address: str | None = None
     #: RGB member encoding, ``jpg`` or ``png``
-    rgb_format: str = "jpg"
+    rgb_format: Literal["jpg", "png"] = "jpg"
     #: JPEG quality of the RGB member
     jpeg_quality: int = 95
     #: at most this many 6D grasps per frame (best first)
@@ -102,9 +104,9 @@ class ExportConfig:
     #: frames per shard (the unit of work)
     frames_per_shard: int = 256
     #: ``webdataset`` shards, or ``cornell`` grasp-rectangle files
-    format: str = "webdataset"
+    format: Literal["webdataset", "cornell"] = "webdataset"
     #: Cornell export: one image per ``object`` target or per ``part`` target
-    cornell_level: str = "object"
+    cornell_level: Literal["object", "part"] = "object"
     #: rewrite complete shards instead of skipping them
     overwrite: bool = False
 
@@ -174,7 +176,7 @@ def scene_split(config: ExportConfig, available: list[int]) -> tuple[SceneSplit,
 
 def instruction_table(config: ExportConfig, dataset: str, catalog: dict[int, tuple[str, list[str]]]) -> list[dict]:
     """The approved instructions of ``dataset`` whose targets are in the catalog, as plain dicts sorted by id."""
-    from rgtools.instructions.records import load_approved
+    from rgtools.instructions.merge import load_approved
 
     records = load_approved([Path(p) for p in config.instructions] or None, dataset)
     rows = []
@@ -274,7 +276,8 @@ def export(config: ExportConfig, source: FrameSource | None = None) -> dict[str,
     records: list[dict] = []
     skipped = 0
     with progress.bar(len(jobs), "shards", unit="shard") as pbar:
-        for record in run_jobs(run_shard_job, jobs, config.executor, config.workers, config.address):
+        for _, record in run_jobs(run_shard_job, jobs, config.executor, config.workers, config.address,
+                                  preload=EXPORT_PRELOAD):
             skipped += bool(record.pop("skipped", False))
             records.append(record)
             pbar.update()
@@ -330,7 +333,7 @@ def read_manifest(out: str | Path) -> dict[str, Any]:
 
 def verify_shards(out: str | Path) -> list[str]:
     """Names of the shards whose size or sha256 differs from the manifest (empty: all intact)."""
-    from rgtools.export.writer import sha256_file
+    from rgtools.fileio import sha256_file
 
     out = Path(out)
     bad = []

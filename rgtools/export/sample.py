@@ -35,6 +35,8 @@ from typing import Any
 
 import numpy as np
 
+from rgtools import graspnet
+from rgtools.constants import DEPTH_SCALE
 from rgtools.errors import DataError
 from rgtools.export.encode import (
     decode_image,
@@ -45,6 +47,7 @@ from rgtools.export.encode import (
     encode_png,
 )
 from rgtools.export.units import FrameId
+from rgtools.formats import FrameLabels
 
 #: Bumped when the member layout or the JSON schema changes.
 FORMAT_VERSION = 1
@@ -54,35 +57,37 @@ GRASP_SCORE_COL = 0
 RECT_OBJ_COL = 6
 
 
-@dataclass
-class Frame:
-    """Everything the export reads for one frame (arrays as stored by the dataset and [parts])."""
+@dataclass(frozen=True)
+class LabelledFrame:
+    """What the export reads for one frame: the dataset's :class:`rgtools.graspnet.Frame` and its part
+    labels (:class:`rgtools.formats.FrameLabels`, written by ``rgtools project``).
 
-    id: FrameId
-    #: (H, W, 3) uint8 RGB
-    rgb: np.ndarray
-    #: (H, W) uint16 depth, millimetres, 0 = invalid
-    depth: np.ndarray
-    #: (H, W) uint8/uint16 instance mask, obj_id + 1 (0 = background)
-    inst: np.ndarray
-    #: (H, W) uint8 1-based part index of the object under each pixel (0 = unlabelled)
-    part: np.ndarray
-    #: (3, 3) float64 camera intrinsics
-    K: np.ndarray
-    #: (4, 4) float64 ``T_cam0←cam_i``
-    camera_pose: np.ndarray
-    #: (K,) int object ids of the frame
-    obj_ids: np.ndarray
-    #: (K, 4, 4) float64 ``T_cam_i←obj``
-    object_poses: np.ndarray
-    #: (M, 7) float32 rectangle grasps, image pixels
-    rects: np.ndarray
-    #: (M,) int16 part index per rectangle
-    rect_parts: np.ndarray
-    #: (G, 17) float32 6D grasps, camera frame
-    grasps: np.ndarray
-    #: (G,) int16 part index per 6D grasp
-    grasp_parts: np.ndarray
+    The properties name the arrays a sample is made of: ``rgb`` (H, W, 3) uint8; ``depth`` (H, W) uint16 mm
+    (0 = invalid); ``inst`` (H, W) obj_id + 1; ``part`` (H, W) uint8 1-based part index; ``K`` (3, 3);
+    ``camera_pose`` (4, 4) ``T_cam0←cam_i``; ``obj_ids`` (K,); ``object_poses`` (K, 4, 4) ``T_cam_i←obj``;
+    ``rects`` (M, 7) float32 px with ``rect_parts`` (M,) int16; ``grasps`` (G, 17) float32 camera frame with
+    ``grasp_parts`` (G,) int16.
+    """
+
+    frame: graspnet.Frame
+    labels: FrameLabels
+
+    @property
+    def id(self) -> FrameId:
+        return FrameId(self.frame.scene_id, self.frame.camera, self.frame.ann_id)
+
+    rgb = property(lambda self: self.frame.rgb)
+    depth = property(lambda self: self.frame.depth)
+    inst = property(lambda self: self.frame.label)
+    K = property(lambda self: self.frame.K)
+    camera_pose = property(lambda self: self.frame.camera_pose)
+    obj_ids = property(lambda self: self.frame.obj_ids)
+    object_poses = property(lambda self: self.frame.poses)
+    part = property(lambda self: np.asarray(self.labels.part_mask))
+    rects = property(lambda self: np.asarray(self.labels.rects, dtype=np.float32))
+    rect_parts = property(lambda self: np.asarray(self.labels.rect_parts, dtype=np.int16))
+    grasps = property(lambda self: np.asarray(self.labels.grasps, dtype=np.float32))
+    grasp_parts = property(lambda self: np.asarray(self.labels.grasp_parts, dtype=np.int16))
 
 
 @dataclass(frozen=True)
@@ -118,7 +123,7 @@ def bound_grasps(grasps: np.ndarray, parts: np.ndarray, max_grasps: int) -> tupl
     return grasps[order], parts[order]
 
 
-def frame_targets(frame: Frame, catalog: Mapping[int, tuple[str, list[str]]],
+def frame_targets(frame: LabelledFrame, catalog: Mapping[int, tuple[str, list[str]]],
                   instructions: Mapping[str, list[str]]) -> list[dict[str, Any]]:
     """The targets of a frame: each object, and each (object, part), with at least one rectangle.
 
@@ -160,7 +165,7 @@ def frame_targets(frame: Frame, catalog: Mapping[int, tuple[str, list[str]]],
     return targets
 
 
-def encode_frame(frame: Frame, split: str, settings: SampleSettings,
+def encode_frame(frame: LabelledFrame, split: str, settings: SampleSettings,
                  catalog: Mapping[int, tuple[str, list[str]]],
                  instructions: Mapping[str, list[str]]) -> tuple[dict[str, bytes], dict[str, Any]]:
     """Encode one frame into its sample's members; also return the JSON metadata (for the index)."""
@@ -187,7 +192,7 @@ def encode_frame(frame: Frame, split: str, settings: SampleSettings,
         "ann_id": frame.id.ann_id,
         "width": int(w),
         "height": int(h),
-        "depth_scale": 1000.0,
+        "depth_scale": DEPTH_SCALE,
         "K": _floats(frame.K, frame.id.key, "K"),
         "camera_pose": _floats(frame.camera_pose, frame.id.key, "camera pose"),
         "obj_ids": [int(o) for o in np.asarray(frame.obj_ids).reshape(-1)],

@@ -7,24 +7,15 @@ processes and Ray tasks; each worker reads the files it needs itself.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
 from pathlib import Path
-
-import numpy as np
 
 from rgtools import graspnet
 from rgtools.catalog import catalog_for_root
-from rgtools.errors import ConfigError, DataError
-from rgtools.export.sample import Frame
+from rgtools.errors import ConfigError
+from rgtools.export.sample import LabelledFrame
 from rgtools.export.units import FrameId
+from rgtools.formats import load_frame_labels
 from rgtools.workspace import Workspace
-
-
-@lru_cache(maxsize=64)
-def _camera_files(root: str, scene_id: int, camera: str) -> tuple[np.ndarray, np.ndarray]:
-    K = graspnet.read_camK(graspnet.camera_file(root, scene_id, camera, "camK"))
-    poses = graspnet.read_camera_poses(graspnet.camera_file(root, scene_id, camera, "camera_poses"))
-    return K, poses
 
 
 @dataclass(frozen=True)
@@ -79,29 +70,7 @@ class DatasetSource:
                               "run `rgtools project` first, or pass --scenes/--cameras to leave them out")
         return sorted(frames)
 
-    def load(self, frame: FrameId) -> Frame:
+    def load(self, frame: FrameId) -> LabelledFrame:
         """Read one frame's images, camera, poses and part labels."""
-        from rgtools.project import load_frame_labels
-
-        root, s, c, a = self.root, frame.scene_id, frame.camera, frame.ann_id
-        K, poses = _camera_files(str(root), s, c)
-        if not 0 <= a < poses.shape[0]:
-            raise DataError(graspnet.camera_file(root, s, c, "camera_poses"),
-                            f"has {poses.shape[0]} poses, frame {a} needs index {a}")
-        meta = graspnet.read_meta(graspnet.frame_path(root, s, c, "meta", a))
-        labels = load_frame_labels(self.ws.frame(s, c, a))
-        return Frame(
-            id=frame,
-            rgb=graspnet.read_rgb(graspnet.frame_path(root, s, c, "rgb", a)),
-            depth=graspnet.read_depth(graspnet.frame_path(root, s, c, "depth", a)),
-            inst=graspnet.read_label(graspnet.frame_path(root, s, c, "label", a)),
-            part=np.asarray(labels.part_mask),
-            K=K,
-            camera_pose=poses[a],
-            obj_ids=meta.obj_ids,
-            object_poses=meta.poses,
-            rects=np.asarray(labels.rects, dtype=np.float32),
-            rect_parts=np.asarray(labels.rect_parts, dtype=np.int16),
-            grasps=np.asarray(labels.grasps, dtype=np.float32),
-            grasp_parts=np.asarray(labels.grasp_parts, dtype=np.int16),
-        )
+        s, c, a = frame.scene_id, frame.camera, frame.ann_id
+        return LabelledFrame(graspnet.load_frame(self.root, s, c, a), load_frame_labels(self.ws.frame(s, c, a)))

@@ -8,7 +8,6 @@ the executor, the worker count or the completion order, which makes the shards b
 
 from __future__ import annotations
 
-import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
@@ -65,23 +64,6 @@ class SceneSplit:
         return {"train": list(self.train), "test": list(self.test)}
 
 
-def parse_scene_ids(spec: str, option: str = "--scenes") -> list[int]:
-    """Parse ``"0-9,12,20-24"`` into sorted unique scene ids; a malformed spec raises :class:`ConfigError`."""
-    ids: set[int] = set()
-    for part in (p.strip() for p in spec.split(",")):
-        if not part:
-            continue
-        match = re.fullmatch(r"(\d+)(?:-(\d+))?", part)
-        if match is None:
-            raise ConfigError(f"{option}: expected scene ids like '0-89,95', found {part!r}")
-        lo = int(match.group(1))
-        hi = int(match.group(2)) if match.group(2) is not None else lo
-        if hi < lo:
-            raise ConfigError(f"{option}: range {part!r} ends before it starts")
-        ids.update(range(lo, hi + 1))
-    return sorted(ids)
-
-
 def paper_split(available: Sequence[int], *, num_scenes: int = PAPER_NUM_SCENES,
                 test_fraction: float = PAPER_TEST_FRACTION) -> SceneSplit:
     """The paper's split: the first ``num_scenes`` scenes, the last ``test_fraction`` of them for test.
@@ -95,25 +77,6 @@ def paper_split(available: Sequence[int], *, num_scenes: int = PAPER_NUM_SCENES,
     num_test = max(1, int(round(test_fraction * len(scenes))))
     return SceneSplit(train=tuple(scenes[: len(scenes) - num_test]), test=tuple(scenes[len(scenes) - num_test:]))
 
-
-def custom_split(available: Sequence[int], train: Iterable[int] | None, test: Iterable[int]) -> SceneSplit:
-    """An explicit split; ``train=None`` means every available scene that is not a test scene."""
-    available_set = set(int(s) for s in available)
-    test_ids = sorted(set(int(s) for s in test))
-    missing = [s for s in test_ids if s not in available_set]
-    if missing:
-        raise ConfigError(f"--test-scenes: scenes {missing} are not in the dataset")
-    if train is None:
-        train_ids = sorted(available_set - set(test_ids))
-    else:
-        train_ids = sorted(set(int(s) for s in train))
-        missing = [s for s in train_ids if s not in available_set]
-        if missing:
-            raise ConfigError(f"--scenes: scenes {missing} are not in the dataset")
-        overlap = sorted(set(train_ids) & set(test_ids))
-        if overlap:
-            raise ConfigError(f"--test-scenes: scenes {overlap} are also training scenes")
-    return SceneSplit(train=tuple(train_ids), test=tuple(test_ids))
 
 
 def plan_shards(frames: Iterable[FrameId], split: str, frames_per_shard: int) -> list[ShardPlan]:

@@ -21,8 +21,9 @@ from typing import Any, Protocol
 
 from rgtools import fileio
 from rgtools.export.encode import encode_json, write_tar
-from rgtools.export.sample import FORMAT_VERSION, Frame, SampleSettings, encode_frame
+from rgtools.export.sample import FORMAT_VERSION, LabelledFrame, SampleSettings, encode_frame
 from rgtools.export.units import FrameId, ShardPlan
+from rgtools.fileio import sha256_file
 
 log = logging.getLogger(__name__)
 
@@ -31,9 +32,9 @@ PARTS_DIR = "_parts"
 
 
 class FrameLoader(Protocol):
-    """Anything that loads a :class:`Frame` by id and pickles (sent to worker processes / Ray tasks)."""
+    """Anything that loads a :class:`LabelledFrame` by id and pickles (sent to worker processes / Ray tasks)."""
 
-    def load(self, frame: FrameId) -> Frame: ...
+    def load(self, frame: FrameId) -> LabelledFrame: ...
 
 
 @dataclass(frozen=True)
@@ -65,14 +66,6 @@ class ShardJob:
         digest = hashlib.sha256(encode_json(doc)).hexdigest()
         return ShardJob(self.plan, self.out_dir, self.source, self.settings, self.catalog, self.instructions,
                         self.overwrite, digest)
-
-
-def sha256_file(path: str | Path, chunk: int = 1 << 20) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        while block := f.read(chunk):
-            h.update(block)
-    return h.hexdigest()
 
 
 def record_path(out_dir: Path, name: str) -> Path:

@@ -38,7 +38,6 @@ from rgtools.graspnet.check import (  # noqa: F401
     Problem,
     Severity,
     check_root,
-    parse_scene_ids,
 )
 from rgtools.graspnet.files import (  # noqa: F401
     npy_header,
@@ -125,3 +124,4 @@ from rgtools.graspnet.objects import (  # noqa: F401
     write_model,
     write_part_ground_truth,
 )
+from rgtools.ids import parse_scene_ids  # noqa: E402,F401  (the one id parser; kept importable here)

@@ -6,7 +6,6 @@ from __future__ import annotations
 import contextlib
 import logging
 import os
-import re
 import threading
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -42,7 +41,6 @@ from rgtools.graspnet.layout import (
     FRAME_KINDS,
     GRASP_LABEL_KEYS,
     REQUIRED_FRAME_KINDS,
-    SPLITS,
     camera_dir,
     camera_file,
     catalog_path,
@@ -536,26 +534,6 @@ def _compatibility_notes(checker: _Checker, root: Path, scene_ids: list[int], pr
     if no_sdf:
         checker.add("note", models_dir(root), f"{len(no_sdf)} model(s) have no textured.sdf (only graspnetAPI's "
                                               "dex-net evaluation needs it)")
-
-
-def parse_scene_ids(spec: str) -> tuple[int, ...]:
-    """Parse ``"0-3,7"`` (ranges inclusive) or a split name (``"test_seen"``) into scene ids."""
-    if spec.strip() in SPLITS:
-        return tuple(SPLITS[spec.strip()])
-    ids: list[int] = []
-    for part in spec.split(","):
-        part = part.strip()
-        if not part:
-            continue
-        m = re.fullmatch(r"(\d+)(?:-(\d+))?", part)
-        if m is None:
-            raise ConfigError(f"--scenes: cannot parse {part!r}; expected ids and ranges like 0-3,7 or a split "
-                              f"name ({', '.join(SPLITS)})")
-        lo, hi = int(m.group(1)), int(m.group(2) or m.group(1))
-        if hi < lo:
-            raise ConfigError(f"--scenes: empty range {part!r}")
-        ids.extend(range(lo, hi + 1))
-    return tuple(sorted(set(ids)))
 
 
 def check_root(cfg: CheckConfig) -> CheckReport:

@@ -237,14 +237,12 @@ def quat_wxyz_to_matrix(quats: np.ndarray) -> np.ndarray:
     -------
     rotations : (N, 3, 3) float64
     """
-    q = np.asarray(quats, dtype=np.float64)
-    q = q / np.linalg.norm(q, axis=1, keepdims=True)
-    w, x, y, z = q.T
-    return np.stack([
-        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], axis=-1),
-        np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], axis=-1),
-        np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], axis=-1),
-    ], axis=1)
+    from scipy.spatial.transform import Rotation
+
+    q = np.asarray(quats, dtype=np.float64).reshape(-1, 4)
+    if len(q) == 0:
+        return np.zeros((0, 3, 3))
+    return Rotation.from_quat(q[:, [1, 2, 3, 0]]).as_matrix()  # scipy: x y z w, normalised by from_quat
 
 
 def matrix_to_quat_wxyz(rotations: np.ndarray) -> np.ndarray:
@@ -494,26 +492,30 @@ def write_rect_labels(path: PathLike, rects: np.ndarray) -> None:
 
 @dataclass(frozen=True)
 class Frame:
-    """Everything about one frame of one camera.
+    """Everything about one frame of one camera: the one frame type of every stage.
+
+    Poses come from ``meta.mat`` (float32, the precision the stages need; the annotation XML rounds
+    them to 4 decimals, which moves part boundaries at grazing angles by a pixel or more). The XML is
+    checked against them by ``rgtools check --poses`` and read with :func:`read_annotation`.
 
     Attributes
     ----------
-    rgb : (H, W, 3) uint8
-    depth : (H, W) uint16, millimetres
-    label : (H, W) uint16, obj_id + 1
+    rgb : (H, W, 3) uint8, or None when not loaded
+    depth : (H, W) uint16, millimetres (0 = invalid), or None when not loaded
+    label : (H, W) uint8/uint16, obj_id + 1 (0 = background), or None when not loaded
     meta : Meta
     K : (3, 3) float64, from ``camK.npy``
-    obj_ids : (N,) int64, from the annotation XML
-    poses : (N, 4, 4) float64, ``T_cam_i<-obj`` from the annotation XML
+    obj_ids : (N,) int64, from ``meta.mat`` (``cls_indexes - 1``; the XML's objects, in its order)
+    poses : (N, 4, 4) float64, ``T_cam_i<-obj`` from ``meta.mat``
     camera_pose : (4, 4) float64, ``C_i = T_cam0<-cam_i``
     """
 
     scene_id: int
     camera: str
     ann_id: int
-    rgb: np.ndarray
-    depth: np.ndarray
-    label: np.ndarray
+    rgb: np.ndarray | None
+    depth: np.ndarray | None
+    label: np.ndarray | None
     meta: Meta
     K: np.ndarray
     obj_ids: np.ndarray
@@ -521,22 +523,27 @@ class Frame:
     camera_pose: np.ndarray
 
 
-def load_frame(root: PathLike, scene_id: int, camera: str, ann_id: int) -> Frame:
-    """Read the images, meta, annotation and camera files of one frame."""
+#: The images :func:`load_frame` can read.
+FRAME_IMAGES: tuple[str, ...] = ("rgb", "depth", "label")
+
+
+def load_frame(root: PathLike, scene_id: int, camera: str, ann_id: int,
+               images: Sequence[str] = FRAME_IMAGES) -> Frame:
+    """Read one frame: the ``images`` asked for (others are None), meta.mat, camK and the camera pose."""
+    unknown = set(images) - set(FRAME_IMAGES)
+    if unknown:
+        raise ValueError(f"images: unknown {sorted(unknown)}, expected some of {FRAME_IMAGES}")
     cam_poses_path = camera_file(root, scene_id, camera, "camera_poses")
     cam_poses = read_camera_poses(cam_poses_path)
-    if ann_id >= len(cam_poses):
+    if not 0 <= ann_id < len(cam_poses):
         raise DataError(cam_poses_path, f"has {len(cam_poses)} poses, frame {ann_id} needs {ann_id + 1}")
-    obj_ids, poses = read_annotation(frame_path(root, scene_id, camera, "annotations", ann_id))
-    return Frame(
-        scene_id=int(scene_id), camera=camera, ann_id=int(ann_id),
-        rgb=read_rgb(frame_path(root, scene_id, camera, "rgb", ann_id)),
-        depth=read_depth(frame_path(root, scene_id, camera, "depth", ann_id)),
-        label=read_label(frame_path(root, scene_id, camera, "label", ann_id)),
-        meta=read_meta(frame_path(root, scene_id, camera, "meta", ann_id)),
-        K=read_camK(camera_file(root, scene_id, camera, "camK")),
-        obj_ids=obj_ids, poses=poses, camera_pose=cam_poses[ann_id],
-    )
+    readers = {"rgb": read_rgb, "depth": read_depth, "label": read_label}
+    loaded = {k: readers[k](frame_path(root, scene_id, camera, k, ann_id)) if k in images else None
+              for k in FRAME_IMAGES}
+    meta = read_meta(frame_path(root, scene_id, camera, "meta", ann_id))
+    return Frame(scene_id=int(scene_id), camera=camera, ann_id=int(ann_id), **loaded, meta=meta,
+                 K=read_camK(camera_file(root, scene_id, camera, "camK")), obj_ids=meta.obj_ids,
+                 poses=meta.poses, camera_pose=cam_poses[ann_id])
 
 
 # ---------------------------------------------------------------------------------------------------

@@ -9,6 +9,7 @@ import re
 from pathlib import Path
 from typing import Literal
 
+from rgtools.constants import DEPTH_SCALE
 from rgtools.errors import ConfigError
 
 log = logging.getLogger(__name__)
@@ -52,7 +53,7 @@ CAMERA_FILES: dict[str, str] = {
 #: Keys of a grasp-label npz.
 GRASP_LABEL_KEYS: tuple[str, ...] = ("points", "offsets", "scores", "collision")
 #: Depth scale written to meta.mat (depth png units per metre).
-FACTOR_DEPTH = 1000.0
+FACTOR_DEPTH = DEPTH_SCALE
 
 Camera = Literal["kinect", "realsense"]
 FrameKind = Literal["rgb", "depth", "label", "meta", "annotations", "rect"]

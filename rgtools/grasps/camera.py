@@ -9,11 +9,11 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
+from rgtools.constants import DEPTH_SCALE
 from rgtools.errors import ConfigError
 
 IMAGE_WIDTH = 1280
 IMAGE_HEIGHT = 720
-DEPTH_SCALE = 1000.0
 """Depth image units per metre."""
 
 CAMERA_INTRINSICS: dict[str, tuple[float, float, float, float]] = {

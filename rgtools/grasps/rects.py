@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
+from rgtools.constants import DEPTH_SCALE
 from rgtools.grasps.camera import camera_matrix
 from rgtools.grasps.columns import (
     APPROACH_THRESH,
@@ -193,7 +194,7 @@ def rects_to_grasps(
     depth_mm: ArrayLike,
     camera: str | ArrayLike,
     hardcoded_intrinsics: bool = False,
-    depth_scale: float = 1000.0,
+    depth_scale: float = DEPTH_SCALE,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Top-down 6D grasps from rectangles and a depth image (graspnetAPI ``RectGraspGroup.to_grasp_group``).
 

@@ -9,10 +9,10 @@ Public API::
 See ``docs/instructions.md`` for the file formats and the ``rgtools instructions`` commands.
 """
 
+from rgtools.instructions.merge import load_approved
 from rgtools.instructions.records import (
     InstructionRecord,
     bundled_instruction_files,
-    load_approved,
     normalise_text,
     read_records,
     record_id,

@@ -56,20 +56,37 @@ def _sha256(obj) -> str:
 
 
 class ResponseCache:
-    """An append-only JSONL file of responses keyed by :func:`cache_key`; rewritten atomically on each add."""
+    """An append-only JSONL file of responses keyed by :func:`cache_key`.
+
+    Each :meth:`add` appends one line and flushes it to disk, so a long run that is killed keeps every
+    answer it paid for; a torn last line (a kill mid-write) is dropped on the next open, any other
+    malformed line is an error naming the file and line. A key added twice keeps its last entry.
+    """
 
     def __init__(self, path: str | Path | None):
         self.path = Path(path) if path else None
         self.entries: dict[str, dict] = {}
-        if self.path is not None and self.path.is_file():
-            for lineno, line in enumerate(self.path.read_text(encoding="utf-8").splitlines(), start=1):
-                if not line.strip():
+        if self.path is None or not self.path.is_file():
+            return
+        try:
+            text = self.path.read_bytes().decode("utf-8")
+        except UnicodeDecodeError as exc:
+            raise DataError(self.path, f"not UTF-8 text ({exc.reason} at byte {exc.start})") from exc
+        lines = text.split("\n")
+        for lineno, line in enumerate(lines, start=1):
+            if not line.strip():
+                continue
+            try:
+                entry = json.loads(line)
+                self.entries[entry["key"]] = entry
+            except (json.JSONDecodeError, KeyError, TypeError) as exc:
+                if lineno == len(lines):  # no newline after it: the write of this entry was cut short
                     continue
-                try:
-                    entry = json.loads(line)
-                    self.entries[entry["key"]] = entry
-                except (json.JSONDecodeError, KeyError, TypeError) as exc:
-                    raise DataError(f"{self.path}:{lineno}", f"not a cache entry ({exc})") from exc
+                raise DataError(f"{self.path}:{lineno}", f"not a cache entry ({exc})") from exc
+        if not text.endswith("\n") and text:
+            # drop the torn tail so that the next append starts a fresh line
+            write_text(self.path, "".join(json.dumps(e, sort_keys=True, ensure_ascii=False) + "\n"
+                                          for e in self.entries.values()))
 
     def get(self, key: str) -> dict | None:
         return self.entries.get(key)
@@ -77,8 +94,11 @@ class ResponseCache:
     def add(self, entry: dict) -> None:
         self.entries[entry["key"]] = entry
         if self.path is not None:
-            lines = [json.dumps(self.entries[k], sort_keys=True, ensure_ascii=False) for k in sorted(self.entries)]
-            write_text(self.path, "".join(line + "\n" for line in lines))
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            with open(self.path, "a", encoding="utf-8") as f:
+                f.write(json.dumps(entry, sort_keys=True, ensure_ascii=False) + "\n")
+                f.flush()
+                os.fsync(f.fileno())
 
 
 def cache_key(messages: list[dict], model: str, params: dict, response_format: dict | None) -> tuple[str, str]:

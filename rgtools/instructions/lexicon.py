@@ -23,10 +23,9 @@ import re
 import unicodedata
 from collections.abc import Iterable
 from dataclasses import dataclass, field
-from functools import lru_cache
 from pathlib import Path
 
-from rgtools.catalog import MANIFESTS_DIR, Catalog
+from rgtools.catalog import Catalog
 from rgtools.errors import DataError
 
 _IRREGULAR = {"knife": "knives", "leaf": "leaves", "shelf": "shelves", "foot": "feet", "tooth": "teeth",
@@ -167,11 +166,3 @@ def read_lexicon(path: str | Path, catalog: Catalog | None = None) -> Lexicon:
             if obj.id not in objects:
                 objects[obj.id] = ObjectTerms(obj.id, (obj.name,), obj.category)
     return Lexicon(str(doc.get("dataset", path.parent.name)), objects)
-
-
-@lru_cache(maxsize=8)
-def bundled_lexicon(dataset: str) -> Lexicon:
-    """The lexicon shipped in ``manifests/<dataset>/lexicon.json``, completed from the bundled catalog."""
-    from rgtools.catalog import bundled_catalog
-
-    return read_lexicon(MANIFESTS_DIR / dataset / "lexicon.json", bundled_catalog(dataset))

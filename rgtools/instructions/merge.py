@@ -35,8 +35,14 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from rgtools.catalog import MANIFESTS_DIR
 from rgtools.errors import DataError
-from rgtools.instructions.records import InstructionRecord, normalise_text
+from rgtools.instructions.records import (
+    InstructionRecord,
+    bundled_instruction_files,
+    normalise_text,
+    read_records_with_lines,
+)
 
 log = logging.getLogger(__name__)
 
@@ -245,3 +251,21 @@ def merge_files(cfg: MergeConfig) -> MergeResult:
     write_records(cfg.out, result.records)
     write_json(cfg.report_path, report)
     return result
+
+
+def load_approved(paths: str | Path | Sequence[str | Path] | None, dataset: str) -> list[InstructionRecord]:
+    """Approved records of ``dataset`` from ``paths`` (default: the bundled files), merged and sorted by id.
+
+    Several files are combined with the merge rule of :func:`merge_records` (one
+    rejection of a record wins), so reviews split over files work as they do in ``rgtools instructions merge``.
+    The export stage attaches these to frames by :attr:`InstructionRecord.target`.
+    """
+    if paths is None or (not isinstance(paths, (str, Path)) and len(paths) == 0):
+        files = bundled_instruction_files(dataset)
+        if not files:
+            raise DataError(MANIFESTS_DIR / dataset, "no bundled instruction files (instructions*.jsonl)")
+    else:
+        files = [Path(paths)] if isinstance(paths, (str, Path)) else [Path(p) for p in paths]
+    sources = [(f, read_records_with_lines(f)) for f in files]
+    result = merge_records(sources, find_near_duplicates=False)
+    return [r for r in result.records if r.dataset == dataset]

@@ -38,7 +38,7 @@ import hashlib
 import json
 import re
 import unicodedata
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable
 from dataclasses import asdict, dataclass, replace
 from datetime import datetime
 from functools import lru_cache
@@ -209,23 +209,3 @@ def bundled_instruction_files(dataset: str) -> list[Path]:
     if dataset not in DATASETS:
         raise DataError(MANIFESTS_DIR / dataset, f"unknown dataset {dataset!r}, expected one of {DATASETS}")
     return sorted((MANIFESTS_DIR / dataset).glob("instructions*.jsonl"))
-
-
-def load_approved(paths: str | Path | Sequence[str | Path] | None, dataset: str) -> list[InstructionRecord]:
-    """Approved records of ``dataset`` from ``paths`` (default: the bundled files), merged and sorted by id.
-
-    Several files are combined with the merge rule of :func:`rgtools.instructions.merge.merge_records` (one
-    rejection of a record wins), so reviews split over files work as they do in ``rgtools instructions merge``.
-    The export stage attaches these to frames by :attr:`InstructionRecord.target`.
-    """
-    from rgtools.instructions.merge import merge_records
-
-    if paths is None or (not isinstance(paths, (str, Path)) and len(paths) == 0):
-        files = bundled_instruction_files(dataset)
-        if not files:
-            raise DataError(MANIFESTS_DIR / dataset, "no bundled instruction files (instructions*.jsonl)")
-    else:
-        files = [Path(paths)] if isinstance(paths, (str, Path)) else [Path(p) for p in paths]
-    sources = [(f, read_records_with_lines(f)) for f in files]
-    result = merge_records(sources, find_near_duplicates=False)
-    return [r for r in result.records if r.dataset == dataset]

@@ -17,13 +17,13 @@ next to ``out`` and moved into place at the end: a failed run never leaves a hal
 
 from __future__ import annotations
 
+import functools
 import glob
 import logging
 import os
 import shutil
 import subprocess
 import time
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
@@ -31,11 +31,12 @@ import numpy as np
 
 from rgtools import __version__, fileio, graspnet, progress
 from rgtools.catalog import Catalog, CatalogObject, bundled_catalog
-from rgtools.errors import ConfigError, RgtoolsError
+from rgtools.errors import ConfigError
 from rgtools.grasps import camera_matrix, grasps_to_rects, scene_grasps
 from rgtools.grasps.camera import IMAGE_HEIGHT, IMAGE_WIDTH
 from rgtools.grasps.columns import DEPTHS, NUM_ANGLES, NUM_VIEWS
 from rgtools.grasps.rotations import template_rotations
+from rgtools.jobs import map_jobs
 from rgtools.synth import antipodal, scenes
 from rgtools.synth.objects import (
     LYING_CATEGORIES,
@@ -350,25 +351,11 @@ def _git_sha() -> str | None:
         return None
 
 
-def _call(fn, cfg: SynthConfig, root: Path, task):
-    """Run one task in a worker; user errors come back as a plain (picklable) one-line RgtoolsError."""
-    try:
-        return fn(cfg, root, task)
-    except RgtoolsError as exc:
-        raise RgtoolsError(str(exc)) from None
-
-
 def _run(tasks: list, fn, cfg: SynthConfig, root: Path, desc: str, unit: str) -> list:
-    """Run ``fn(cfg, root, task)`` for every task, in this process or on a pool; results in task order."""
-    if cfg.workers == 1 or len(tasks) == 1:
-        return [fn(cfg, root, t) for t in progress.track(tasks, desc, unit=unit)]
-    import multiprocessing
-
-    # spawn: Open3D's thread pools do not survive fork
-    with ProcessPoolExecutor(max_workers=min(cfg.workers, len(tasks)),
-                             mp_context=multiprocessing.get_context("spawn")) as pool:
-        futures = [pool.submit(_call, fn, cfg, root, t) for t in tasks]
-        return [f.result() for f in progress.track(futures, desc, unit=unit)]
+    """Run ``fn(cfg, root, task)`` for every task, in this process or on the job runner; results in task order."""
+    executor = "serial" if cfg.workers == 1 or len(tasks) == 1 else "process"
+    with progress.bar(len(tasks), desc, unit=unit) as bar:
+        return map_jobs(functools.partial(fn, cfg, root), tasks, executor, cfg.workers, on_result=bar.update)
 
 
 def synthesize(cfg: SynthConfig) -> SynthResult:

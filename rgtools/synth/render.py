@@ -20,6 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rgtools.constants import DEPTH_SCALE
+
 log = logging.getLogger(__name__)
 
 #: Half size of the table quad (m); it fills the view of every trajectory.
@@ -172,7 +174,7 @@ class SceneRenderer:
             label[rows, cols][obj] = self._label_of[gid]
             obj_rgb = np.clip(self._palette[face] * (obj_shade[:, None] * 255.0) + 0.5, 0, 255)
             rgb[rows, cols][obj] = obj_rgb.astype(np.uint8)
-        depth_mm = np.clip(np.round(depth * 1000.0), 0, 65535).astype(np.uint16)
+        depth_mm = np.clip(np.round(depth * DEPTH_SCALE), 0, 65535).astype(np.uint16)
         return RenderedFrame(rgb, depth_mm, label)
 
 

@@ -1,0 +1,48 @@
+"""``rgtools check``: what is present, missing or malformed in a GraspNet-1Billion root."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from rgtools.cli.options import config_command, examples
+from rgtools.graspnet.check import CheckConfig
+
+RootOpt = Annotated[Path, typer.Option("--root", help="Dataset root (holds scenes/, models/, grasp_label/, ...).")]
+
+
+def register(app: typer.Typer) -> None:
+    app.command(
+        "check",
+        help="Report what is present, missing or malformed in a GraspNet-1Billion dataset root: one line per "
+        "problem naming the file, summary counts, exit code 1 if any error. Fast by default (headers only).",
+        epilog=examples(
+            "rgtools check --root data/graspnet",
+            "rgtools check --root data/synth --deep --poses",
+            "rgtools check --root data/graspnet --scenes 0-9,100 --json > report.json",
+            "rgtools check --root data/graspnet --scenes test_seen",
+        ),
+    )(check)
+
+
+@config_command(CheckConfig, required=("root",))
+def check(
+    cfg: CheckConfig,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the report as JSON on stdout.")] = False,
+) -> None:
+    from rgtools.graspnet import check_root
+
+    report = check_root(cfg)
+    if as_json:
+        typer.echo(json.dumps(report.to_json(), indent=2))
+    else:
+        typer.echo(f"rgtools check {report.root}")
+        for problem in report.problems:
+            typer.echo(str(problem))
+        typer.echo(report.summary())
+        typer.echo(f"{len(report.errors)} error(s), {len(report.warnings)} warning(s)")
+    if not report.ok:
+        raise SystemExit(1)

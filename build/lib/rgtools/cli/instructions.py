@@ -1,0 +1,249 @@
+"""``rgtools instructions``: generate, describe, assemble, merge and validate reasoning instructions."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from rgtools.cli.options import examples
+
+DatasetOpt = Annotated[str, typer.Option("--dataset", help="Catalog and lexicon to use: synthetic or graspnet.")]
+CatalogOpt = Annotated[Path | None, typer.Option(
+    "--catalog", help="Catalog JSON (default: manifests/<dataset>/catalog.json).")]
+BaseUrlOpt = Annotated[str, typer.Option(
+    "--base-url", help="OpenAI-compatible endpoint, e.g. http://127.0.0.1:8000/v1 (vLLM), :8080/v1 (llama.cpp), "
+    ":11434/v1 (Ollama).")]
+ModelOpt = Annotated[str, typer.Option("--model", help="Model name as the endpoint knows it.")]
+TargetsOpt = Annotated[list[str] | None, typer.Option(
+    "--targets", help="Targets as ID, ID/part, name or name/part; repeat the option. Default: all.")]
+CacheOpt = Annotated[Path | None, typer.Option(
+    "--cache", help="Response cache JSONL (default: <out>.cache.jsonl); re-runs replay it.")]
+ApiKeyOpt = Annotated[str | None, typer.Option(
+    "--api-key", help="API key (default: $OPENAI_API_KEY, else EMPTY for local servers).")]
+FormatOpt = Annotated[str, typer.Option(
+    "--response-format", help="json_schema (structured output), json_object, or none.")]
+AttemptsOpt = Annotated[int, typer.Option("--max-attempts", help="Requests per target before it is reported.")]
+TimeoutOpt = Annotated[float, typer.Option("--timeout", help="Per-request timeout in seconds.")]
+TempOpt = Annotated[float | None, typer.Option("--temperature", help="Override the prompt's temperature.")]
+SeedOpt = Annotated[int | None, typer.Option("--seed", help="Override the prompt's seed.")]
+
+
+def register(app: typer.Typer) -> None:
+    group = typer.Typer(
+        name="instructions", no_args_is_help=True,
+        help="Reasoning instructions: generate drafts with an LLM, assemble reviewed files, merge reviews, validate.",
+        context_settings={"help_option_names": ["-h", "--help"], "max_content_width": 120},
+        rich_markup_mode="markdown")
+    group.command(
+        "generate",
+        help="Generate draft implicit instructions (5 questions + 5 instructions per target) with any "
+        "OpenAI-compatible endpoint; responses are cached, answers checked against the prompt's schema.",
+        epilog=examples(
+            "rgtools instructions generate --base-url http://127.0.0.1:8000/v1 --model Qwen/Qwen2.5-7B-Instruct",
+            "rgtools instructions generate --base-url http://127.0.0.1:11434/v1 --model llama3.1 "
+            "--targets mug --targets mug/handle --out drafts/mug.jsonl",
+            "rgtools instructions generate --base-url https://api.openai.com/v1 --model gpt-4o --dataset graspnet",
+        ))(generate)
+    group.command(
+        "describe",
+        help="Ask an OpenAI-compatible endpoint for object and part descriptions (function, attributes, uses), "
+        "written as JSON for review before they go into a catalog.",
+        epilog=examples(
+            "rgtools instructions describe --base-url http://127.0.0.1:8000/v1 --model M --out descriptions.json",
+        ))(describe)
+    group.command(
+        "assemble",
+        help="Turn a hand-written texts YAML into a reviewed instruction file: approved implicit records, "
+        "explicit ones from the templates, and a deterministic held-out test split.",
+        epilog=examples(
+            "rgtools instructions assemble manifests/synthetic/texts.yaml -o manifests/synthetic/instructions.jsonl",
+        ))(assemble)
+    group.command(
+        "merge",
+        help="Merge reviewed files deterministically: any rejection wins, conflicts and duplicates are reported, "
+        "only approved records are written.",
+        epilog=examples(
+            "rgtools instructions merge reviews/ann.jsonl reviews/bob.jsonl -o merged.jsonl",
+            "rgtools instructions merge reviews/*.jsonl -o merged.jsonl --drop-near-duplicates",
+        ))(merge)
+    group.command(
+        "review",
+        help="First review pass over drafts: reject every record that fails a check (reason in its note) and, "
+        "with --approve-valid, approve the rest; write the result as one reviewer's file for merge.",
+        epilog=examples(
+            "rgtools instructions review drafts/batch1.jsonl --reviewer ann -o reviews/ann.jsonl",
+            "rgtools instructions review drafts/batch1.jsonl --reviewer auto --approve-valid -o reviews/auto.jsonl",
+        ))(review)
+    group.command(
+        "validate",
+        help="Check instruction files: known targets, no name leaks in implicit texts, names in explicit ones, "
+        "coverage (>= 5 approved implicit questions and instructions per object and part). Exit 1 on errors.",
+        epilog=examples(
+            "rgtools instructions validate manifests/synthetic/instructions.jsonl",
+            "rgtools instructions validate merged.jsonl --no-coverage --strict",
+            "rgtools instructions validate --bundled graspnet",
+        ))(validate)
+    app.add_typer(group)
+
+
+def _report_generation(result, out: Path) -> None:
+    typer.echo(f"wrote {len(result.records)} draft records to {out} "
+               f"({result.requests} requests, {result.cached} cached)")
+    if result.failures:
+        for failure in result.failures:
+            typer.echo(f"failed: {failure}", err=True)
+        raise SystemExit(1)
+
+
+def generate(
+    base_url: BaseUrlOpt,
+    model: ModelOpt,
+    dataset: DatasetOpt = "synthetic",
+    targets: TargetsOpt = None,
+    out: Annotated[Path, typer.Option("--out", "-o", help="Draft JSONL to write.")] = Path(
+        "instructions.draft.jsonl"),
+    cache: CacheOpt = None,
+    prompt: Annotated[Path | None, typer.Option(
+        "--prompt", help="Prompt YAML (default: prompts/generation/instructions.v1.yaml).")] = None,
+    catalog: CatalogOpt = None,
+    api_key: ApiKeyOpt = None,
+    temperature: TempOpt = None,
+    seed: SeedOpt = None,
+    response_format: FormatOpt = "json_schema",
+    max_attempts: AttemptsOpt = 3,
+    timeout: TimeoutOpt = 120.0,
+) -> None:
+    from rgtools.instructions.client import GenerateConfig, generate_instructions
+    from rgtools.instructions.prompts import DEFAULT_GENERATION_PROMPT
+
+    cfg = GenerateConfig(base_url=base_url, model=model, dataset=dataset, targets=tuple(targets or ()), out=out,
+                         cache=cache, prompt=prompt or DEFAULT_GENERATION_PROMPT, catalog=catalog, api_key=api_key,
+                         temperature=temperature, seed=seed, response_format=response_format,
+                         max_attempts=max_attempts, timeout_s=timeout)
+    _report_generation(generate_instructions(cfg), out)
+
+
+def describe(
+    base_url: BaseUrlOpt,
+    model: ModelOpt,
+    dataset: DatasetOpt = "synthetic",
+    targets: TargetsOpt = None,
+    out: Annotated[Path, typer.Option("--out", "-o", help="Descriptions JSON to write.")] = Path(
+        "descriptions.json"),
+    cache: CacheOpt = None,
+    catalog: CatalogOpt = None,
+    api_key: ApiKeyOpt = None,
+    response_format: FormatOpt = "json_schema",
+    max_attempts: AttemptsOpt = 3,
+    timeout: TimeoutOpt = 120.0,
+) -> None:
+    from rgtools.instructions.client import GenerateConfig, generate_descriptions
+    from rgtools.instructions.prompts import DEFAULT_DESCRIPTION_PROMPT
+
+    cfg = GenerateConfig(base_url=base_url, model=model, dataset=dataset, targets=tuple(targets or ()), out=out,
+                         cache=cache, prompt=DEFAULT_DESCRIPTION_PROMPT, catalog=catalog, api_key=api_key,
+                         response_format=response_format, max_attempts=max_attempts, timeout_s=timeout)
+    result = generate_descriptions(cfg)
+    typer.echo(f"wrote descriptions of {len(result)} objects to {out}")
+
+
+def assemble(
+    texts: Annotated[Path, typer.Argument(help="Authoring YAML (manifests/<dataset>/texts.yaml).")],
+    out: Annotated[Path, typer.Option("--out", "-o", help="Instruction JSONL to write.")],
+    explicit_templates: Annotated[Path | None, typer.Option(
+        "--explicit-templates", help="Explicit templates YAML (default: prompts/explicit/explicit.v1.yaml).")] = None,
+    no_explicit: Annotated[bool, typer.Option("--no-explicit", help="Write implicit records only.")] = False,
+    catalog: CatalogOpt = None,
+) -> None:
+    from rgtools.instructions.assemble import AssembleConfig
+    from rgtools.instructions.assemble import assemble as run
+    from rgtools.instructions.prompts import DEFAULT_EXPLICIT_TEMPLATES
+
+    templates = Path("") if no_explicit else (explicit_templates or DEFAULT_EXPLICIT_TEMPLATES)
+    records = run(AssembleConfig(texts=texts, out=out, explicit_templates=templates, catalog=catalog))
+    num_test = sum(r.split == "test" for r in records)
+    typer.echo(f"wrote {len(records)} records ({num_test} held out for test) to {out}")
+
+
+def merge(
+    inputs: Annotated[list[Path], typer.Argument(help="Reviewed instruction files.")],
+    out: Annotated[Path, typer.Option("--out", "-o", help="Merged JSONL (approved records only).")],
+    report: Annotated[Path | None, typer.Option(
+        "--report", help="JSON report of conflicts and duplicates (default: <out>.report.json).")] = None,
+    catalog: CatalogOpt = None,
+    near_jaccard: Annotated[float, typer.Option(
+        "--near-jaccard", help="Token-Jaccard threshold for near duplicates within a target.")] = 0.8,
+    near_ratio: Annotated[float, typer.Option(
+        "--near-ratio", help="difflib ratio threshold for near duplicates within a target.")] = 0.9,
+    drop_near_duplicates: Annotated[bool, typer.Option(
+        "--drop-near-duplicates", help="Drop the larger id of each near-duplicate pair.")] = False,
+) -> None:
+    from rgtools.instructions.merge import MergeConfig, merge_files
+
+    cfg = MergeConfig(inputs=tuple(inputs), out=out, report=report, catalog=catalog, near_jaccard=near_jaccard,
+                      near_ratio=near_ratio, drop_near_duplicates=drop_near_duplicates)
+    result = merge_files(cfg)
+    typer.echo(f"wrote {len(result.records)} approved records to {out}; report: {cfg.report_path}")
+    typer.echo(f"rejected {len(result.rejected)}, drafts {len(result.drafts)}, "
+               f"status conflicts {len(result.status_conflicts)}, split conflicts {len(result.split_conflicts)}, "
+               f"exact duplicates {len(result.exact_duplicates)}, near duplicates {len(result.near_duplicates)}, "
+               f"ambiguous texts {len(result.ambiguous)}")
+    for conflict in result.status_conflicts:
+        typer.echo(f"conflict: {conflict['id']} -> {conflict['resolved']} ({', '.join(conflict['reviews'])})")
+
+
+def review(
+    drafts: Annotated[Path, typer.Argument(help="Draft records (the output of generate).")],
+    out: Annotated[Path, typer.Option("--out", "-o", help="Review file to write.")],
+    reviewer: Annotated[str, typer.Option("--reviewer", help="Reviewer name recorded with each decision.")],
+    approve_valid: Annotated[bool, typer.Option(
+        "--approve-valid", help="Approve the drafts that pass every check (default: leave them as drafts).")] = False,
+    time: Annotated[str, typer.Option("--time", help="ISO 8601 review time (default: now).")] = "",
+    catalog: CatalogOpt = None,
+    lexicon: Annotated[Path | None, typer.Option(
+        "--lexicon", help="Lexicon JSON (default: manifests/<dataset>/lexicon.json).")] = None,
+) -> None:
+    from collections import Counter
+
+    from rgtools.instructions.validate import ReviewConfig, auto_review
+
+    cfg = ReviewConfig(drafts=drafts, out=out, reviewer=reviewer, approve_valid=approve_valid, time=time,
+                       catalog=catalog, lexicon=lexicon)
+    counts = Counter(r.status for r in auto_review(cfg))
+    typer.echo(f"wrote {out}: {counts['approved']} approved, {counts['rejected']} rejected, "
+               f"{counts['draft']} left as drafts")
+
+
+def validate(
+    files: Annotated[list[Path] | None, typer.Argument(help="Instruction files, checked together.")] = None,
+    bundled: Annotated[str | None, typer.Option(
+        "--bundled", help="Check the instruction files shipped for this dataset (synthetic or graspnet).")] = None,
+    catalog: CatalogOpt = None,
+    lexicon: Annotated[Path | None, typer.Option(
+        "--lexicon", help="Lexicon JSON (default: manifests/<dataset>/lexicon.json).")] = None,
+    min_per_kind: Annotated[int, typer.Option(
+        "--min-per-kind", help="Approved implicit questions (and instructions) required per target.")] = 5,
+    no_coverage: Annotated[bool, typer.Option("--no-coverage", help="Skip the coverage check.")] = False,
+    strict: Annotated[bool, typer.Option("--strict", help="Fail on warnings too.")] = False,
+    quiet_warnings: Annotated[bool, typer.Option("--no-warnings", help="Do not print warnings.")] = False,
+) -> None:
+    from rgtools.errors import ConfigError
+    from rgtools.instructions.records import bundled_instruction_files
+    from rgtools.instructions.validate import ValidateConfig, run_validation
+
+    if bool(files) == bool(bundled):
+        raise ConfigError("give instruction FILES or --bundled DATASET (one of the two)")
+    files = files or bundled_instruction_files(bundled)
+    cfg = ValidateConfig(files=tuple(files), catalog=catalog, lexicon=lexicon, min_per_kind=min_per_kind,
+                         coverage=not no_coverage, strict=strict)
+    report = run_validation(cfg)
+    for issue in report.errors:
+        typer.echo(f"{issue}", err=True)
+    if not quiet_warnings and not strict:
+        for issue in report.warnings:
+            typer.echo(f"{issue} (warning)", err=True)
+    typer.echo(f"{report.num_records} records: {len(report.errors)} error(s), {len(report.warnings)} warning(s)")
+    if not report.ok:
+        raise SystemExit(1)

@@ -1,0 +1,123 @@
+"""``rgtools train | eval | predict``: the bundled grasp models on exported shards."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from rgtools.cli.options import config_command, examples
+from rgtools.evaluate import EvalConfig
+from rgtools.models.config import TrainConfig
+from rgtools.predict import PredictConfig
+
+MODEL_NAMES = "grconvnet, text-grconvnet, reasoning-grconvnet or vlm-bbox-grconvnet"
+
+
+def register(app: typer.Typer) -> None:
+    app.command(
+        "train",
+        help="Train a bundled model on exported shards: GR-ConvNet alone, fused with a frozen text encoder, "
+        "with a reasoning backend that generates '[SPT] target [SPT]' (offline MiniLM + GRU, or LLaVA + LoRA), "
+        "or the modular bbox baseline. CPU by default, CUDA when present, DDP under torchrun. Writes "
+        "model.safetensors, config.json, training_state.pt (for --resume), history.json and loss.png.",
+        epilog=examples(
+            "rgtools train --data shards/synth --model reasoning-grconvnet --out runs/reasoning",
+            "rgtools train --data shards/synth --model reasoning-grconvnet --instructions-per-target 1 "
+            "--text-warmup-steps 400 --quality-weight 20 --lr 1e-3 --grad-clip 1",
+            "rgtools train --data shards/synth --model text-grconvnet --depth --image-size 112 --channels 16",
+            "rgtools train --data shards/synth --model grconvnet --epochs 10 --resume --out runs/grconvnet",
+            "rgtools train --data shards/rg --model reasoning-grconvnet --backend llava --llava-path llava-7b/",
+            "torchrun --standalone --nproc_per_node 2 --no-python rgtools train --data shards/synth --model grconvnet",
+        ),
+    )(train_command)
+    app.command(
+        "eval",
+        help="Evaluate trained models (--ckpt, repeatable) or another model's predictions (--predictions JSONL) "
+        "with the rectangle metric (IoU > 0.25 and angle difference < 30°): R@1 / R@3 in the four scenarios "
+        "(table3.md, the paper's Table III), text-generation accuracy of reasoning models (table2.md), "
+        "metrics.json and overlay PNGs of the top-3 predictions.",
+        epilog=examples(
+            "rgtools eval --ckpt runs/grconvnet --ckpt runs/reasoning --data shards/synth --out runs/eval",
+            "rgtools eval --predictions other.jsonl --data shards/synth --out runs/eval_other",
+            "rgtools eval --ckpt runs/reasoning --data shards/synth --scenario part/implicit --json",
+        ),
+    )(eval_command)
+    app.command(
+        "predict",
+        help="Top-k grasp rectangles for one image and instruction, and top-down 6D grasps in the camera frame "
+        "when a depth image and intrinsics are given (height from the depth at the grasp point). Writes "
+        "<image stem>.json and an overlay <image stem>.png.",
+        epilog=examples(
+            'rgtools predict --ckpt runs/reasoning --rgb scene.png --instruction "I want to drink some coffee"',
+            'rgtools predict --ckpt runs/reasoning --rgb rgb.png --depth depth.png --camera K.json '
+            '--instruction "hand me the mug by its handle" -k 5 --out pred/',
+        ),
+    )(predict_command)
+
+
+@config_command(TrainConfig, nested=("model",), required=("data",), flags={
+    "model.name": "--model", "model.use_depth": "--depth", "model.use_rgb": "--rgb/--no-rgb",
+    "max_steps_per_epoch": "--max-steps", "scenarios": "--scenario", "num_workers": "--workers"},
+    helps={"model.name": f"Model: {MODEL_NAMES}.", "out": "Run folder (default runs/<model>)."})
+def train_command(
+    cfg: TrainConfig,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the result as JSON.")] = False,
+) -> None:
+    from rgtools.train import train
+
+    model = cfg.model.name
+    result = train(cfg)
+    summary = {"run": str(result.run_dir), "checkpoint": str(result.checkpoint), "loss_png": str(result.loss_png),
+               "epochs": result.epochs, "steps": result.steps, "final_loss": result.final_loss,
+               "samples_per_s": round(result.samples_per_s, 2)}
+    if as_json:
+        typer.echo(json.dumps(summary, indent=2))
+    else:
+        typer.echo(f"trained {model} for {result.epochs} epochs ({result.steps} steps, "
+                   f"{result.samples_per_s:.1f} samples/s); final loss {result.final_loss:.4f}")
+        typer.echo(f"checkpoint: {result.checkpoint}\nloss curve: {result.loss_png}")
+
+
+@config_command(EvalConfig, required=("data",), flags={
+    "ckpts": "--ckpt", "scenarios": "--scenario", "angle_threshold_deg": "--angle-threshold",
+    "num_overlays": "--overlays", "num_workers": "--workers"})
+def eval_command(
+    cfg: EvalConfig,
+    as_json: Annotated[bool, typer.Option("--json", help="Print metrics.json's rows as JSON.")] = False,
+) -> None:
+    from rgtools.evaluate import evaluate
+
+    result = evaluate(cfg)
+    if as_json:
+        rows = [{k: r[k] for k in ("label", "scenarios", "text_accuracy", "samples", "seconds_per_1000")}
+                for r in result.metrics["rows"]]
+        typer.echo(json.dumps(rows, indent=2))
+        return
+    typer.echo(result.table_md.read_text(encoding="utf-8"))
+    if result.text_md:
+        typer.echo(result.text_md.read_text(encoding="utf-8"))
+    typer.echo(f"metrics: {result.metrics_json}\noverlays: {Path(cfg.out) / 'overlays'}")
+
+
+@config_command(PredictConfig, required=("ckpt", "rgb", "instruction"), flags={"k": "-k --top-k"})
+def predict_command(
+    cfg: PredictConfig,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the JSON result.")] = False,
+) -> None:
+    from rgtools.predict import predict
+
+    result = predict(cfg)
+    if as_json:
+        typer.echo(result.json_path.read_text(encoding="utf-8"))
+        return
+    if result.text is not None:
+        typer.echo(f"target: [SPT] {result.text} [SPT]")
+    for i, r in enumerate(result.rects):
+        typer.echo(f"#{i + 1}: center ({r[0]:.1f}, {r[1]:.1f}) px, opening {2 * ((r[2] - r[0]) ** 2 + (r[3] - r[1]) ** 2) ** 0.5:.1f} px, "
+                   f"quality {r[5]:.3f}")
+    if result.grasps is not None:
+        typer.echo(f"{len(result.grasps)} top-down 6D grasps in the camera frame")
+    typer.echo(f"json: {result.json_path}\noverlay: {result.overlay_path}")

@@ -1,0 +1,114 @@
+"""``rgtools parts``: batch commands on part annotations (import ground truth, export PLY, stats, status)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from rgtools.cli.options import examples
+
+RootOpt = Annotated[Path, typer.Option("--root", help="Dataset root (holds models/, parts_gt/, catalog.json).")]
+WorkspaceOpt = Annotated[Path | None, typer.Option(
+    "--workspace", help="Workspace folder; default `<root parent>/<root name>.rgtools`.")]
+ObjectsOpt = Annotated[str | None, typer.Option("--objects", help="Object ids and ranges, e.g. 0,3,5-7; default all.")]
+
+parts_app = typer.Typer(
+    name="parts", no_args_is_help=True,
+    help="Part annotations in `<workspace>/parts/%03d/`: import ground truth, export PLY, statistics, review status.",
+)
+
+
+def register(app: typer.Typer) -> None:
+    app.add_typer(parts_app, name="parts")
+
+
+@parts_app.command("import-gt", epilog=examples(
+    "rgtools parts import-gt --root data/synth",
+    "rgtools parts import-gt --root data/synth --objects 0-3 --num-points 50000 --overwrite",
+))
+def import_gt(
+    root: RootOpt,
+    workspace: WorkspaceOpt = None,
+    objects: ObjectsOpt = None,
+    num_points: Annotated[int, typer.Option("--num-points", help="Annotation points sampled per mesh.")] = 20_000,
+    seed: Annotated[int, typer.Option("--seed", help="Sampling seed.")] = 0,
+    overwrite: Annotated[bool, typer.Option(
+        "--overwrite", help="Also replace annotations with human work (status not todo/auto).")] = False,
+) -> None:
+    """Import `<root>/parts_gt/%03d.npz` face labels as annotations with status "auto"."""
+    from rgtools.parts import ImportConfig, parse_obj_ids, run_import
+
+    done = run_import(ImportConfig(root=root, workspace=workspace, objects=parse_obj_ids(objects),
+                                   num_points=num_points, seed=seed, overwrite=overwrite))
+    typer.echo(f"imported part ground truth for {len(done)} object(s): {', '.join(f'{i:03d}' for i in done)}")
+
+
+@parts_app.command("export-ply", epilog=examples(
+    "rgtools parts export-ply --root data/synth --out labels_ply",
+    "rgtools parts export-ply --root data/synth --out labels_ply --objects 2 --usable-only",
+))
+def export_ply(
+    root: RootOpt,
+    out: Annotated[Path, typer.Option("--out", help="Output folder; one `%03d.ply` per object.")],
+    workspace: WorkspaceOpt = None,
+    objects: ObjectsOpt = None,
+    usable_only: Annotated[bool, typer.Option(
+        "--usable-only", help="Only objects with status approved or auto.")] = False,
+) -> None:
+    """Write annotation points as binary PLY with x y z (nx ny nz) and a `label` field (0 = unlabelled)."""
+    from rgtools.parts import ExportConfig, parse_obj_ids, run_export
+
+    written = run_export(ExportConfig(root=root, out=out, workspace=workspace, objects=parse_obj_ids(objects),
+                                      usable_only=usable_only))
+    typer.echo(f"wrote {len(written)} PLY file(s) to {out}")
+
+
+@parts_app.command("stats", epilog=examples(
+    "rgtools parts stats --root data/synth",
+    "rgtools parts stats --root data/synth --json > parts_stats.json",
+))
+def stats(
+    root: RootOpt,
+    workspace: WorkspaceOpt = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print JSON rows instead of a table.")] = False,
+) -> None:
+    """Status, labelled fraction and points per part of every object."""
+    from rgtools.parts import workspace_stats
+    from rgtools.workspace import Workspace
+
+    rows = workspace_stats(root, Workspace.for_root(root, workspace))
+    if as_json:
+        typer.echo(json.dumps(rows, indent=2, ensure_ascii=False))
+        return
+    typer.echo(f"{'id':>3}  {'name':<18} {'status':<12} {'points':>8} {'labelled':>8}  parts")
+    for r in rows:
+        per_part = ", ".join(f"{k} {v}" for k, v in r["parts"].items())
+        typer.echo(f"{r['obj_id']:03d}  {str(r['name'] or '')[:18]:<18} {r['status']:<12} {r['points']:>8} "
+                   f"{100 * r['labelled']:>7.1f}%  {per_part}")
+    counts: dict[str, int] = {}
+    for r in rows:
+        counts[r["status"]] = counts.get(r["status"], 0) + 1
+    typer.echo(f"{len(rows)} object(s): " + ", ".join(f"{v} {k}" for k, v in sorted(counts.items())))
+
+
+@parts_app.command("set-status", epilog=examples(
+    "rgtools parts set-status --root data/synth --objects 0-23 --status approved --user lead",
+    'rgtools parts set-status --root data/synth --objects 4 --status rejected --comment "blade too short"',
+))
+def set_status(
+    root: RootOpt,
+    status: Annotated[str, typer.Option("--status", help="todo, in_progress, submitted, approved, rejected or auto.")],
+    objects: Annotated[str, typer.Option("--objects", help="Object ids and ranges, e.g. 0,3,5-7.")],
+    workspace: WorkspaceOpt = None,
+    user: Annotated[str | None, typer.Option("--user", help="Reviewer name for the manifest.")] = None,
+    comment: Annotated[str | None, typer.Option("--comment", help="Review comment (required to reject).")] = None,
+) -> None:
+    """Change the review status of several objects (the allowed transitions are checked first)."""
+    from rgtools.parts import StatusConfig, parse_obj_ids, run_set_status
+
+    done = run_set_status(StatusConfig(root=root, status=status, objects=parse_obj_ids(objects) or [],
+                                       workspace=workspace, user=user, comment=comment))
+    typer.echo(f"{len(done)} object(s) now {status}")

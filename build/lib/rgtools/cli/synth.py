@@ -1,0 +1,33 @@
+"""``rgtools synth``: build a part-aware synthetic dataset in the GraspNet-1Billion layout."""
+
+from __future__ import annotations
+
+import typer
+
+from rgtools.cli.options import config_command, examples
+from rgtools.synth.dataset import SynthConfig
+
+
+def register(app: typer.Typer) -> None:
+    app.command(
+        "synth",
+        help="Build a complete GraspNet-1Billion-layout dataset (models, 6D grasp labels, cluttered scenes "
+        "rendered for the kinect and realsense cameras, collision and rect labels, part ground truth) from "
+        "the built-in part-aware object library or from your own meshes. The same seed gives "
+        "byte-identical files for any number of workers.",
+        epilog=examples(
+            "rgtools synth --out data/synth",
+            "rgtools synth --out data/small --scenes 2 --frames 4 --grasp-points 16 --workers 2",
+            "rgtools synth --out data/mine --objects 'meshes/*.obj' --cameras realsense",
+            "rgtools check --root data/synth --poses",
+        ),
+    )(synth)
+
+
+@config_command(SynthConfig, required=("out",), flags={"object_ids": "--object-ids"})
+def synth(cfg: SynthConfig) -> None:
+    from rgtools.synth import synthesize
+
+    result = synthesize(cfg)
+    typer.echo(f"wrote {result.root}: {result.num_objects} objects, {result.num_scenes} scenes, "
+               f"{result.num_frames} frames in {result.total_seconds:.1f} s")

@@ -1,0 +1,340 @@
+"""``rgtools demo``: from nothing to a trained and evaluated model, with an HTML report.
+
+The whole pipeline on the embedded synthetic dataset (or on any GraspNet-1Billion-layout root with
+``--root``), one stage after another, each stage the same library call its own command makes::
+
+    synth → parts import-gt ("auto") → assign → project → instructions merge + validate → stats
+          → export → train (each model) → eval → report
+
+Every stage is resumable, so a second ``rgtools demo`` reuses what is done. Output layout::
+
+    <out>/dataset/            the synthetic root (GraspNet-1Billion layout)   [skipped with --root]
+    <out>/dataset.rgtools/    workspace: parts, assign, frames, stats
+    <out>/instructions/       merged.jsonl + its review report
+    <out>/shards/             WebDataset shards, index, manifest
+    <out>/runs/<model>/       checkpoints, loss curves
+    <out>/eval/               metrics.json, table3.md, table2.md, overlays
+    <out>/report/index.html   the report
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from rgtools import catalog as catalog_mod
+from rgtools import graspnet
+from rgtools.errors import ConfigError
+from rgtools.workspace import Workspace
+
+log = logging.getLogger(__name__)
+
+#: Models the demo trains by default: the no-language ablation, the text baseline, the reasoning model.
+DEFAULT_MODELS = ("grconvnet", "text-grconvnet", "reasoning-grconvnet")
+
+
+@dataclass
+class DemoConfig:
+    """Settings of ``rgtools demo``; the defaults run on 2 CPU cores in about the time the README states."""
+
+    out: Path = Path("data/demo")
+    """Output folder (see the module docstring for its layout)."""
+    root: Path | None = None
+    """An existing GraspNet-1Billion-layout root to use instead of synthesising one (parts from the annotator)."""
+    workspace: Path | None = None
+    """Workspace of ``root`` (default ``<root parent>/<root name>.rgtools``)."""
+    scenes: int | None = None
+    """Synthetic scenes (None: ``rgtools synth``'s default)."""
+    frames: int | None = None
+    """Synthetic frames per camera and scene (None: ``rgtools synth``'s default)."""
+    grasp_points: int | None = None
+    """Synthetic grasp points per object (None: ``rgtools synth``'s default)."""
+    seed: int = 0
+    """Seed of the synthetic data and of training."""
+    instructions: list[Path] = field(default_factory=list)
+    """Reviewed instruction files to merge (default: the files bundled for the root's dataset)."""
+    models: tuple[str, ...] = DEFAULT_MODELS
+    """Models to train and evaluate."""
+    epochs: int = 4
+    """Training epochs per model (the reasoning model freezes its backend from the third)."""
+    image_size: int = 128
+    """Input crop size in pixels (the paper: 224; 128 keeps the demo's training within minutes on a CPU)."""
+    channels: int = 8
+    """GR-ConvNet channel width (the paper: 32; 8 trains about 16× faster on a CPU)."""
+    batch_size: int = 8
+    """Training batch size (the paper: 8)."""
+    quality_weight: float = 20.0
+    """Weight of grasp pixels in the map losses: learns in hundreds of steps instead of thousands."""
+    lr: float = 1e-3
+    """Peak learning rate (cosine-annealed)."""
+    grad_clip: float = 1.0
+    """Gradient-norm clip (2e-3 without a clip made the text baseline diverge to an empty quality map)."""
+    instructions_per_target: int = 1
+    """Instructions per target, frame and epoch (drawn anew each epoch): the step budget then covers
+    every training frame instead of a fifth of them with every instruction."""
+    text_warmup_steps: int = 0
+    """Text-only warm-up steps of the offline reasoning backend before the joint training (400 raised its
+    text accuracy from 69 % to 72 % on the default export, with no clear change in R@k)."""
+    max_steps_per_epoch: int = 300
+    """Optimiser steps per epoch (0 = the whole training split: about 520 steps with one instruction per
+    target on the default export)."""
+    depth: bool = False
+    """Feed depth to the grasp module as well as RGB."""
+    workers: int = 0
+    """Processes for the parallel stages (0 = every CPU core)."""
+
+    def validate(self) -> None:
+        if self.root is not None and not Path(self.root).is_dir():
+            raise ConfigError(f"--root {self.root}: expected a GraspNet-1Billion-layout folder, found none")
+        if self.epochs < 1:
+            raise ConfigError(f"--epochs must be ≥ 1, got {self.epochs}")
+        if not self.models:
+            raise ConfigError("--model: give at least one model")
+        if self.workers < 0:
+            raise ConfigError(f"--workers must be ≥ 0, got {self.workers}")
+
+    @property
+    def num_workers(self) -> int:
+        return self.workers or os.cpu_count() or 1
+
+
+@dataclass
+class DemoResult:
+    """Where everything went, and how long each stage took (seconds)."""
+
+    root: Path
+    workspace: Path
+    shards: Path
+    report: Path
+    stage_seconds: dict[str, float] = field(default_factory=dict)
+    metrics: dict = field(default_factory=dict)
+
+
+class _Timer:
+    def __init__(self) -> None:
+        self.seconds: dict[str, float] = {}
+
+    @contextmanager
+    def stage(self, name: str) -> Iterator[None]:
+        log.info("── %s", name)
+        start = time.perf_counter()
+        yield
+        self.seconds[name] = time.perf_counter() - start
+        log.info("   %s done in %.1f s", name, self.seconds[name])
+
+
+def run_demo(cfg: DemoConfig) -> DemoResult:
+    """Run every stage of the pipeline and write the report; see the module docstring."""
+    from rgtools import assign, parts, project, stats, train
+    from rgtools import evaluate as evaluate_mod
+    from rgtools.export import ExportConfig, export
+    from rgtools.instructions import merge as merge_mod
+    from rgtools.instructions import records as records_mod
+    from rgtools.instructions import validate as validate_mod
+    from rgtools.models.config import ModelConfig
+
+    cfg.validate()
+    out = Path(cfg.out)
+    out.mkdir(parents=True, exist_ok=True)
+    timer = _Timer()
+    workers = cfg.num_workers
+
+    # 1. the data root: synthesise one unless the user gave theirs
+    if cfg.root is None:
+        root = out / "dataset"
+        with timer.stage("synth"):
+            if not (root / "config.json").is_file():
+                from rgtools.synth import SynthConfig, synthesize
+
+                sizes = {k: v for k, v in (("scenes", cfg.scenes), ("frames", cfg.frames),
+                                           ("grasp_points", cfg.grasp_points)) if v is not None}
+                synthesize(SynthConfig(out=root, seed=cfg.seed, workers=workers, **sizes))
+            else:
+                log.info("   reusing %s", root)
+    else:
+        root = Path(cfg.root)
+    ws = Workspace.for_root(root, cfg.workspace)
+    catalog = catalog_mod.catalog_for_root(root)
+
+    # 2. part labels: the synthetic ground truth as "auto" annotations (a real root brings approved ones)
+    with timer.stage("parts"):
+        gt_ids = [i for i in graspnet.list_models(root) if graspnet.read_part_ground_truth(root, i) is not None]
+        if gt_ids:
+            parts.run_import(parts.ImportConfig(root=root, workspace=ws.path, objects=gt_ids))
+        usable = [i for i in parts.list_annotated(ws) if parts.is_usable(parts.load_object_parts(ws, i))]
+        log.info("   %d objects with usable part labels", len(usable))
+
+    with timer.stage("assign"):
+        assign.run_assign(assign.AssignConfig(root=root, workspace=ws.path, workers=-1))
+    with timer.stage("project"):
+        project.run_project(project.ProjectConfig(root=root, workspace=ws.path, workers=workers))
+
+    # 3. instructions: merge the reviewed files, validate the merge
+    with timer.stage("instructions"):
+        sources = [Path(p) for p in cfg.instructions] or records_mod.bundled_instruction_files(catalog.dataset)
+        merged = out / "instructions" / "merged.jsonl"
+        merge_mod.merge_files(merge_mod.MergeConfig(inputs=tuple(sources), out=merged))
+        report = validate_mod.run_validation(validate_mod.ValidateConfig(files=(merged,)))
+        if not report.ok:
+            first = report.errors[0]
+            raise ConfigError(f"{first.path}:{first.line}: {first.message} "
+                              f"({len(report.errors)} validation errors in the merged instructions)")
+
+    with timer.stage("stats"):
+        dataset_stats = stats.run_stats(stats.StatsConfig(root=root, workspace=ws.path, instructions=merged))
+
+    shards = out / "shards"
+    with timer.stage("export"):
+        export(ExportConfig(root=root, out=shards, workspace=ws.path, instructions=[merged],
+                            executor="process" if workers > 1 else "serial", workers=workers))
+
+    # 4. models
+    runs = []
+    for name in cfg.models:
+        with timer.stage(f"train {name}"):
+            model = ModelConfig(name=name, image_size=cfg.image_size, channels=cfg.channels,
+                                use_depth=cfg.depth, quality_weight=cfg.quality_weight)
+            result = train.train(train.TrainConfig(
+                data=str(shards), model=model, out=str(out / "runs" / name), epochs=cfg.epochs,
+                batch_size=cfg.batch_size, lr=cfg.lr, seed=cfg.seed, max_steps_per_epoch=cfg.max_steps_per_epoch,
+                grad_clip=cfg.grad_clip, instructions_per_target=cfg.instructions_per_target,
+                text_warmup_steps=cfg.text_warmup_steps if name == "reasoning-grconvnet" else 0,
+                resume=(out / "runs" / name / "config.json").is_file()))
+            runs.append(result)
+    with timer.stage("eval"):
+        evaluation = evaluate_mod.evaluate(evaluate_mod.EvalConfig(
+            data=str(shards), ckpts=[str(r.run_dir) for r in runs], out=str(out / "eval"),
+            image_size=cfg.image_size))
+
+    with timer.stage("report"):
+        report_path = write_demo_report(out / "report" / "index.html", root, ws, dataset_stats, merged,
+                                        runs, evaluation, timer.seconds)
+    return DemoResult(root=root, workspace=ws.path, shards=shards, report=report_path,
+                      stage_seconds=dict(timer.seconds), metrics=evaluation.metrics)
+
+
+# ------------------------------------------------------------------------------------------ report
+
+
+def draw_frame(root: Path, ws: Workspace, scene_id: int, camera: str, ann_id: int, path: Path,
+               max_rects: int = 60) -> Path | None:
+    """A PNG of one frame with its part masks tinted and a sample of its part rect grasps drawn."""
+    import cv2
+
+    from rgtools import fileio
+    from rgtools.grasps import rect_corners
+    from rgtools.project import load_frame_labels
+
+    frame_file = ws.frame(scene_id, camera, ann_id)
+    if not frame_file.is_file():
+        return None
+    rgb = graspnet.read_rgb(graspnet.frame_path(root, scene_id, camera, "rgb", ann_id))
+    label = graspnet.read_label(graspnet.frame_path(root, scene_id, camera, "label", ann_id)).astype(np.int64)
+    labels = load_frame_labels(frame_file)
+    # a distinct colour per (object, part): tint the pixels, outline the objects
+    key = label * 16 + labels.part_mask.astype(np.int64)
+    rng = np.random.default_rng(0)
+    palette = rng.integers(40, 255, size=(int(key.max()) + 1, 3)).astype(np.uint8)
+    tinted = np.where((labels.part_mask > 0)[..., None], (0.45 * rgb + 0.55 * palette[key]).astype(np.uint8), rgb)
+    image = np.ascontiguousarray(tinted[..., ::-1])  # BGR for OpenCV drawing
+    rects = labels.rects[labels.rect_parts > 0]
+    if len(rects) > max_rects:
+        rects = rects[np.random.default_rng(1).choice(len(rects), max_rects, replace=False)]
+    for corners in rect_corners(rects):
+        pts = np.round(corners).astype(np.int32)
+        cv2.line(image, tuple(pts[0]), tuple(pts[1]), (0, 0, 255), 2)   # jaw
+        cv2.line(image, tuple(pts[1]), tuple(pts[2]), (255, 160, 0), 1)
+        cv2.line(image, tuple(pts[2]), tuple(pts[3]), (0, 0, 255), 2)   # jaw
+        cv2.line(image, tuple(pts[3]), tuple(pts[0]), (255, 160, 0), 1)
+    image = cv2.resize(image, (image.shape[1] // 2, image.shape[0] // 2), interpolation=cv2.INTER_AREA)
+    ok, buf = cv2.imencode(".png", image)
+    if not ok:
+        return None
+    fileio.write_bytes(path, buf.tobytes())
+    return path
+
+
+def write_demo_report(path: Path, root: Path, ws: Workspace, dataset_stats, merged: Path, runs: list,
+                      evaluation, stage_seconds: dict[str, float]) -> Path:
+    """The demo's HTML report: statistics, sample frames, instructions, R@k, text accuracy, overlays."""
+    from rgtools.instructions.records import read_records
+    from rgtools.report import Figure, Section, write_report
+    from rgtools.stats import stats_tables, write_plots
+
+    sections = []
+    tables = stats_tables(dataset_stats)
+    plots = write_plots(dataset_stats, ws.stats_dir)
+    sections.append(Section(
+        "Dataset statistics",
+        text="The paper's dataset-comparison row and its object and part statistics table, computed over "
+             "the projected frames.",
+        tables=[(name, [dict(zip(header, row, strict=True)) for row in rows])
+                for name, (header, rows) in ((k, tables[k]) for k in ("dataset", "objects", "parts"))],
+        figures=[Figure(p, p.stem.replace("_", " ")) for p in plots]))
+
+    frames_dir = path.parent / "frames"
+    figures = []
+    for scene_id in graspnet.list_scenes(root)[:3]:
+        for camera in graspnet.CAMERAS:
+            ann_ids = graspnet.list_frames(root, scene_id, camera) if (
+                graspnet.scene_dir(root, scene_id) / camera).is_dir() else []
+            if ann_ids:
+                png = draw_frame(root, ws, scene_id, camera, ann_ids[0],
+                                 frames_dir / f"scene_{scene_id:04d}_{camera}_{ann_ids[0]:04d}.png")
+                if png:
+                    figures.append(Figure(png, f"scene {scene_id}, {camera}, frame {ann_ids[0]}: part masks "
+                                               "and part rect grasps (red = jaws)"))
+                break
+    sections.append(Section("Sample frames", figures=figures))
+
+    records = read_records(merged)
+    counts: dict[tuple[str, str, str], int] = {}
+    for r in records:
+        k = ("object" if r.part is None else "part", r.style, r.split)
+        counts[k] = counts.get(k, 0) + 1
+    rows = [{"target": t, "style": s, "train": counts.get((t, s, "train"), 0), "test": counts.get((t, s, "test"), 0)}
+            for t in ("object", "part") for s in ("explicit", "implicit")]
+    examples = [{"target": r.object_id if r.part is None else f"{r.object_id} / {r.part}", "kind": r.kind,
+                 "style": r.style, "text": r.text} for r in records[:: max(1, len(records) // 12)][:12]]
+    sections.append(Section("Instructions", text=f"{len(records)} approved records merged from the reviewed "
+                            "files; test-split instructions are never seen in training.",
+                            tables=[("records per scenario and split", rows), ("examples", examples)]))
+
+    metric_rows = evaluation.metrics.get("rows", [])
+    r_rows = []
+    for r in metric_rows:
+        row = {"model": r["label"]}
+        for s in ("object/explicit", "object/implicit", "part/explicit", "part/implicit"):
+            sc = r["scenarios"][s]
+            row[f"{s} R@1"] = "–" if sc["r1"] is None else f"{100 * sc['r1']:.1f}%"
+            row[f"{s} R@3"] = "–" if sc["r3"] is None else f"{100 * sc['r3']:.1f}%"
+        r_rows.append(row)
+    sections.append(Section("Grasp prediction accuracy (paper Table III layout)",
+                            text="Rectangle metric: IoU &gt; 25 % and angle difference &lt; 30° with any "
+                                 "ground-truth rectangle of the target; held-out instructions.",
+                            tables=[("R@1 / R@3", r_rows)]))
+    t_rows = []
+    for r in metric_rows:
+        t = r.get("text_accuracy")
+        if t:
+            t_rows.append({"model": r["label"], **{k: "–" if v is None else f"{100 * v:.1f}%"
+                                                   for k, v in t.items() if "/" in k}})
+    if t_rows:
+        sections.append(Section("Text generation accuracy (paper Table II)", tables=[("", t_rows)]))
+    loss_figs = [Figure(r.loss_png, f"{Path(r.run_dir).name}: training loss") for r in runs if r.loss_png]
+    sections.append(Section("Training", tables=[("", [
+        {"model": Path(r.run_dir).name, "epochs": r.epochs, "steps": r.steps, "final loss": r.final_loss,
+         "samples/s": r.samples_per_s} for r in runs])], figures=loss_figs))
+    sections.append(Section("Prediction overlays", text="Top-3 predicted rectangles (coloured) against the "
+                            "target's ground truth (grey).",
+                            figures=[Figure(p, p.stem.replace("_", " ")) for p in evaluation.overlays[:12]]))
+    sections.append(Section("Stage times", tables=[("seconds", [
+        {"stage": k, "seconds": round(v, 1)} for k, v in stage_seconds.items()])]))
+    return write_report(path, "rgtools demo report", sections, subtitle=f"dataset root: {root}")

@@ -1,0 +1,536 @@
+"""Evaluation: the rectangle metric, R@1 / R@3 in the paper's four scenarios, text accuracy, overlays.
+
+Usage::
+
+    rgtools eval --ckpt runs/grconvnet --ckpt runs/reasoning --data export/ --out runs/eval
+    rgtools eval --predictions other_model.jsonl --data export/ --out runs/eval_other
+
+    from rgtools.evaluate import EvalConfig, evaluate
+    result = evaluate(EvalConfig(data="export/", ckpts=["runs/reasoning"]))
+    result.metrics["rows"][0]["scenarios"]["part/implicit"]["r1"]
+
+**Rectangle metric.** A predicted rectangle is correct when, for at least one ground-truth rectangle of
+the instruction's target, (1) the π-periodic angle difference is below 30° and (2) the IoU exceeds
+0.25. The IoU is the exact area of intersection over union of the two rotated rectangles as polygons
+(:func:`rgtools.grasps.rect_iou`: corners from center, open point and height, convex polygon
+clipping), not GR-ConvNet's rasterised approximation (which differs by 0.0001 on average). Predicted
+rectangles come from :func:`rgtools.maps.maps_to_rects` (their jaw height is ``height_ratio`` × the
+opening). **R@k** is the fraction of samples with at least one correct rectangle among the top k.
+
+**Predictions file** (``--predictions``): JSON Lines, one object per sample::
+
+    {"key": "s0003_kinect_0042", "instruction_id": "i000123", "rects": [[cx, cy, ox, oy, h, score, obj_id], ...],
+     "image_size": 224, "text": "mug handle"}
+
+``rects`` are best first, in crop pixels of an ``image_size``-pixel crop (the crop ``rgtools.data``
+makes; they are rescaled when the evaluation's crop size differs), with the 7 rect columns of
+``docs/conventions.md``; ``image_size`` (default: the evaluation's) and ``text`` (the generated target
+name, for text accuracy) are optional. A sample with no line counts as a miss. ``rgtools eval --ckpt``
+writes this file for every model it evaluates (``predictions/<label>.jsonl``).
+
+Outputs in ``--out``: ``metrics.json``, ``table3.md`` (R@1 / R@3 per scenario, one row per model, the
+layout of the paper's Table III), ``table2.md`` (text-generation accuracy, Table II) for reasoning
+models, ``overlays/<label>/*.png`` (top-3 predictions in red/orange, ground truth in green).
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import re
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from rgtools import progress
+from rgtools._optional import require
+from rgtools.errors import ConfigError, DataError
+from rgtools.fileio import atomic_path, write_json, write_text
+from rgtools.grasps import angle_difference, rect_angles, rect_corners, rect_iou
+from rgtools.maps import maps_to_rects
+
+log = logging.getLogger(__name__)
+
+SCENARIOS: tuple[str, ...] = ("object/explicit", "object/implicit", "part/explicit", "part/implicit")
+KS = (1, 3)
+
+
+@dataclass
+class EvalConfig:
+    """Options of ``rgtools eval``; saved in ``metrics.json["settings"]``."""
+
+    data: str = ""
+    """Exported shards (the folder written by ``rgtools export``)."""
+    ckpts: list[str] = field(default_factory=list)
+    """Run folders (or their ``model.safetensors``) written by ``rgtools train``."""
+    predictions: list[str] = field(default_factory=list)
+    """JSONL files of another model's top-k rectangles (format in the module docstring)."""
+    out: str = "runs/eval"
+    """Output folder."""
+    split: str = "test"
+    """Split to evaluate (held-out instructions)."""
+    scenarios: list[str] | None = None
+    """Only these scenarios; None: all four."""
+    iou_threshold: float = 0.25
+    """A match needs IoU strictly above this."""
+    angle_threshold_deg: float = 30.0
+    """A match needs an angle difference strictly below this (degrees, π-periodic)."""
+    image_size: int = 224
+    """Crop size for ``--predictions`` (checkpoints use their own)."""
+    batch_size: int = 16
+    """Samples per forward pass."""
+    max_samples: int = 0
+    """Stop after this many samples per model (0: the whole split)."""
+    num_overlays: int = 8
+    """Overlay PNGs per model (spread over the scenarios)."""
+    min_distance: int = 0
+    """Peak separation in pixels (0: 20 px scaled to the crop size, as GR-ConvNet at 224)."""
+    peak_threshold: float | None = None
+    """Minimum smoothed quality of a peak (None: keep the best k peaks whatever their quality)."""
+    height_ratio: float = 0.5
+    """Jaw height of predicted rectangles as a fraction of their opening."""
+    constrain_names: bool = False
+    """Offline reasoning backend: pick the most likely answer among the catalog's target names instead
+    of free greedy decoding."""
+    device: str = "auto"
+    """``auto`` (CUDA when present), ``cpu`` or ``cuda``."""
+    num_workers: int = 0
+    """DataLoader workers."""
+
+    def validate(self) -> EvalConfig:
+        if not self.data:
+            raise ConfigError("--data: a shard folder is required")
+        if not self.ckpts and not self.predictions:
+            raise ConfigError("give at least one --ckpt RUN or --predictions FILE")
+        for p in self.predictions:
+            if not Path(p).is_file():
+                raise ConfigError(f"--predictions {p}: file not found")
+        if not 0 <= self.iou_threshold < 1:
+            raise ConfigError(f"--iou-threshold must be in [0, 1), got {self.iou_threshold}")
+        if not 0 < self.angle_threshold_deg <= 90:
+            raise ConfigError(f"--angle-threshold must be in (0, 90], got {self.angle_threshold_deg}")
+        bad = [s for s in (self.scenarios or []) if s not in SCENARIOS]
+        if bad:
+            raise ConfigError(f"--scenario: unknown {bad}; expected some of {list(SCENARIOS)}")
+        return self
+
+
+@dataclass
+class EvalResult:
+    """What :func:`evaluate` returns."""
+
+    metrics: dict
+    """The content of ``metrics.json``."""
+    out_dir: Path
+    metrics_json: Path
+    table_md: Path
+    text_md: Path | None
+    overlays: list[Path]
+
+
+# ---------------------------------------------------------------------------------------------------
+# the metric
+
+
+def match_matrix(pred: np.ndarray, gt: np.ndarray, *, iou_threshold: float = 0.25,
+                 angle_threshold_deg: float = 30.0) -> np.ndarray:
+    """Which predicted rectangles match which ground-truth rectangles (the rectangle metric).
+
+    Parameters
+    ----------
+    pred : (K, 7) float
+        Predicted rectangles.
+    gt : (M, 7) float
+        Ground-truth rectangles of the target, same pixel frame.
+
+    Returns
+    -------
+    match : (K, M) bool
+        Angle difference < ``angle_threshold_deg`` (π-periodic) and IoU > ``iou_threshold``.
+    """
+    pred = np.asarray(pred, dtype=np.float64).reshape(-1, 7)
+    gt = np.asarray(gt, dtype=np.float64).reshape(-1, 7)
+    if len(pred) == 0 or len(gt) == 0:
+        return np.zeros((len(pred), len(gt)), dtype=bool)
+    angle_ok = angle_difference(rect_angles(pred)[:, None], rect_angles(gt)[None]) < np.deg2rad(angle_threshold_deg)
+    match = np.zeros(angle_ok.shape, dtype=bool)
+    rows, cols = np.nonzero(angle_ok)
+    if len(rows):
+        match[rows, cols] = rect_iou(pred[rows], gt[cols]) > iou_threshold
+    return match
+
+
+def recall_at_k(pred: np.ndarray, gt: np.ndarray, ks: tuple[int, ...] = KS, **kw) -> dict[int, bool]:
+    """{k: whether any of the first k predicted rectangles matches a ground-truth rectangle}."""
+    hit = match_matrix(pred, gt, **kw).any(axis=1)
+    return {k: bool(hit[:k].any()) for k in ks}
+
+
+class Tally:
+    """Per-scenario counts of R@k hits and text-generation hits."""
+
+    def __init__(self) -> None:
+        self.n = dict.fromkeys(SCENARIOS, 0)
+        self.hits = {k: dict.fromkeys(SCENARIOS, 0) for k in KS}
+        self.text_n = dict.fromkeys(SCENARIOS, 0)
+        self.text_hits = dict.fromkeys(SCENARIOS, 0)
+
+    def add(self, scenario: str, hits: dict[int, bool], text_ok: bool | None = None) -> None:
+        self.n[scenario] += 1
+        for k in KS:
+            self.hits[k][scenario] += int(hits[k])
+        if text_ok is not None:
+            self.text_n[scenario] += 1
+            self.text_hits[scenario] += int(text_ok)
+
+    def summary(self) -> tuple[dict, dict | None]:
+        scen = {}
+        for s in SCENARIOS:
+            n = self.n[s]
+            scen[s] = {"n": n, **{f"r{k}": (self.hits[k][s] / n if n else None) for k in KS}}
+        total = sum(self.n.values())
+        scen["all"] = {"n": total, **{f"r{k}": (sum(self.hits[k].values()) / total if total else None) for k in KS}}
+        text = None
+        if any(self.text_n.values()):
+            text = {s: (self.text_hits[s] / self.text_n[s] if self.text_n[s] else None) for s in SCENARIOS}
+            tn = sum(self.text_n.values())
+            text["all"] = sum(self.text_hits.values()) / tn
+        return scen, text
+
+
+def canonical_name(text: str) -> str:
+    """Lower case, single spaces, no spaces around hyphens/apostrophes (for text accuracy)."""
+    text = " ".join(str(text).lower().split())
+    return re.sub(r"\s*([-'/])\s*", r"\1", text)
+
+
+# ---------------------------------------------------------------------------------------------------
+# overlays
+
+
+def draw_overlay(rgb: np.ndarray, pred: np.ndarray, gt: np.ndarray | None, path: Path, *,
+                 title: str = "", scale: int = 0) -> Path:
+    """PNG of an image with ground-truth (green) and top-k predicted rectangles (red = best, then orange).
+
+    Parameters
+    ----------
+    rgb : (H, W, 3) uint8 or float in [0, 1]
+    pred, gt : (K, 7), (M, 7) float
+        Rectangles in the image's pixels.
+    scale : int
+        Upscale factor (0: so that the short side is at least 448 px).
+    """
+    import cv2
+
+    img = np.asarray(rgb)
+    if img.dtype != np.uint8:
+        img = (np.clip(img, 0, 1) * 255).astype(np.uint8)
+    scale = scale or max(1, int(np.ceil(448 / min(img.shape[:2]))))
+    img = cv2.resize(img, (img.shape[1] * scale, img.shape[0] * scale), interpolation=cv2.INTER_NEAREST)
+    canvas = cv2.cvtColor(img, cv2.COLOR_RGB2BGR)
+
+    def poly(rects, color, thick):
+        if rects is None or len(rects) == 0:
+            return
+        corners = np.round(rect_corners(np.asarray(rects, np.float64)) * scale + (scale - 1) / 2).astype(np.int32)
+        for c in corners:
+            cv2.polylines(canvas, [c], True, color, thick, cv2.LINE_AA)
+            cv2.line(canvas, tuple(c[1]), tuple(c[2]), color, thick + 1, cv2.LINE_AA)  # jaw edges thicker
+            cv2.line(canvas, tuple(c[3]), tuple(c[0]), color, thick + 1, cv2.LINE_AA)
+
+    poly(gt[:30] if gt is not None else None, (60, 200, 60), 1)
+    colors = [(40, 40, 230), (0, 140, 255), (0, 200, 255)]
+    for i in reversed(range(min(len(pred), 3))):
+        poly(pred[i:i + 1], colors[i], 2)
+    if title:
+        for i, line in enumerate(_wrap(title, max(20, canvas.shape[1] // 9))[:4]):
+            y = 18 + 18 * i
+            cv2.putText(canvas, line, (6, y), cv2.FONT_HERSHEY_SIMPLEX, 0.5, (0, 0, 0), 3, cv2.LINE_AA)
+            cv2.putText(canvas, line, (6, y), cv2.FONT_HERSHEY_SIMPLEX, 0.5, (255, 255, 255), 1, cv2.LINE_AA)
+    ok, buf = cv2.imencode(".png", canvas)
+    if not ok:
+        raise RuntimeError(f"could not encode {path}")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with atomic_path(path) as tmp:
+        tmp.write_bytes(buf.tobytes())
+    return path
+
+
+def _wrap(text: str, width: int) -> list[str]:
+    lines, line = [], ""
+    for word in text.split():
+        if line and len(line) + 1 + len(word) > width:
+            lines.append(line)
+            line = word
+        else:
+            line = f"{line} {word}".strip()
+    return lines + ([line] if line else [])
+
+
+def slug(text: str) -> str:
+    return re.sub(r"[^a-z0-9]+", "-", text.lower()).strip("-") or "model"
+
+
+# ---------------------------------------------------------------------------------------------------
+# tables
+
+
+def _pct(v: float | None) -> str:
+    return "–" if v is None else f"{100 * v:.2f}%"
+
+
+def table3_markdown(rows: list[dict]) -> str:
+    """R@1 / R@3 per scenario, the layout of the paper's Table III (rows without depth first)."""
+    head = ("| | Explicit Instruction<br>Object Grasping | | Implicit Instruction<br>Object Grasping | | "
+            "Explicit Instruction<br>Part Grasping | | Implicit Instruction<br>Part Grasping | |\n"
+            "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n"
+            "| **Models** | R@1 | R@3 | R@1 | R@3 | R@1 | R@3 | R@1 | R@3 |\n")
+    order = sorted(rows, key=lambda r: bool(r.get("depth")))
+    lines = []
+    for r in order:
+        cells = []
+        for s in SCENARIOS:
+            cells += [_pct(r["scenarios"][s]["r1"]), _pct(r["scenarios"][s]["r3"])]
+        lines.append(f"| {r['label']} | " + " | ".join(cells) + " |")
+    counts = ", ".join(f"{s}: {order[0]['scenarios'][s]['n']}" for s in SCENARIOS) if order else ""
+    return ("Grasp prediction accuracy (rectangle metric: IoU > 25 % and angle difference < 30°).\n\n" + head
+            + "\n".join(lines) + f"\n\nTest samples per scenario: {counts}.\n")
+
+
+def table2_markdown(rows: list[dict]) -> str:
+    """Text-generation accuracy per scenario, the layout of the paper's Table II (one block per model)."""
+    parts = ["Text generation accuracy ([SPT]-wrapped target name equals the ground truth).\n"]
+    for r in rows:
+        t = r.get("text_accuracy")
+        if not t:
+            continue
+        parts.append(f"**{r['label']}**\n\n| | Explicit Instruction | Implicit Instruction |\n| --- | ---: | ---: |\n"
+                     f"| Object Grasping | {_pct(t['object/explicit'])} | {_pct(t['object/implicit'])} |\n"
+                     f"| Part Grasping | {_pct(t['part/explicit'])} | {_pct(t['part/implicit'])} |\n")
+    return "\n".join(parts)
+
+
+# ---------------------------------------------------------------------------------------------------
+# evaluation
+
+
+def _rescale(rects: np.ndarray, factor: float) -> np.ndarray:
+    out = np.array(rects, dtype=np.float32).reshape(-1, 7)
+    out[:, :5] *= factor
+    return out
+
+
+def _to_numpy_image(rgb) -> np.ndarray:
+    return rgb.detach().cpu().numpy().transpose(1, 2, 0)
+
+
+def _overlay_quota(num: int) -> dict[str, int]:
+    base, extra = divmod(num, len(SCENARIOS))
+    return {s: base + (i < extra) for i, s in enumerate(SCENARIOS)}
+
+
+def _iter_batches(cfg: EvalConfig, image_size: int, batch_size: int):
+    from rgtools.train import collate_fn, open_dataset
+
+    torch = require("torch")
+    ds = open_dataset(cfg.data, split=cfg.split, image_size=image_size, scenarios=cfg.scenarios)
+    loader = torch.utils.data.DataLoader(ds, batch_size=batch_size, collate_fn=collate_fn(),
+                                         num_workers=cfg.num_workers)
+    total = ds.count() if hasattr(ds, "count") else None
+    return loader, total
+
+
+def evaluate_checkpoint(ckpt: str, cfg: EvalConfig, out: Path, *, batches_for=None) -> dict:
+    """R@k (and text accuracy) of one trained model; writes its predictions JSONL and overlays."""
+    from rgtools.train import load_model, pick_device, to_device
+
+    device = pick_device(cfg.device)
+    model, doc = load_model(ckpt, device)
+    mcfg = model.cfg
+    size = mcfg.image_size
+    min_distance = cfg.min_distance or max(2, round(20 * size / 224))
+    label = mcfg.label
+    if cfg.constrain_names and hasattr(getattr(model, "reasoner", None), "_best_candidates"):
+        model.candidates = catalog_names(cfg.data)
+        label += " (names constrained)"
+    if batches_for is None:
+        batches, total = _iter_batches(cfg, size, cfg.batch_size)
+    else:
+        batches, total = batches_for(size), None
+    tally = Tally()
+    quota = _overlay_quota(cfg.num_overlays)
+    overlays: list[Path] = []
+    lines: list[str] = []
+    seconds = 0.0
+    done = 0
+    with progress.bar(total or 0, f"eval {label}", unit="sample") as pbar:
+        for batch in batches:
+            t0 = time.perf_counter()
+            inf = model.infer(to_device(batch, device))
+            maps = inf.maps.numpy()
+            results = []
+            for i in range(len(maps)):
+                pred = maps_to_rects(*maps[i], k=max(KS), min_distance=min_distance, threshold=cfg.peak_threshold,
+                                     height_ratio=cfg.height_ratio)
+                gt = np.asarray(batch["rects"][i], dtype=np.float32)
+                hits = recall_at_k(pred, gt, iou_threshold=cfg.iou_threshold,
+                                   angle_threshold_deg=cfg.angle_threshold_deg)
+                text_ok = None
+                if inf.texts is not None:
+                    text_ok = bool(inf.text_ok[i]) and canonical_name(inf.texts[i]) == canonical_name(
+                        batch["target_name"][i])
+                tally.add(batch["scenario"][i], hits, text_ok)
+                results.append((pred, gt, hits, text_ok))
+            seconds += time.perf_counter() - t0
+            for i, (pred, gt, hits, _) in enumerate(results):
+                rec = {"key": batch["key"][i], "instruction_id": batch["instruction_id"][i],
+                       "image_size": size, "rects": np.round(pred, 3).tolist()}
+                if inf.texts is not None:
+                    rec["text"] = inf.texts[i]
+                if inf.boxes is not None:
+                    rec["bbox"] = np.round(inf.boxes[i].numpy(), 2).tolist()
+                lines.append(json.dumps(rec))
+                scen = batch["scenario"][i]
+                if quota.get(scen, 0) > 0:
+                    quota[scen] -= 1
+                    title = f"{scen}: {batch['instruction'][i]}"
+                    if inf.texts is not None:
+                        title += f" -> [SPT] {inf.texts[i]} [SPT]"
+                    title += f"  (R@1 {'yes' if hits[1] else 'no'}, R@3 {'yes' if hits[3] else 'no'})"
+                    name = f"{len(overlays):02d}_{slug(scen)}_{slug(str(batch['key'][i]))}.png"
+                    overlays.append(draw_overlay(_to_numpy_image(batch["rgb"][i]), pred, gt,
+                                                 out / "overlays" / slug(label) / name, title=title))
+            done += len(maps)
+            pbar.update(len(maps))
+            if cfg.max_samples and done >= cfg.max_samples:
+                break
+    if done == 0:
+        raise DataError(cfg.data, f"split {cfg.split!r} has no samples to evaluate")
+    pred_path = out / "predictions" / f"{slug(label)}.jsonl"
+    pred_path.parent.mkdir(parents=True, exist_ok=True)
+    write_text(pred_path, "\n".join(lines) + "\n")
+    scen, text = tally.summary()
+    return {"label": label, "source": str(ckpt), "model": mcfg.name, "depth": mcfg.use_depth,
+            "image_size": size, "scenarios": scen, "text_accuracy": text, "samples": done,
+            "seconds": seconds, "seconds_per_1000": 1000 * seconds / done, "predictions": str(pred_path),
+            "overlays": [str(p) for p in overlays], "min_distance": min_distance}
+
+
+def catalog_names(data: str) -> list[str]:
+    """Every target name of the export's catalog (objects and "object part"), for constrained decoding."""
+    from rgtools.catalog import bundled_catalog
+
+    manifest = Path(data) / "manifest.json"
+    try:
+        dataset = json.loads(manifest.read_text(encoding="utf-8"))["dataset"]
+    except (OSError, ValueError, KeyError) as exc:
+        raise DataError(manifest, f"cannot read the export's dataset name ({exc})") from exc
+    names = []
+    for obj in bundled_catalog(dataset):
+        names.append(obj.target_name(None))
+        names.extend(obj.target_name(p) for p in obj.parts)
+    return sorted(set(names))
+
+
+def read_predictions(path: str | Path) -> dict[tuple[str, str], dict]:
+    """Read a predictions JSONL file into {(key, instruction_id): record}; malformed lines raise DataError."""
+    records = {}
+    with open(path, encoding="utf-8") as f:
+        for n, line in enumerate(f, 1):
+            if not line.strip():
+                continue
+            try:
+                rec = json.loads(line)
+                rects = np.asarray(rec["rects"], dtype=np.float32).reshape(-1, 7) if rec["rects"] else \
+                    np.zeros((0, 7), np.float32)
+                records[(str(rec["key"]), str(rec["instruction_id"]))] = {**rec, "rects": rects}
+            except (ValueError, KeyError, TypeError) as exc:
+                raise DataError(path, f"line {n}: expected {{\"key\", \"instruction_id\", \"rects\": (K, 7)}}, "
+                                      f"got {line.strip()[:80]!r} ({exc})") from exc
+    return records
+
+
+def evaluate_predictions(path: str, cfg: EvalConfig, out: Path, *, batches_for=None) -> dict:
+    """R@k (and text accuracy when lines carry ``text``) of a predictions JSONL file."""
+    records = read_predictions(path)
+    size = cfg.image_size
+    if batches_for is None:
+        batches, total = _iter_batches(cfg, size, cfg.batch_size)
+    else:
+        batches, total = batches_for(size), None
+    tally = Tally()
+    missing = done = 0
+    has_text = any("text" in r for r in records.values())
+    quota = _overlay_quota(cfg.num_overlays)
+    overlays: list[Path] = []
+    label = Path(path).stem
+    t_start = time.perf_counter()
+    with progress.bar(total or 0, f"eval {label}", unit="sample") as pbar:
+        for batch in batches:
+            for i in range(len(batch["key"])):
+                rec = records.get((str(batch["key"][i]), str(batch["instruction_id"][i])))
+                gt = np.asarray(batch["rects"][i], dtype=np.float32)
+                if rec is None:
+                    missing += 1
+                    pred = np.zeros((0, 7), np.float32)
+                else:
+                    pred = _rescale(rec["rects"], size / float(rec.get("image_size") or size))
+                hits = recall_at_k(pred, gt, iou_threshold=cfg.iou_threshold,
+                                   angle_threshold_deg=cfg.angle_threshold_deg)
+                text_ok = None
+                if has_text:
+                    text_ok = rec is not None and canonical_name(rec.get("text", "")) == canonical_name(
+                        batch["target_name"][i])
+                scen = batch["scenario"][i]
+                tally.add(scen, hits, text_ok)
+                if quota.get(scen, 0) > 0:
+                    quota[scen] -= 1
+                    name = f"{len(overlays):02d}_{slug(scen)}_{slug(str(batch['key'][i]))}.png"
+                    overlays.append(draw_overlay(_to_numpy_image(batch["rgb"][i]), pred, gt,
+                                                 out / "overlays" / slug(label) / name,
+                                                 title=f"{scen}: {batch['instruction'][i]}"))
+                done += 1
+            pbar.update(len(batch["key"]))
+            if cfg.max_samples and done >= cfg.max_samples:
+                break
+    if missing:
+        log.warning("%s: %d of %d samples have no prediction (counted as misses)", path, missing, done)
+    seconds = time.perf_counter() - t_start
+    scen, text = tally.summary()
+    return {"label": label, "source": str(path), "model": "predictions", "depth": False, "image_size": size,
+            "scenarios": scen, "text_accuracy": text, "samples": done, "missing": missing, "seconds": seconds,
+            "seconds_per_1000": 1000 * seconds / max(done, 1), "overlays": [str(p) for p in overlays]}
+
+
+def evaluate(cfg: EvalConfig, *, batches_for=None) -> EvalResult:
+    """Evaluate every checkpoint and predictions file of ``cfg``; write metrics, tables and overlays.
+
+    ``batches_for(image_size)`` may supply an iterable of collated batches instead of the shard
+    reader (tests).
+    """
+    cfg.validate()
+    out = Path(cfg.out)
+    out.mkdir(parents=True, exist_ok=True)
+    rows = []
+    for ckpt in cfg.ckpts:
+        rows.append(evaluate_checkpoint(ckpt, cfg, out, batches_for=batches_for))
+        log.info("%s: R@1 %.3f, R@3 %.3f", rows[-1]["label"], rows[-1]["scenarios"]["all"]["r1"] or 0,
+                 rows[-1]["scenarios"]["all"]["r3"] or 0)
+    for path in cfg.predictions:
+        rows.append(evaluate_predictions(path, cfg, out, batches_for=batches_for))
+    metrics = {"settings": asdict(cfg), "metric": {
+        "iou": "exact polygon IoU of the rotated rectangles (rgtools.grasps.rect_iou)",
+        "iou_threshold": cfg.iou_threshold, "angle_threshold_deg": cfg.angle_threshold_deg,
+        "angle": "pi-periodic difference of atan2(open - center)"}, "rows": rows}
+    write_json(out / "metrics.json", metrics)
+    table = out / "table3.md"
+    write_text(table, table3_markdown(rows))
+    text_md = None
+    if any(r.get("text_accuracy") for r in rows):
+        text_md = out / "table2.md"
+        write_text(text_md, table2_markdown(rows))
+    overlays = [Path(p) for r in rows for p in r.get("overlays", [])]
+    return EvalResult(metrics=metrics, out_dir=out, metrics_json=out / "metrics.json", table_md=table,
+                      text_md=text_md, overlays=overlays)

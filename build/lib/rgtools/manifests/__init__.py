@@ -1,0 +1,1 @@
+"""Bundled manifests (catalogs, lexicons, instruction files), installed as ``rgtools.manifests``."""

@@ -1,0 +1,156 @@
+"""GR-ConvNet (``grconvnet3`` of skumra/robotic-grasping) with an optional fused target feature.
+
+Layers (C = ``channels``, input S×S, S divisible by 4)::
+
+    conv1  Conv 9×9 s1 (in → C) + BN + ReLU         C  × S   × S
+    conv2  Conv 4×4 s2 (C → 2C) + BN + ReLU         2C × S/2 × S/2
+    conv3  Conv 4×4 s2 (2C → 4C) + BN + ReLU        4C × S/4 × S/4
+    res1..res5  ResidualBlock(4C)                   4C × S/4 × S/4
+    [fusion: f (B, D) tiled to D × S/4 × S/4 and concatenated → (4C + D) channels]
+    conv4  ConvT 4×4 s2 p1 op1 (4C + D → 2C) + BN + ReLU
+    conv5  ConvT 4×4 s2 p2 op1 (2C → C) + BN + ReLU
+    conv6  ConvT 9×9 s1 p4 (C → C)
+    heads  4 × [Dropout →] Conv 2×2 (C → 1): quality, cos 2θ, sin 2θ, width  → 4 × S × S
+
+The fusion follows the reasoning-grasping paper: the target feature is concatenated with the visual
+features after the three convolutional and five residual layers, and the concatenation is upsampled by
+the transposed convolutions. The image features are **not** detached, so the grasp loss trains the
+encoder too (LGD's ``.detach()`` is a bug we do not copy).
+"""
+
+from __future__ import annotations
+
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+
+class ResidualBlock(nn.Module):
+    """Conv3×3 → BN → ReLU → Conv3×3 → BN, plus the input (no ReLU after the add)."""
+
+    def __init__(self, channels: int):
+        super().__init__()
+        self.conv1 = nn.Conv2d(channels, channels, 3, padding=1)
+        self.bn1 = nn.BatchNorm2d(channels)
+        self.conv2 = nn.Conv2d(channels, channels, 3, padding=1)
+        self.bn2 = nn.BatchNorm2d(channels)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        y = F.relu(self.bn1(self.conv1(x)))
+        return self.bn2(self.conv2(y)) + x
+
+
+class GRConvNet(nn.Module):
+    """GR-ConvNet with ``cond_dim`` extra channels fused after the residual layers.
+
+    Parameters
+    ----------
+    in_channels : int
+        1 (depth), 3 (RGB) or 4 (depth first, then R, G, B).
+    channels : int
+        C, the channel width (GR-ConvNet default 32).
+    dropout : float
+        Dropout probability before each head (0 disables).
+    cond_dim : int
+        D, the size of the fused target feature (0: no language).
+    """
+
+    def __init__(self, in_channels: int = 3, channels: int = 32, dropout: float = 0.0, cond_dim: int = 0):
+        super().__init__()
+        c = channels
+        self.cond_dim = cond_dim
+        self.conv1 = nn.Sequential(nn.Conv2d(in_channels, c, 9, padding=4), nn.BatchNorm2d(c), nn.ReLU())
+        self.conv2 = nn.Sequential(nn.Conv2d(c, 2 * c, 4, stride=2, padding=1), nn.BatchNorm2d(2 * c), nn.ReLU())
+        self.conv3 = nn.Sequential(nn.Conv2d(2 * c, 4 * c, 4, stride=2, padding=1), nn.BatchNorm2d(4 * c),
+                                   nn.ReLU())
+        self.res = nn.Sequential(*[ResidualBlock(4 * c) for _ in range(5)])
+        self.conv4 = nn.Sequential(
+            nn.ConvTranspose2d(4 * c + cond_dim, 2 * c, 4, stride=2, padding=1, output_padding=1),
+            nn.BatchNorm2d(2 * c), nn.ReLU())
+        self.conv5 = nn.Sequential(
+            nn.ConvTranspose2d(2 * c, c, 4, stride=2, padding=2, output_padding=1), nn.BatchNorm2d(c), nn.ReLU())
+        self.conv6 = nn.ConvTranspose2d(c, c, 9, stride=1, padding=4)
+        self.dropout = nn.Dropout(dropout) if dropout > 0 else nn.Identity()
+        self.heads = nn.ModuleList([nn.Conv2d(c, 1, 2) for _ in range(4)])
+        for m in self.modules():
+            if isinstance(m, nn.Conv2d | nn.ConvTranspose2d):
+                nn.init.xavier_uniform_(m.weight, gain=1)
+
+    def encode(self, x: torch.Tensor) -> torch.Tensor:
+        """(B, in, S, S) → visual features after res5, (B, 4C, S/4, S/4)."""
+        return self.res(self.conv3(self.conv2(self.conv1(x))))
+
+    def decode(self, features: torch.Tensor, cond: torch.Tensor | None = None) -> torch.Tensor:
+        """Fuse ``cond`` (B, D) by tiling + concatenation, upsample to the four maps (B, 4, S, S)."""
+        if self.cond_dim:
+            if cond is None or cond.shape != (features.shape[0], self.cond_dim):
+                got = None if cond is None else tuple(cond.shape)
+                raise ValueError(f"expected a target feature of shape ({features.shape[0]}, {self.cond_dim}), "
+                                 f"got {got}")
+            tiled = cond[:, :, None, None].expand(-1, -1, features.shape[2], features.shape[3])
+            features = torch.cat([features, tiled.to(features.dtype)], dim=1)
+        x = self.dropout(self.conv6(self.conv5(self.conv4(features))))
+        return torch.cat([head(x) for head in self.heads], dim=1)
+
+    def forward(self, x: torch.Tensor, cond: torch.Tensor | None = None) -> torch.Tensor:
+        return self.decode(self.encode(x), cond)
+
+
+def grasp_loss(pred: torch.Tensor, target: torch.Tensor, quality_weight: float = 1.0
+               ) -> tuple[torch.Tensor, dict[str, float]]:
+    """GR-ConvNet's loss: the sum of the smooth-L1 losses of the four maps (each a mean over pixels).
+
+    Parameters
+    ----------
+    pred, target : (B, 4, S, S) float
+        quality, cos 2θ, sin 2θ, width.
+    quality_weight : float
+        Weight of the grasp pixels (target quality > 0) against the background in each map's mean;
+        1 is GR-ConvNet's plain mean. Grasp pixels are well under 1 % of a cluttered crop, so a plain mean
+        is minimised early by predicting 0 everywhere; a weight > 1 shortens that phase.
+
+    Returns
+    -------
+    loss : () tensor
+    parts : dict
+        ``quality``, ``cos``, ``sin``, ``width`` loss values (floats, for logging).
+    """
+    names = ("quality", "cos", "sin", "width")
+    if quality_weight == 1.0:
+        losses = [F.smooth_l1_loss(pred[:, i], target[:, i]) for i in range(4)]
+    else:
+        weights = 1.0 + (quality_weight - 1.0) * (target[:, 0] > 0).to(pred.dtype)
+        losses = [(weights * F.smooth_l1_loss(pred[:, i], target[:, i], reduction="none")).sum() / weights.sum()
+                  for i in range(4)]
+    return sum(losses), {n: float(v.detach()) for n, v in zip(names, losses, strict=True)}
+
+
+def prepare_input(rgb: torch.Tensor | None, depth: torch.Tensor | None) -> torch.Tensor:
+    """Normalise and stack the network input (depth first, then R, G, B, as GR-ConvNet).
+
+    Parameters
+    ----------
+    rgb : (B, 3, S, S) float in [0, 1], or None
+        Centred by subtracting the per-image mean over all channels.
+    depth : (B, 1, S, S) float metres (0 = invalid), or None
+        Invalid pixels are set to the image's mean valid depth, then the mean is subtracted and the
+        result clipped to [-1, 1].
+
+    Returns
+    -------
+    x : (B, 1|3|4, S, S) float32
+    """
+    parts = []
+    if depth is not None:
+        depth = depth.float()
+        valid = depth > 0
+        count = valid.sum(dim=(1, 2, 3), keepdim=True).clamp(min=1)
+        mean = (depth * valid).sum(dim=(1, 2, 3), keepdim=True) / count
+        filled = torch.where(valid, depth, mean)
+        parts.append((filled - mean).clamp(-1.0, 1.0))
+    if rgb is not None:
+        rgb = rgb.float()
+        parts.append(rgb - rgb.mean(dim=(1, 2, 3), keepdim=True))
+    if not parts:
+        raise ValueError("prepare_input needs rgb, depth or both")
+    return torch.cat(parts, dim=1)

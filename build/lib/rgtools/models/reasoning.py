@@ -1,0 +1,220 @@
+"""Reasoning backends: generate ``[SPT] target name [SPT]`` and return the averaged target-name states.
+
+Both backends follow the reasoning-grasping paper: the answer wraps the grasp target's name in two
+``[SPT]`` tokens; the last-layer states of the tokens *between* them are averaged (``h_avg``) and passed
+to the projection network. Index rule (documented choice): the state at the position of each name token
+in the input sequence (HF convention: hidden states align with ``input_ids``), i.e. the state after the
+model has read that token. A sample whose answer has no ``[SPT] … [SPT]`` pair (possible only when
+generating) falls back to the mean over all generated positions.
+
+* :class:`OfflineReasoner` trains on CPU with no download: the frozen bundled all-MiniLM-L6-v2 encodes the
+  instruction (sentence embedding, cached), and a small GRU decoder generates the answer over MiniLM's
+  WordPiece vocabulary plus ``[SPT]`` (input and output embeddings tied). It reads the instruction only,
+  not the image.
+* :class:`rgtools.models.llava.LlavaReasoner`: the paper's LLaVA + LoRA (local weights).
+"""
+
+from __future__ import annotations
+
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+from rgtools.models.text import MiniLMEncoder
+
+SPT = "[SPT]"
+
+
+def answer_text(target_name: str) -> str:
+    """The answer a reasoning backend is trained to generate."""
+    return f"{SPT} {target_name} {SPT}"
+
+
+def name_mask(ids: torch.Tensor, spt_id: int) -> tuple[torch.Tensor, torch.Tensor]:
+    """Positions strictly between the first two ``spt_id`` tokens of each row.
+
+    Parameters
+    ----------
+    ids : (B, T) int64
+    spt_id : int
+
+    Returns
+    -------
+    mask : (B, T) bool
+        True at target-name positions.
+    ok : (B,) bool
+        The row has two ``[SPT]`` tokens with at least one token between them.
+    """
+    is_spt = ids == spt_id
+    count = torch.cumsum(is_spt.long(), dim=1)
+    mask = (count == 1) & ~is_spt
+    ok = (is_spt.sum(1) >= 2) & mask.any(1)
+    # Tokens after a lone [SPT] (no closing one) are not a name.
+    mask &= ok[:, None]
+    return mask, ok
+
+
+def masked_mean(states: torch.Tensor, mask: torch.Tensor, fallback: torch.Tensor) -> torch.Tensor:
+    """Mean of ``states`` (B, T, H) over ``mask`` (B, T); rows with an empty mask use ``fallback`` (B, T)."""
+    use = torch.where(mask.any(1, keepdim=True), mask, fallback)
+    weights = use.to(states.dtype).unsqueeze(-1)
+    return (states * weights).sum(1) / weights.sum(1).clamp(min=1.0)
+
+
+class OfflineReasoner(nn.Module):
+    """MiniLM instruction encoder (frozen) + GRU answer decoder (trainable).
+
+    Parameters
+    ----------
+    hidden : int
+        H, the decoder's hidden size (also the size of ``h_avg``).
+    layers : int
+        GRU layers.
+    max_answer_tokens : int
+        Longest generated answer.
+    """
+
+    frozen_prefixes = ("encoder.",)
+
+    def __init__(self, hidden: int = 256, layers: int = 1, max_answer_tokens: int = 16):
+        super().__init__()
+        self.encoder = MiniLMEncoder()
+        tok = self.encoder.tokenizer
+        tok.add_special_tokens({"additional_special_tokens": [SPT]})
+        ids = tok(SPT, add_special_tokens=False)["input_ids"]
+        if len(ids) != 1:
+            raise RuntimeError(f"{SPT} must encode to one token id, got {ids}")
+        self.tokenizer = tok
+        self.spt_id = ids[0]
+        self.bos_id, self.eos_id, self.pad_id = tok.cls_token_id, tok.sep_token_id, tok.pad_token_id
+        self.hidden_dim = hidden
+        self.layers = layers
+        self.max_answer_tokens = max_answer_tokens
+        vocab = len(tok)
+        self.embed = nn.Embedding(vocab, hidden)
+        self.init = nn.Linear(MiniLMEncoder.dim, hidden * layers)
+        self.cond = nn.Linear(MiniLMEncoder.dim, hidden)
+        self.gru = nn.GRU(2 * hidden, hidden, num_layers=layers, batch_first=True)
+        self.out_bias = nn.Parameter(torch.zeros(vocab))
+        nn.init.normal_(self.embed.weight, std=hidden ** -0.5)
+
+    # -- pieces -------------------------------------------------------------------------------
+    def _context(self, instructions: list[str]) -> tuple[torch.Tensor, torch.Tensor]:
+        sent = self.encoder(instructions).to(self.embed.weight.device)
+        h0 = torch.tanh(self.init(sent)).view(-1, self.layers, self.hidden_dim).transpose(0, 1).contiguous()
+        return h0, self.cond(sent)
+
+    def _run(self, ids: torch.Tensor, h0: torch.Tensor, cond: torch.Tensor, state=None):
+        x = self.embed(ids)
+        x = torch.cat([x, cond[:, None, :].expand(-1, x.shape[1], -1)], dim=-1)
+        states, last = self.gru(x, h0 if state is None else state)
+        logits = states @ self.embed.weight.T + self.out_bias
+        return states, logits, last
+
+    def encode_answers(self, target_names: list[str]) -> torch.Tensor:
+        """(B, T) int64: ``[BOS] [SPT] name [SPT] [EOS]`` padded with ``[PAD]``."""
+        rows = [[self.bos_id, *self.tokenizer(answer_text(n), add_special_tokens=False)["input_ids"],
+                 self.eos_id][: self.max_answer_tokens + 1] for n in target_names]
+        width = max(len(r) for r in rows)
+        ids = torch.full((len(rows), width), self.pad_id, dtype=torch.long)
+        for i, r in enumerate(rows):
+            ids[i, : len(r)] = torch.tensor(r)
+        return ids.to(self.embed.weight.device)
+
+    # -- API shared with the LLaVA backend ---------------------------------------------------------
+    def teacher_forced(self, batch: dict) -> tuple[torch.Tensor, torch.Tensor]:
+        """Text loss (autoregressive CE on the answer) and ``h_avg`` (B, H) from the ground-truth answer."""
+        seq = self.encode_answers(list(batch["target_name"]))
+        h0, cond = self._context(list(batch["instruction"]))
+        inputs, labels = seq[:, :-1], seq[:, 1:].clone()
+        labels[labels == self.pad_id] = -100
+        states, logits, _ = self._run(inputs, h0, cond)
+        loss = F.cross_entropy(logits.reshape(-1, logits.shape[-1]), labels.reshape(-1), ignore_index=-100)
+        mask, _ = name_mask(inputs, self.spt_id)
+        return loss, masked_mean(states, mask, inputs != self.pad_id)
+
+    @torch.no_grad()
+    def _greedy(self, h0: torch.Tensor, cond: torch.Tensor) -> torch.Tensor:
+        b = h0.shape[1]
+        token = torch.full((b, 1), self.bos_id, dtype=torch.long, device=h0.device)
+        out, state = [token], None
+        done = torch.zeros(b, dtype=torch.bool, device=h0.device)
+        for _ in range(self.max_answer_tokens):
+            _, logits, state = self._run(token, h0, cond, state)
+            token = logits[:, -1].argmax(-1, keepdim=True)
+            token[done] = self.pad_id
+            out.append(token)
+            done |= token[:, 0] == self.eos_id
+            if bool(done.all()):
+                break
+        return torch.cat(out, dim=1)
+
+    @torch.no_grad()
+    def _best_candidates(self, h0: torch.Tensor, cond: torch.Tensor, candidates: list[str]) -> torch.Tensor:
+        """The most likely answer among ``candidates`` for each sample (exact sequence log-probability)."""
+        b, n = h0.shape[1], len(candidates)
+        cands = self.encode_answers(candidates)  # (N, T)
+        inputs, labels = cands[:, :-1], cands[:, 1:]
+        scores = torch.empty(b, n, device=h0.device)
+        for i in range(b):  # one sample against all candidates at a time
+            h = h0[:, i:i + 1].expand(-1, n, -1).contiguous()
+            _, logits, _ = self._run(inputs, h, cond[i:i + 1].expand(n, -1))
+            logp = logits.log_softmax(-1).gather(-1, labels.unsqueeze(-1)).squeeze(-1)
+            scores[i] = (logp * (labels != self.pad_id)).sum(1)
+        return cands[scores.argmax(1)]
+
+    def generate(self, batch: dict, candidates: list[str] | None = None) -> tuple[list[str], torch.Tensor, list[bool]]:
+        """Greedy answers, or with ``candidates`` (e.g. the catalog's target names) the most likely of those
+        answers; returns the decoded target names, ``h_avg`` (B, H) and whether each answer had an
+        ``[SPT] … [SPT]`` pair."""
+        h0, cond = self._context(list(batch["instruction"]))
+        seq = self._greedy(h0, cond) if not candidates else self._best_candidates(h0, cond, list(candidates))
+        states, _, _ = self._run(seq, h0, cond)
+        mask, ok = name_mask(seq, self.spt_id)
+        valid = (seq != self.pad_id) & (seq != self.bos_id)
+        names = [self.tokenizer.decode(seq[i][mask[i]].tolist()).strip() for i in range(len(seq))]
+        return names, masked_mean(states, mask, valid), ok.tolist()
+
+    def warm_up(self, pairs: list[tuple[str, str]], steps: int, *, lr: float = 2e-3, batch_size: int = 32,
+                seed: int = 0) -> list[float]:
+        """Text-only pre-training on (instruction, target name) pairs; returns the per-step text losses.
+
+        The paper's reasoning module is a pre-trained LLaVA that already reads instructions; this backend's
+        decoder starts from random weights and otherwise learns to name targets only during the first
+        two epochs of the joint training. The warm-up needs no images (a step costs a fraction of a second
+        on a CPU), samples pairs uniformly, and uses its own Adam with a cosine-annealed learning rate.
+        """
+        if not pairs or steps <= 0:
+            return []
+        import math
+        import random
+
+        from rgtools import progress
+
+        rng = random.Random(seed)
+        params = [p for p in self.parameters() if p.requires_grad]
+        optimizer = torch.optim.Adam(params, lr=lr)
+        losses: list[float] = []
+        was_training = self.training
+        self.train()
+        for step in progress.track(range(steps), "reasoner warm-up", unit="step"):
+            for group in optimizer.param_groups:
+                group["lr"] = lr * 0.5 * (1.0 + math.cos(math.pi * step / steps))
+            chosen = [pairs[rng.randrange(len(pairs))] for _ in range(batch_size)]
+            loss, _ = self.teacher_forced({"instruction": [c[0] for c in chosen],
+                                           "target_name": [c[1] for c in chosen]})
+            optimizer.zero_grad(set_to_none=True)
+            loss.backward()
+            optimizer.step()
+            losses.append(float(loss.detach()))
+        self.train(was_training)
+        return losses
+
+    def name_ids(self, name: str) -> list[int]:
+        return self.tokenizer(name, add_special_tokens=False)["input_ids"]
+
+    def set_frozen(self, frozen: bool) -> None:
+        """Freeze (from the third epoch, with λt = 0) or unfreeze the trainable decoder."""
+        for name, p in self.named_parameters():
+            if not name.startswith(self.frozen_prefixes):
+                p.requires_grad_(not frozen)

@@ -1,0 +1,229 @@
+"""The four bundled models behind one interface, and :func:`build_model`.
+
+Every model takes a collated batch (``rgtools.data.collate``: ``rgb`` (B, 3, S, S), ``depth``
+(B, 1, S, S), ``maps`` (B, 4, S, S), ``instruction``, ``target_name``, ``bbox`` (B, 4), …) and offers
+
+* ``training_loss(batch, epoch)`` → (loss, {name: float}): λt·Ltext + λg·Lgrasp (+ the box loss of the
+  modular baseline);
+* ``infer(batch)`` → :class:`Inference`: the four predicted maps and, for reasoning models, the
+  generated target names;
+* ``persistent_state()`` / ``load_persistent_state()``: the weights a checkpoint stores (frozen
+  encoders loaded from their own source are left out).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import torch
+from torch import nn
+
+from rgtools.models.baselines import BoxGrounder, box_mask
+from rgtools.models.config import ModelConfig
+from rgtools.models.fusion import TargetProjection
+from rgtools.models.grconvnet import GRConvNet, grasp_loss, prepare_input
+from rgtools.models.text import build_text_encoder
+
+
+@dataclass
+class Inference:
+    """What a model predicts for a batch (tensors on the CPU)."""
+
+    maps: torch.Tensor
+    """(B, 4, S, S) float32 quality, cos 2θ, sin 2θ, width (masked to the box for the bbox baseline)."""
+    texts: list[str] | None = None
+    """Generated target names (reasoning models), else None."""
+    text_ok: list[bool] | None = None
+    """Whether each generated answer had an ``[SPT] … [SPT]`` pair."""
+    boxes: torch.Tensor | None = None
+    """(B, 4) predicted target boxes (x0, y0, x1, y1) in crop pixels (bbox baseline), else None."""
+
+
+class GraspModel(nn.Module):
+    """Base class: the GR-ConvNet grasp module and the input preparation."""
+
+    uses_text = False
+    frozen_prefixes: tuple[str, ...] = ()
+
+    def __init__(self, cfg: ModelConfig, cond_dim: int = 0):
+        super().__init__()
+        self.cfg = cfg
+        self.grasp = GRConvNet(cfg.in_channels, cfg.channels, cfg.dropout, cond_dim)
+
+    def grasp_input(self, batch: dict) -> torch.Tensor:
+        return prepare_input(batch["rgb"] if self.cfg.use_rgb else None,
+                             batch["depth"] if self.cfg.use_depth else None)
+
+    def target_feature(self, batch: dict, *, train: bool, epoch: int = 0):
+        """(f (B, D) or None, text loss or None, texts, text_ok)."""
+        return None, None, None, None
+
+    def training_loss(self, batch: dict, epoch: int = 0) -> tuple[torch.Tensor, dict[str, float]]:
+        f, text_loss, _, _ = self.target_feature(batch, train=True, epoch=epoch)
+        pred = self.grasp(self.grasp_input(batch), f)
+        loss, parts = grasp_loss(pred, batch["maps"].float(), self.cfg.quality_weight)
+        parts["grasp"] = float(loss.detach())
+        if text_loss is not None:
+            parts["text"] = float(text_loss.detach())
+            if self.lambda_text(epoch) > 0:
+                loss = loss + self.lambda_text(epoch) * text_loss
+        return loss, parts
+
+    def lambda_text(self, epoch: int) -> float:
+        return 0.0
+
+    def forward(self, batch: dict, epoch: int = 0) -> tuple[torch.Tensor, dict[str, float]]:
+        """The training loss (so that DDP wraps it)."""
+        return self.training_loss(batch, epoch)
+
+    @torch.no_grad()
+    def infer(self, batch: dict) -> Inference:
+        f, _, texts, ok = self.target_feature(batch, train=False)
+        maps = self.grasp(self.grasp_input(batch), f)
+        return Inference(maps=maps.float().cpu(), texts=texts, text_ok=ok)
+
+    def on_epoch_start(self, epoch: int) -> None:
+        """Hook for epoch-dependent schedules (the reasoning model freezes its backend)."""
+
+    def persistent_state(self) -> dict[str, torch.Tensor]:
+        return {k: v for k, v in self.state_dict().items() if not k.startswith(self.frozen_prefixes)}
+
+    def load_persistent_state(self, state: dict[str, torch.Tensor]) -> None:
+        missing, unexpected = self.load_state_dict(state, strict=False)
+        missing = [k for k in missing if not k.startswith(self.frozen_prefixes)]
+        if missing or unexpected:
+            raise KeyError(f"checkpoint does not match the model: missing {missing[:5]}, unexpected "
+                           f"{list(unexpected)[:5]}")
+
+
+class PlainGRConvNet(GraspModel):
+    """``grconvnet``: no language (the ablation)."""
+
+
+class TextGRConvNet(GraspModel):
+    """``text-grconvnet``: frozen sentence encoder (MiniLM or CLIP) → projection → fused f."""
+
+    uses_text = True
+    frozen_prefixes = ("text_encoder.",)
+
+    def __init__(self, cfg: ModelConfig):
+        super().__init__(cfg, cond_dim=cfg.feature_dim)
+        self.text_encoder = build_text_encoder(cfg.text_encoder, clip_weights=cfg.clip_weights,
+                                               clip_arch=cfg.clip_arch)
+        self.project = TargetProjection(self.text_encoder.dim, cfg.feature_dim, hidden=256)
+
+    def target_feature(self, batch: dict, *, train: bool, epoch: int = 0):
+        emb = self.text_encoder(list(batch["instruction"])).to(self.project.net[0].weight.device)
+        return self.project(emb), None, None, None
+
+
+class ReasoningGRConvNet(GraspModel):
+    """``reasoning-grconvnet``: a reasoning backend generates ``[SPT] name [SPT]``; the averaged states of
+    the name tokens → projection → fused f. λt = 1 for the first two epochs, then λt = 0 and the backend
+    (LoRA or the offline decoder) is frozen."""
+
+    uses_text = True
+    freeze_epoch = 2  # 0-based: "from the third epoch"
+
+    def __init__(self, cfg: ModelConfig, backend: nn.Module | None = None):
+        super().__init__(cfg, cond_dim=cfg.feature_dim)
+        if backend is None:
+            if cfg.backend == "llava":
+                from rgtools.models.llava import LlavaReasoner
+
+                backend = LlavaReasoner.from_pretrained(cfg.llava_path, cfg)
+            else:
+                from rgtools.models.reasoning import OfflineReasoner
+
+                backend = OfflineReasoner(cfg.decoder_hidden, cfg.decoder_layers, cfg.max_answer_tokens)
+        self.reasoner = backend
+        self.frozen_prefixes = tuple("reasoner." + p for p in backend.frozen_prefixes)
+        self.project = TargetProjection(backend.hidden_dim, cfg.feature_dim)
+        #: Target names generation is constrained to (offline backend; None: free greedy decoding).
+        self.candidates: list[str] | None = None
+
+    def warm_up_text(self, pairs: list[tuple[str, str]], steps: int, *, lr: float, seed: int = 0) -> list[float]:
+        """Text-only warm-up of a backend that needs one (the offline decoder); a no-op for LLaVA."""
+        warm_up = getattr(self.reasoner, "warm_up", None)
+        return warm_up(pairs, steps, lr=lr, seed=seed) if warm_up is not None else []
+
+    def lambda_text(self, epoch: int) -> float:
+        return 1.0 if epoch < self.freeze_epoch else 0.0
+
+    def on_epoch_start(self, epoch: int) -> None:
+        self.reasoner.set_frozen(epoch >= self.freeze_epoch)
+
+    def target_feature(self, batch: dict, *, train: bool, epoch: int = 0):
+        if train:
+            if epoch >= self.freeze_epoch:
+                with torch.no_grad():
+                    text_loss, h = self.reasoner.teacher_forced(batch)
+            else:
+                text_loss, h = self.reasoner.teacher_forced(batch)
+            return self.project(h.float()), text_loss, None, None
+        names, h, ok = self.reasoner.generate(batch, self.candidates) if self.candidates else \
+            self.reasoner.generate(batch)
+        return self.project(h.float()), None, names, ok
+
+    def persistent_state(self) -> dict[str, torch.Tensor]:
+        keep = getattr(self.reasoner, "persistent_key", None)
+        state = self.state_dict()
+        if keep is None:
+            return super().persistent_state()
+        return {k: v for k, v in state.items()
+                if not k.startswith("reasoner.") or keep(k[len("reasoner."):])}
+
+    def load_persistent_state(self, state: dict[str, torch.Tensor]) -> None:
+        keep = getattr(self.reasoner, "persistent_key", None)
+        if keep is None:
+            return super().load_persistent_state(state)
+        missing, unexpected = self.load_state_dict(state, strict=False)
+        missing = [k for k in missing if not k.startswith("reasoner.") or keep(k[len("reasoner."):])]
+        if missing or unexpected:
+            raise KeyError(f"checkpoint does not match the model: missing {missing[:5]}, unexpected "
+                           f"{list(unexpected)[:5]}")
+
+
+class BoxGRConvNet(GraspModel):
+    """``vlm-bbox-grconvnet``: box grounder → language-free GR-ConvNet predicts inside the box."""
+
+    uses_text = True
+    frozen_prefixes = ("text_encoder.",)
+
+    def __init__(self, cfg: ModelConfig):
+        super().__init__(cfg)
+        self.text_encoder = build_text_encoder(cfg.text_encoder, clip_weights=cfg.clip_weights,
+                                               clip_arch=cfg.clip_arch)
+        self.grounder = BoxGrounder(self.text_encoder.dim, cfg.image_size, cfg.box_cells)
+
+    def _text(self, batch: dict) -> torch.Tensor:
+        return self.text_encoder(list(batch["instruction"])).to(self.grounder.text[0].weight.device)
+
+    def training_loss(self, batch: dict, epoch: int = 0) -> tuple[torch.Tensor, dict[str, float]]:
+        loss, parts = super().training_loss(batch, epoch)
+        box = self.grounder.loss(batch["rgb"].float(), self._text(batch), batch["bbox"].float())
+        parts["box"] = float(box.detach())
+        return loss + box, parts
+
+    @torch.no_grad()
+    def infer(self, batch: dict) -> Inference:
+        boxes = self.grounder.predict(batch["rgb"].float(), self._text(batch))
+        maps = self.grasp(self.grasp_input(batch))
+        inside = box_mask(boxes, maps.shape[-1])
+        q = maps[:, 0]
+        floor = q.amin(dim=(1, 2), keepdim=True) - 1.0
+        maps = maps.clone()
+        maps[:, 0] = torch.where(inside, q, floor)
+        return Inference(maps=maps.float().cpu(), boxes=boxes.cpu())
+
+
+def build_model(cfg: ModelConfig) -> GraspModel:
+    """The model named by ``cfg.name`` (validated first)."""
+    cfg.validate()
+    if cfg.name == "grconvnet":
+        return PlainGRConvNet(cfg)
+    if cfg.name == "text-grconvnet":
+        return TextGRConvNet(cfg)
+    if cfg.name == "reasoning-grconvnet":
+        return ReasoningGRConvNet(cfg)
+    return BoxGRConvNet(cfg)

@@ -1,0 +1,714 @@
+"""Pose projection: per frame, part masks, part rect grasps and part 6D grasps.
+
+For every scene / camera / frame of a root this stage writes ``<ws>/frames/scene_%04d/<cam>/%04d.npz``
+(:class:`FrameLabels`, read with :func:`load_frame_labels`; the format is documented in
+``docs/parts-pipeline.md``):
+
+1. **Object masks** come from the frame's label png (value = obj_id + 1), which stays the instance mask.
+2. **Part masks**: for each visible object with part labels, the rays of its label-png pixels are cast
+   against its part-labelled model in the frame's pose (Open3D ``RaycastingScene``, one per object, built
+   once and reused: the rays are moved into the model frame instead of moving the mesh). The part of a
+   pixel is the part of the face hit. Occlusion is resolved by the instance mask: only pixels where the
+   object is visible are cast, so an occluded part gets no pixels. Pixels whose ray misses the mesh
+   (silhouette rounding) fall back to the nearest labelled annotation point of the depth back-projection.
+3. **6D grasps**: the scene grasps of the frame (``rgtools.grasps``; friction threshold and the scene's
+   collision labels applied), each with the part that ``rgtools assign`` gave its label entry.
+4. **Rect grasps**: the 6D grasps projected with the frame's real camera matrix (graspnetAPI's key points
+   and approach filter); a rect belongs to the part whose mask holds its centre pixel, on the same object,
+   else to no part (0).
+5. **Filters**: a drop list of objects, a minimum object mask area and a minimum part mask area; the 6D
+   grasps kept per (object, part) are capped (a seeded random subset; the counts before the cap are stored).
+
+Frames already written with the same settings are skipped (resumable, atomic writes); a changed
+setting or changed part labels re-run them. Frames run in a process pool.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import logging
+from collections import OrderedDict
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from rgtools import fileio, graspnet, parts
+from rgtools.assign import labels_hash, load_assignment
+from rgtools.errors import ConfigError, DataError
+from rgtools.formats import (  # noqa: F401  (the format lives in rgtools.formats; these names stay importable here)
+    FRAME_FORMAT_VERSION,
+    FrameLabels,
+    frame_settings_hash,
+    load_frame_labels,
+    save_frame_labels,
+)
+from rgtools.graspnet import CAMERAS, read_grasp_label
+from rgtools.grasps import OBJECT_ID, grasps_to_rects, object_grasps
+from rgtools.jobs import run_jobs
+from rgtools.progress import bar
+from rgtools.workspace import Workspace
+
+log = logging.getLogger(__name__)
+
+#: Version of the per-frame npz format (bumped on incompatible changes).
+_MISS = np.iinfo(np.uint32).max
+
+
+# ----------------------------------------------------------------------------- part models and ray casting
+
+
+@dataclass
+class PartModel:
+    """One object's part-labelled model, in its model frame (metres).
+
+    Attributes
+    ----------
+    obj_id : int
+    parts : list of str
+        Part names (index k ↔ ``parts[k - 1]``).
+    vertices : (Nv, 3) float32 or None
+    faces : (F, 3) int or None
+        The model mesh (face order of ``nontextured.ply``), None for a point-cloud model.
+    face_labels : (F,) int16 or None
+        1-based part per face; None → the part of the nearest annotation point of the hit.
+    points : (N, 3) float32
+        Annotation points.
+    point_labels : (N,) int16
+        1-based part per annotation point (0 = unlabelled).
+    """
+
+    obj_id: int
+    parts: list[str]
+    vertices: np.ndarray | None
+    faces: np.ndarray | None
+    face_labels: np.ndarray | None
+    points: np.ndarray
+    point_labels: np.ndarray
+    _scene: Any = field(default=None, repr=False, compare=False)
+    _tree: Any = field(default=None, repr=False, compare=False)
+    _tree_labels: Any = field(default=None, repr=False, compare=False)
+
+    def raycasting_scene(self):
+        """The Open3D scene of the mesh (built on first use, not pickled)."""
+        if self._scene is None and self.faces is not None and len(self.faces):
+            import open3d as o3d
+
+            scene = o3d.t.geometry.RaycastingScene()
+            scene.add_triangles(o3d.core.Tensor(np.ascontiguousarray(self.vertices, np.float32)),
+                                o3d.core.Tensor(np.ascontiguousarray(self.faces, np.uint32)))
+            self._scene = scene
+        return self._scene
+
+    def nearest_labels(self, points: np.ndarray, max_distance: float) -> np.ndarray:
+        """(n,) int16 part of the nearest labelled annotation point within ``max_distance`` metres, else 0."""
+        if self._tree is None:
+            keep = self.point_labels > 0
+            self._tree_labels = np.concatenate([self.point_labels[keep].astype(np.int16), np.zeros(1, np.int16)])
+            self._tree = cKDTree(np.asarray(self.points, np.float64)[keep]) if keep.any() else False
+        if self._tree is False or len(points) == 0:
+            return np.zeros(len(points), np.int16)
+        _, idx = self._tree.query(points, k=1, distance_upper_bound=max_distance)
+        idx = np.minimum(idx, len(self._tree_labels) - 1)  # misses come back as n → the trailing 0
+        return self._tree_labels[idx]
+
+    def __getstate__(self):
+        state = self.__dict__.copy()
+        state.update(_scene=None, _tree=None, _tree_labels=None)
+        return state
+
+
+def pixel_rays(pixels_uv: np.ndarray, K: np.ndarray, pose: np.ndarray) -> np.ndarray:
+    """Rays through pixel centres, expressed in the model frame of an object.
+
+    Parameters
+    ----------
+    pixels_uv : (n, 2) float
+        Pixel coordinates (u = column, v = row); integer values are pixel centres (OpenCV).
+    K : (3, 3) float
+        Camera matrix.
+    pose : (4, 4) float
+        ``T_cam←obj``.
+
+    Returns
+    -------
+    rays : (n, 6) float32
+        Origin (3) and direction (3, not normalised) in the model frame, as Open3D expects.
+    """
+    pixels_uv = np.asarray(pixels_uv, np.float64)
+    K = np.asarray(K, np.float64)
+    dirs_cam = np.stack([(pixels_uv[:, 0] - K[0, 2]) / K[0, 0], (pixels_uv[:, 1] - K[1, 2]) / K[1, 1],
+                         np.ones(len(pixels_uv))], axis=1)
+    rot, t = np.asarray(pose, np.float64)[:3, :3], np.asarray(pose, np.float64)[:3, 3]
+    rays = np.empty((len(pixels_uv), 6), np.float32)
+    rays[:, :3] = -rot.T @ t
+    rays[:, 3:] = dirs_cam @ rot  # = (Rᵀ · d)ᵀ per row
+    return rays
+
+
+def object_pixel_parts(model: PartModel, pixels_uv: np.ndarray, K: np.ndarray, pose: np.ndarray,
+                       depth_m: np.ndarray | None = None, fallback_distance: float = 0.01) -> np.ndarray:
+    """Part index of the visible pixels of one object.
+
+    Parameters
+    ----------
+    model : PartModel
+    pixels_uv : (n, 2) int
+        Pixels (column, row) where the label png shows this object.
+    K : (3, 3) float
+    pose : (4, 4) float
+        ``T_cam←obj`` of the frame.
+    depth_m : (n,) float or None
+        Measured depth at those pixels, metres (0 = invalid), for rays that miss the mesh.
+    fallback_distance : float
+        Metres: the nearest annotation point must be this close for the depth fallback.
+
+    Returns
+    -------
+    parts : (n,) int16
+    """
+    n = len(pixels_uv)
+    parts = np.zeros(n, np.int16)
+    if n == 0:
+        return parts
+    rays = pixel_rays(pixels_uv, K, pose)
+    scene = model.raycasting_scene()
+    missed = np.ones(n, bool)
+    if scene is not None:
+        import open3d as o3d
+
+        hit = scene.cast_rays(o3d.core.Tensor(rays), nthreads=1)
+        prim = hit["primitive_ids"].numpy()
+        missed = prim == _MISS
+        hits = ~missed
+        if model.face_labels is not None:
+            parts[hits] = np.asarray(model.face_labels, np.int16)[prim[hits].astype(np.int64)]
+        else:
+            t_hit = hit["t_hit"].numpy()[hits, None]
+            points = rays[hits, :3] + t_hit * rays[hits, 3:]
+            parts[hits] = model.nearest_labels(points, fallback_distance)
+    if missed.any() and depth_m is not None:
+        z = np.asarray(depth_m, np.float64)[missed]
+        ok = z > 0
+        if ok.any():
+            # Rays have z = 1 in the camera frame, so the back-projected point is origin + z · direction.
+            r = rays[missed][ok].astype(np.float64)
+            points = r[:, :3] + z[ok, None] * r[:, 3:]
+            sub = np.zeros(int(missed.sum()), np.int16)
+            sub[ok] = model.nearest_labels(points, fallback_distance)
+            parts[missed] = sub
+    return parts
+
+
+def render_part_mask(label: np.ndarray, K: np.ndarray, obj_ids: Sequence[int], poses: np.ndarray,
+                     models: Mapping[int, PartModel], depth_mm: np.ndarray | None = None) -> np.ndarray:
+    """Part mask of a frame: the part of the visible object under each pixel.
+
+    Parameters
+    ----------
+    label : (H, W) int
+        The frame's label png (obj_id + 1, 0 = background): the instance mask that resolves occlusion.
+    K : (3, 3) float
+    obj_ids : (K,) int
+        Objects to render (others, and objects without a model in ``models``, stay 0).
+    poses : (K, 4, 4) float
+        ``T_cam←obj`` per object, parallel to ``obj_ids``.
+    models : mapping obj_id → PartModel
+    depth_mm : (H, W) uint16 or None
+        The frame's depth, used only for rays that miss the mesh.
+
+    Returns
+    -------
+    part_mask : (H, W) uint8
+    """
+    label = np.asarray(label)
+    part_mask = np.zeros(label.shape, np.uint8)
+    for obj_id, pose in zip(obj_ids, poses, strict=True):
+        model = models.get(int(obj_id))
+        if model is None:
+            continue
+        rows, cols = np.nonzero(label == int(obj_id) + 1)
+        depth_m = None if depth_mm is None else np.asarray(depth_mm)[rows, cols] / 1000.0
+        parts = object_pixel_parts(model, np.stack([cols, rows], axis=1), K, pose, depth_m)
+        part_mask[rows, cols] = parts.astype(np.uint8)
+    return part_mask
+
+
+def rect_parts_from_mask(rects: np.ndarray, label: np.ndarray, part_mask: np.ndarray) -> np.ndarray:
+    """Part of each rect: the part mask at its centre pixel if that pixel shows the rect's object.
+
+    Parameters
+    ----------
+    rects : (M, 7) float
+        Rect grasps (centre x, centre y, ..., obj_id).
+    label : (H, W) int
+        Label png (obj_id + 1).
+    part_mask : (H, W) uint8
+
+    Returns
+    -------
+    rect_parts : (M,) int16
+        0 where the centre is outside the image, on another object or on no part.
+    """
+    rects = np.asarray(rects)
+    h, w = part_mask.shape
+    cols = np.rint(rects[:, 0]).astype(np.int64)
+    rows = np.rint(rects[:, 1]).astype(np.int64)
+    inside = (cols >= 0) & (cols < w) & (rows >= 0) & (rows < h)
+    out = np.zeros(len(rects), np.int16)
+    r, c = rows[inside], cols[inside]
+    same_obj = np.asarray(label)[r, c].astype(np.int64) == np.rint(rects[inside, 6]).astype(np.int64) + 1
+    out[inside] = np.where(same_obj, part_mask[r, c], 0)
+    return out
+
+
+def rects_inside(rects: np.ndarray, shape: tuple[int, int]) -> np.ndarray:
+    """(M,) bool: the rect's centre pixel lies in an image of ``shape`` (H, W)."""
+    cols = np.rint(rects[:, 0])
+    rows = np.rint(rects[:, 1])
+    return (cols >= 0) & (cols < shape[1]) & (rows >= 0) & (rows < shape[0])
+
+
+def cap_per_group(groups: np.ndarray, cap: int, seed: int) -> np.ndarray:
+    """Indices of a seeded random subset of at most ``cap`` items per group, in input order.
+
+    Parameters
+    ----------
+    groups : (G,) int ≥ 0
+        Group key per item.
+    cap : int
+        Maximum items per group (≤ 0 keeps everything).
+    seed : int
+        Seed of the random choice (the same seed and input give the same subset).
+
+    Returns
+    -------
+    keep : (k,) int64
+    """
+    groups = np.asarray(groups, np.int64)
+    if cap <= 0 or len(groups) == 0:
+        return np.arange(len(groups))
+    g = groups - groups.min()
+    counts = np.bincount(g)
+    big = np.flatnonzero(counts > cap)
+    if len(big) == 0:
+        return np.arange(len(groups))
+    # Items sorted by group (a radix sort when the keys fit 16 bits), then `cap` random picks per big group.
+    order = np.argsort(g.astype(np.uint16) if counts.size <= 1 << 16 else g, kind="stable")
+    starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    rng = np.random.default_rng(seed)
+    keep = counts[g] <= cap
+    for b in big:  # a few (object, part) groups per frame
+        picks = rng.choice(counts[b], size=cap, replace=False)
+        keep[order[starts[b] + picks]] = True
+    return np.flatnonzero(keep)
+
+
+# ----------------------------------------------------------------------------- one frame, pure arrays
+
+
+@dataclass
+class ProjectFilters:
+    """Quality filters of the projection stage."""
+
+    drop_objects: tuple[int, ...] = ()
+    """Object ids removed from every frame (e.g. objects without semantic information)."""
+    min_mask_area: int = 100
+    """Pixels: an object with a smaller visible mask is removed from the frame."""
+    min_part_area: int = 20
+    """Pixels: a part with a smaller visible mask gets no pixels and no rects in the frame."""
+    max_grasps_per_part: int = 256
+    """6D grasps kept per (object, part) and frame (seeded random subset; ≤ 0 keeps all)."""
+    approach_thresh: float = 0.99
+    """6D → rect: keep grasps whose approach has camera-z component above this (graspnetAPI: 0.99)."""
+
+
+def project_frame(label: np.ndarray, K: np.ndarray, obj_ids: Sequence[int], poses: np.ndarray,
+                  models: Mapping[int, PartModel], grasps: np.ndarray, grasp_parts: np.ndarray,
+                  filters: ProjectFilters, depth_mm: np.ndarray | None = None, *, scene_id: int = 0,
+                  camera: str = "", ann_id: int = 0, seed: int = 0) -> FrameLabels:
+    """Project part labels into one frame.
+
+    Parameters
+    ----------
+    label : (H, W) int
+        Label png (obj_id + 1).
+    K : (3, 3) float
+        The frame's camera matrix.
+    obj_ids : (K,) int, poses : (K, 4, 4) float
+        Objects of the frame's annotation and their ``T_cam←obj``.
+    models : mapping obj_id → PartModel
+        Objects with usable part labels.
+    grasps : (G, 17) float
+        Scene grasps of the frame, camera frame (any objects; those not kept are removed).
+    grasp_parts : (G,) int
+        Part index of each grasp (from the assignment).
+    filters : ProjectFilters
+    depth_mm : (H, W) uint16 or None
+
+    Returns
+    -------
+    FrameLabels
+    """
+    label = np.asarray(label)
+    obj_ids = np.asarray(obj_ids, np.int64).reshape(-1)
+    poses = np.asarray(poses, np.float64).reshape(-1, 4, 4)
+    areas = np.bincount(label.ravel().astype(np.int64), minlength=int(obj_ids.max(initial=0)) + 2)
+    obj_areas = areas[obj_ids + 1]
+    kept = ~np.isin(obj_ids, np.asarray(filters.drop_objects, np.int64)) & (obj_areas >= filters.min_mask_area)
+    kept_ids, kept_poses = obj_ids[kept], poses[kept]
+
+    # Part masks of the kept objects; parts below the minimum area are cleared.
+    part_mask = render_part_mask(label, K, kept_ids, kept_poses, models, depth_mm)
+    part_rows = [(int(o), k, name) for o in kept_ids if int(o) in models
+                 for k, name in enumerate(models[int(o)].parts, start=1)]
+    part_obj = np.array([r[0] for r in part_rows], np.int64)
+    part_idx = np.array([r[1] for r in part_rows], np.int64)
+    flat_key = label.astype(np.int64) * 256 + part_mask  # (obj_id + 1, part) per pixel
+    key_areas = np.bincount(flat_key.ravel(), minlength=int(flat_key.max(initial=0)) + 1)
+    row_key = (part_obj + 1) * 256 + part_idx
+    part_areas = np.where(row_key < len(key_areas), key_areas[np.minimum(row_key, len(key_areas) - 1)], 0)
+    small = part_areas < filters.min_part_area
+    if small.any():
+        part_mask[np.isin(flat_key, row_key[small])] = 0
+        part_areas = np.where(small, 0, part_areas)
+
+    # 6D grasps of the kept objects with their parts; rects from all of them.
+    grasps = np.asarray(grasps, np.float32).reshape(-1, 17)
+    grasp_parts = np.asarray(grasp_parts, np.int16).reshape(-1)
+    grasp_obj = np.rint(grasps[:, OBJECT_ID]).astype(np.int64)
+    on_kept = np.isin(grasp_obj, kept_ids)
+    if not on_kept.all():
+        grasps, grasp_parts, grasp_obj = grasps[on_kept], grasp_parts[on_kept], grasp_obj[on_kept]
+    rects, _ = grasps_to_rects(grasps, K, approach_thresh=filters.approach_thresh)
+    rects = np.asarray(rects, np.float32).reshape(-1, 7)
+    inside = rects_inside(rects, label.shape)
+    rects = rects[inside]
+    rect_parts = rect_parts_from_mask(rects, label, part_mask)
+    rect_obj = np.rint(rects[:, 6]).astype(np.int64)
+
+    def counts(objs: np.ndarray, parts: np.ndarray | None = None) -> np.ndarray:
+        if parts is None:
+            return np.bincount(objs, minlength=int(kept_ids.max(initial=0)) + 1)[kept_ids].astype(np.int32)
+        keys = (objs + 1) * 256 + parts  # the same (obj_id + 1, part) key as row_key
+        per_key = np.bincount(keys, minlength=int(row_key.max(initial=0)) + 1)
+        return per_key[row_key].astype(np.int32)
+
+    obj_num_grasps, obj_num_rects = counts(grasp_obj), counts(rect_obj)
+    part_num_grasps = counts(grasp_obj, grasp_parts.astype(np.int64))
+    part_num_rects = counts(rect_obj, rect_parts.astype(np.int64))
+    keep = cap_per_group(grasp_obj * 256 + grasp_parts, filters.max_grasps_per_part, seed)
+    return FrameLabels(
+        scene_id=scene_id, camera=camera, ann_id=ann_id,
+        obj_ids=kept_ids.astype(np.int32),
+        obj_has_parts=np.array([int(o) in models for o in kept_ids], bool),
+        obj_mask_areas=obj_areas[kept].astype(np.int32),
+        obj_num_grasps=obj_num_grasps, obj_num_rects=obj_num_rects,
+        dropped_obj_ids=obj_ids[~kept].astype(np.int32),
+        part_mask=part_mask, rects=rects, rect_parts=rect_parts,
+        grasps=grasps[keep], grasp_parts=grasp_parts[keep],
+        part_obj_ids=part_obj.astype(np.int32), part_indices=part_idx.astype(np.int16),
+        part_names=np.array([r[2] for r in part_rows], dtype=np.str_),
+        part_areas=part_areas.astype(np.int32), part_num_grasps=part_num_grasps, part_num_rects=part_num_rects,
+    )
+
+
+# ----------------------------------------------------------------------------- the stage
+
+
+@dataclass
+class ProjectConfig:
+    """Settings of ``rgtools project``."""
+
+    root: Path
+    """Dataset root (GraspNet-1Billion layout)."""
+    workspace: Path | None = None
+    """Workspace folder; default ``<root parent>/<root name>.rgtools``."""
+    fric_thresh: float = 0.4
+    """Keep 6D grasps with raw friction coefficient 0 < μ ≤ this (graspnetAPI's ``fric_coef_thresh``)."""
+    min_mask_area: int = 100
+    """Pixels: objects with a smaller visible mask are dropped from the frame."""
+    min_part_area: int = 20
+    """Pixels: parts with a smaller visible mask get no pixels and no rects."""
+    drop_objects: list[int] = field(default_factory=list)
+    """Object ids to drop everywhere (objects without semantic information)."""
+    max_grasps_per_part: int = 256
+    """6D grasps stored per (object, part) and frame; ≤ 0 stores all (the counts are always complete)."""
+    scenes: list[int] | None = None
+    """Scene ids to project; default all scenes of the root."""
+    cameras: list[str] | None = None
+    """Cameras to project; default both."""
+    workers: int = 1
+    """Processes (frames run in parallel)."""
+    force: bool = False
+    """Re-run frames that are up to date."""
+
+    def validate(self) -> None:
+        if not Path(self.root).is_dir():
+            raise ConfigError(f"--root {self.root}: expected a dataset folder, found none")
+        if not (0 < self.fric_thresh <= 10):
+            raise ConfigError(f"--fric-thresh {self.fric_thresh}: expected a friction coefficient in (0, 10]")
+        if self.min_mask_area < 0 or self.min_part_area < 0:
+            raise ConfigError("--min-mask-area / --min-part-area: expected pixel counts ≥ 0")
+        if self.workers < 1:
+            raise ConfigError(f"--workers {self.workers}: expected ≥ 1")
+        for cam in self.cameras or []:
+            if cam not in CAMERAS:
+                raise ConfigError(f"--cameras {cam}: expected one of {', '.join(CAMERAS)}")
+
+    def filters(self) -> ProjectFilters:
+        return ProjectFilters(drop_objects=tuple(sorted(int(i) for i in self.drop_objects)),
+                              min_mask_area=int(self.min_mask_area), min_part_area=int(self.min_part_area),
+                              max_grasps_per_part=int(self.max_grasps_per_part))
+
+    def settings(self) -> dict[str, Any]:
+        """The settings that change the frame files."""
+        f = self.filters()
+        return {"format_version": FRAME_FORMAT_VERSION, "fric_thresh": self.fric_thresh,
+                "drop_objects": list(f.drop_objects), "min_mask_area": f.min_mask_area,
+                "min_part_area": f.min_part_area, "max_grasps_per_part": f.max_grasps_per_part,
+                "approach_thresh": f.approach_thresh}
+
+
+@dataclass
+class ProjectReport:
+    """What :func:`run_project` did."""
+
+    frames_written: int
+    frames_skipped: int
+    objects_with_parts: list[int]
+    objects_without_parts: list[int]
+    settings_hash: str
+
+
+@dataclass
+class _Inputs:
+    """Everything a worker needs that does not change between frames (pickled once per worker)."""
+
+    root: Path
+    settings_hash: str
+    filters: ProjectFilters
+    fric_thresh: float
+    models: dict[int, PartModel]
+    assign_paths: dict[int, Path]
+
+
+_worker: dict[str, Any] = {}
+
+
+def _init_worker(inputs: _Inputs) -> None:
+    _worker.clear()
+    _worker.update(inputs=inputs, labels=OrderedDict(), assignments={}, collisions=(None, None))
+
+
+#: Bytes of grasp labels a worker keeps in memory (memory-mapped arrays are not counted).
+LABEL_CACHE_BYTES = 1 << 30
+
+
+def _resident_bytes(label) -> int:
+    """Bytes of a label's arrays held in memory (memory-mapped ones cost page cache only)."""
+    return sum(a.nbytes for a in (label.points, label.offsets, label.scores) if not isinstance(a, np.memmap))
+
+
+def _grasp_label(obj_id: int):
+    """The grasp label of an object, from a per-worker LRU cache bounded by :data:`LABEL_CACHE_BYTES`."""
+    cache: OrderedDict = _worker["labels"]
+    if obj_id not in cache:
+        label = read_grasp_label(_worker["inputs"].root, obj_id, collision=False)
+        cache[obj_id] = (label, _resident_bytes(label))
+        while len(cache) > 1 and sum(size for _, size in cache.values()) > LABEL_CACHE_BYTES:
+            cache.popitem(last=False)
+    cache.move_to_end(obj_id)
+    return cache[obj_id][0]
+
+
+def _assignment(obj_id: int):
+    inputs: _Inputs = _worker["inputs"]
+    if obj_id not in inputs.assign_paths:
+        return None
+    if obj_id not in _worker["assignments"]:
+        _worker["assignments"][obj_id] = load_assignment(inputs.assign_paths[obj_id])
+    return _worker["assignments"][obj_id]
+
+
+def _scene_collisions(scene_id: int) -> tuple[list[int], list[np.ndarray] | None]:
+    cached_scene, value = _worker["collisions"]
+    if cached_scene != scene_id:
+        root = _worker["inputs"].root
+        ids = [int(i) for i in graspnet.read_object_id_list(graspnet.object_id_list_path(root, scene_id))]
+        path = graspnet.collision_label_path(root, scene_id)
+        if not path.is_file():
+            log.warning("%s: missing; the grasps of scene %d are not filtered by scene collisions", path, scene_id)
+        value = (ids, graspnet.read_collision_labels(root, scene_id) if path.is_file() else None)
+        _worker["collisions"] = (scene_id, value)
+    return value
+
+
+def scene_part_grasps(obj_ids: Sequence[int], poses: np.ndarray, labels: Mapping[int, Any],
+                      assignments: Mapping[int, Any], collisions: Mapping[int, np.ndarray] | None = None,
+                      fric_thresh: float = 0.4) -> tuple[np.ndarray, np.ndarray]:
+    """Scene grasps of a frame with the part of each grasp.
+
+    Parameters
+    ----------
+    obj_ids : (K,) int, poses : (K, 4, 4) float
+        Objects (only those in ``labels`` are used) and their ``T_cam←obj``.
+    labels : mapping obj_id → grasp label (``points``, ``offsets``, ``scores``; rgtools.graspnet.GraspLabel)
+    assignments : mapping obj_id → rgtools.assign.PartAssignment
+        Objects missing here get part 0.
+    collisions : mapping obj_id → (Np, V, A, D) bool, optional
+        The scene's collision labels.
+    fric_thresh : float
+        Keep 0 < μ ≤ this.
+
+    Returns
+    -------
+    grasps : (G, 17) float32
+        Camera frame, objects in ``obj_ids`` order.
+    grasp_parts : (G,) int16
+    """
+    out_grasps, out_parts = [], []
+    for obj_id, pose in zip(obj_ids, poses, strict=True):
+        obj_id = int(obj_id)
+        if obj_id not in labels:
+            continue
+        collision = None if collisions is None else collisions.get(obj_id)
+        g, index = object_grasps(labels[obj_id], pose, collision, fric_coef_thresh=fric_thresh, obj_id=obj_id,
+                                 return_label_index=True)
+        assignment = assignments.get(obj_id)
+        parts = assignment.parts_of(index) if assignment is not None else np.zeros(len(g), np.int16)
+        out_grasps.append(g)
+        out_parts.append(parts.astype(np.int16, copy=False))
+    if not out_grasps:
+        return np.zeros((0, 17), np.float32), np.zeros(0, np.int16)
+    if len(out_grasps) == 1:
+        return out_grasps[0], out_parts[0]
+    return np.concatenate(out_grasps), np.concatenate(out_parts)
+
+
+def _frame_seed(scene_id: int, camera: str, ann_id: int) -> int:
+    return int.from_bytes(hashlib.sha256(f"{scene_id}/{camera}/{ann_id}".encode()).digest()[:8], "little")
+
+
+def _run_frame(task: tuple[int, str, int, str]) -> None:
+    """Project one frame in a worker and write its file."""
+    scene_id, camera, ann_id, out = task
+    inputs: _Inputs = _worker["inputs"]
+    root = inputs.root
+    frame = graspnet.load_frame(root, scene_id, camera, ann_id, images=("depth", "label"))  # poses: meta.mat
+    label, depth, obj_ids, poses, K = frame.label, frame.depth, frame.obj_ids, frame.poses, frame.K
+    f = inputs.filters
+    areas = np.bincount(label.ravel().astype(np.int64), minlength=int(np.max(obj_ids, initial=0)) + 2)
+    keep = [int(o) for o in obj_ids if int(o) not in f.drop_objects and areas[int(o) + 1] >= f.min_mask_area]
+    scene_ids, collisions = _scene_collisions(scene_id)
+    by_obj = None if collisions is None else {o: collisions[i] for i, o in enumerate(scene_ids) if o in keep}
+    labels = {o: _grasp_label(o) for o in keep}
+    assignments = {o: a for o in keep if (a := _assignment(o)) is not None}
+    grasps, grasp_parts = scene_part_grasps(obj_ids, poses, labels, assignments, by_obj, inputs.fric_thresh)
+    del labels
+    result = project_frame(label, K, obj_ids, poses, inputs.models, grasps, grasp_parts, f, depth,
+                           scene_id=scene_id, camera=camera, ann_id=ann_id,
+                           seed=_frame_seed(scene_id, camera, ann_id))
+    save_frame_labels(out, FrameLabels(**{**result.__dict__, "settings_hash": inputs.settings_hash}))
+
+
+def load_part_models(root: str | Path, ws: Workspace, obj_ids: Sequence[int]) -> dict[int, PartModel]:
+    """Part models of the objects with usable part labels (approved or auto)."""
+    models: dict[int, PartModel] = {}
+    for obj_id in obj_ids:
+        obj = parts.load_object_parts(ws, obj_id)
+        if obj is None or not parts.is_usable(obj) or not np.any(obj.point_labels > 0):
+            continue
+        mesh = graspnet.read_model_mesh(root, obj_id)
+        faces = np.asarray(getattr(mesh, "faces", np.zeros((0, 3))), np.int64)
+        face_labels = obj.face_labels
+        if face_labels is not None and len(face_labels) != len(faces):
+            log.warning("object %d: %d face labels for %d faces; using the annotation points instead",
+                        obj_id, len(face_labels), len(faces))
+            face_labels = None
+        models[obj_id] = PartModel(obj_id=obj_id, parts=list(obj.parts),
+                                   vertices=np.asarray(mesh.vertices, np.float32) if len(faces) else None,
+                                   faces=faces if len(faces) else None,
+                                   face_labels=None if face_labels is None else np.asarray(face_labels, np.int16),
+                                   points=np.asarray(obj.points, np.float32),
+                                   point_labels=np.asarray(obj.point_labels, np.int16))
+    return models
+
+
+def _inputs_hash(settings: dict[str, Any], models: Mapping[int, PartModel], assign_paths: Mapping[int, Path]) -> str:
+    h = hashlib.sha256(fileio.canonical_json(settings).encode())
+    for obj_id in sorted(models):
+        m = models[obj_id]
+        h.update(f"model {obj_id} {m.parts}".encode())
+        h.update(np.ascontiguousarray(m.point_labels).tobytes())
+        if m.face_labels is not None:
+            h.update(np.ascontiguousarray(m.face_labels).tobytes())
+    for obj_id in sorted(assign_paths):
+        h.update(f"assign {obj_id}".encode())
+        h.update(hashlib.sha256(Path(assign_paths[obj_id]).read_bytes()).digest())
+    return h.hexdigest()
+
+
+def list_frame_tasks(root: str | Path, scenes: Sequence[int] | None = None,
+                     cameras: Sequence[str] | None = None) -> list[tuple[int, str, int]]:
+    """(scene_id, camera, ann_id) of every frame of a root (optionally a subset of scenes / cameras)."""
+    present = graspnet.list_scenes(root)
+    scene_ids = present if scenes is None else sorted(scenes)
+    missing = sorted(set(scene_ids) - set(present))
+    if missing:
+        log.warning("scenes not in %s (skipped): %s", root, ", ".join(map(str, missing)))
+    tasks = []
+    for scene_id in scene_ids:
+        for camera in cameras or graspnet.CAMERAS:
+            if graspnet.camera_dir(root, scene_id, camera).is_dir():
+                tasks.extend((scene_id, camera, ann) for ann in graspnet.list_frames(root, scene_id, camera))
+    return tasks
+
+
+def run_project(cfg: ProjectConfig) -> ProjectReport:
+    """Project part labels into every frame of a root; write ``<ws>/frames/``.
+
+    Resumable: a frame file written with the same settings hash is skipped (``cfg.force`` re-runs it).
+    """
+    cfg.validate()
+    ws = Workspace.for_root(cfg.root, cfg.workspace)
+    root = Path(cfg.root)
+    label_ids = graspnet.list_grasp_labels(root)
+    models = load_part_models(root, ws, sorted(set(graspnet.list_models(root)) | set(label_ids)))
+    assign_paths = {}
+    for obj_id in models:
+        path = ws.assign(obj_id)
+        if not path.is_file():
+            raise DataError(path, f"object {obj_id} has part labels but no assignment; run "
+                                  f"`rgtools assign --root {root}` first")
+        stored = load_assignment(path)
+        if stored.parts_hash != labels_hash(models[obj_id].points, models[obj_id].point_labels):
+            raise DataError(path, f"stale: the part labels of object {obj_id} changed since it was written; run "
+                                  f"`rgtools assign --root {root}` again")
+        assign_paths[obj_id] = path
+    without = sorted(set(label_ids) - set(models))
+    if without:
+        log.warning("objects without usable part labels (object-level only): %s", ", ".join(map(str, without)))
+    settings = cfg.settings()
+    settings_hash = _inputs_hash(settings, models, assign_paths)
+    fileio.write_json(ws.frames_dir / "settings.json", {"settings": settings, "settings_hash": settings_hash,
+                                                        "objects_with_parts": sorted(models),
+                                                        "objects_without_parts": without})
+    tasks, skipped = [], 0
+    for scene_id, camera, ann_id in list_frame_tasks(root, cfg.scenes, cfg.cameras):
+        out = ws.frame(scene_id, camera, ann_id)
+        if not cfg.force and out.is_file() and frame_settings_hash(out) == settings_hash:
+            skipped += 1
+            continue
+        tasks.append((scene_id, camera, ann_id, str(out)))
+    inputs = _Inputs(root=root, settings_hash=settings_hash, filters=cfg.filters(),
+                     fric_thresh=cfg.fric_thresh, models=models, assign_paths=assign_paths)
+    log.info("project: %d frames to write, %d up to date", len(tasks), skipped)
+    with bar(len(tasks), "project", unit="frame") as progress:
+        executor = "serial" if cfg.workers == 1 or len(tasks) <= 1 else "process"
+        for _ in run_jobs(_run_frame, tasks, executor, cfg.workers, initializer=_init_worker, initargs=(inputs,)):
+            progress.update()
+    return ProjectReport(len(tasks), skipped, sorted(models), without, settings_hash)

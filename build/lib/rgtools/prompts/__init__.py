@@ -1,0 +1,1 @@
+"""Bundled prompt templates and their JSON schemas, installed as ``rgtools.prompts``."""

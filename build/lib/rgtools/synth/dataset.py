@@ -1,0 +1,408 @@
+"""``rgtools synth``: build a complete GraspNet-1Billion-layout dataset from procedural objects.
+
+Stages (each parallel over a process pool with ``workers`` > 1):
+
+1. **Objects** (one task per object): build the mesh (or load a user's mesh), label its 6D grasps
+   (:mod:`rgtools.synth.antipodal`), write ``models/%03d/``, ``grasp_label/%03d_labels.npz`` and, for
+   the built-in library, ``parts_gt/%03d.npz``.
+2. **Scenes** (one task per scene): place 4–10 objects on the table (:mod:`rgtools.synth.scenes`),
+   compute the scene collision labels (self, other objects, table), then for each camera render the
+   frames (:mod:`rgtools.synth.render`) and write images, ``meta``, annotations, camera files and the
+   rect labels of each frame (the frame's scene grasps at μ ≤ 1 projected with ``grasps_to_rects``).
+
+Every random draw comes from a generator seeded by ``(seed, stage, id)``, so the files depend only on
+the configuration, not on ``workers`` or scheduling. The dataset is assembled in a temporary folder
+next to ``out`` and moved into place at the end: a failed run never leaves a half-written root.
+"""
+
+from __future__ import annotations
+
+import functools
+import glob
+import logging
+import os
+import shutil
+import subprocess
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from rgtools import __version__, fileio, graspnet, progress
+from rgtools.catalog import Catalog, CatalogObject, bundled_catalog
+from rgtools.errors import ConfigError
+from rgtools.grasps import camera_matrix, grasps_to_rects, scene_grasps
+from rgtools.grasps.camera import IMAGE_HEIGHT, IMAGE_WIDTH
+from rgtools.grasps.columns import DEPTHS, NUM_ANGLES, NUM_VIEWS
+from rgtools.grasps.rotations import template_rotations
+from rgtools.jobs import map_jobs
+from rgtools.synth import antipodal, scenes
+from rgtools.synth.objects import (
+    LYING_CATEGORIES,
+    SynthObject,
+    build_object,
+    load_user_object,
+    user_object_colors,
+)
+from rgtools.synth.render import SceneRenderer, degrade_depth
+
+log = logging.getLogger(__name__)
+
+#: Chance that an object of ``LYING_CATEGORIES`` lies on its side in a scene.
+LYING_PROBABILITY = 0.35
+#: Friction threshold of the rect labels (graspnetAPI's ``exam_generate_rectangle_grasp.py``).
+RECT_FRIC_COEF_THRESH = 1.0
+#: Seed streams: every generator is ``default_rng([seed, STREAM, id, ...])``.
+_LABEL_STREAM, _SCENE_STREAM, _CAMERA_STREAM, _CLOUD_STREAM, _TABLE_STREAM, _DEPTH_STREAM = 2, 3, 4, 5, 6, 7
+
+
+@dataclass(frozen=True)
+class SynthConfig:
+    """Options of :func:`synthesize` (``rgtools synth``)."""
+
+    out: Path
+    """Dataset root to create (must not exist or be empty, unless ``overwrite``)."""
+    scenes: int = 15
+    """Number of scenes (``scene_0000`` ...); the paper's split makes the last 10 % (2 of 15) the test scenes."""
+    frames: int = 16
+    """Frames per camera and scene (GraspNet-1Billion has 256)."""
+    seed: int = 0
+    """Seed of every random draw (object sizes and colours, grasp points, layouts, cameras)."""
+    objects: str | None = None
+    """Glob of the user's meshes (metres, watertight); None = the built-in 24-category library."""
+    object_ids: tuple[int, ...] | None = None
+    """Only these ids of the built-in library (ids and names are kept); None = all."""
+    cameras: tuple[str, ...] = ("kinect", "realsense")
+    """Cameras to render (GraspNet-1Billion intrinsics, 1280×720)."""
+    grasp_points: int = 96
+    """Grasp points per object (each has 300 views × 12 angles × 4 depths of labels). After the friction,
+    collision and top-down filters a frame keeps a few percent of them as rectangles: 96 gives a median of
+    14 rectangles per visible object (32 gives 5, too sparse a target for a grasp model)."""
+    min_objects: int = 4
+    """Fewest objects per scene (fewer if the library is smaller)."""
+    max_objects: int = 10
+    """Most objects per scene."""
+    depth_noise: bool = False
+    """Add sensor-like depth noise and holes (off: depth is exact to the millimetre)."""
+    workers: int = 1
+    """Processes (1 = run in this process); output is identical for any value."""
+    overwrite: bool = False
+    """Replace ``out`` if it is an existing dataset written by ``rgtools synth``."""
+
+    def validate(self) -> None:
+        if self.scenes < 1:
+            raise ConfigError(f"--scenes must be ≥ 1, got {self.scenes}")
+        if self.frames < 1:
+            raise ConfigError(f"--frames must be ≥ 1, got {self.frames}")
+        if self.grasp_points < 1:
+            raise ConfigError(f"--grasp-points must be ≥ 1, got {self.grasp_points}")
+        if self.workers < 1:
+            raise ConfigError(f"--workers must be ≥ 1, got {self.workers}")
+        if not 1 <= self.min_objects <= self.max_objects:
+            raise ConfigError(f"objects per scene: need 1 ≤ min ({self.min_objects}) ≤ max ({self.max_objects})")
+        bad = [c for c in self.cameras if c not in graspnet.CAMERAS]
+        if bad or not self.cameras or len(set(self.cameras)) != len(self.cameras):
+            raise ConfigError(f"--cameras: expected distinct names from {list(graspnet.CAMERAS)}, "
+                              f"got {list(self.cameras)}")
+        if self.objects is not None and self.object_ids is not None:
+            raise ConfigError("--objects (user meshes) and object_ids (library subset) exclude each other")
+        if self.object_ids is not None:
+            known = {o.id for o in bundled_catalog("synthetic")}
+            unknown = sorted(set(self.object_ids) - known)
+            if unknown or not self.object_ids:
+                raise ConfigError(f"object_ids: unknown library ids {unknown}, expected a non-empty subset of "
+                                  f"0..{max(known)}")
+        if self.objects is not None and not self.mesh_paths():
+            raise ConfigError(f"--objects {self.objects!r}: no file matches")
+        out = Path(self.out)
+        if out.exists() and not out.is_dir():
+            raise ConfigError(f"--out {out}: is a file, expected a folder to create")
+        filled = out.is_dir() and any(out.iterdir())
+        if filled and not self.overwrite:
+            raise ConfigError(f"--out {out}: already exists; choose a new folder or pass --overwrite")
+        if filled and not (out / "config.json").is_file():
+            raise ConfigError(f"--out {out}: exists and is not a dataset written by rgtools synth; "
+                              "refusing to overwrite it")
+
+    def mesh_paths(self) -> list[Path]:
+        """The user's mesh files, sorted (object id k = k-th path)."""
+        if self.objects is None:
+            return []
+        return sorted(Path(p) for p in glob.glob(os.path.expanduser(self.objects), recursive=True)
+                      if Path(p).is_file())
+
+    def catalog(self) -> Catalog:
+        """The dataset's catalog: the library (or its subset), or one part-less entry per user mesh."""
+        if self.objects is not None:
+            return Catalog("synthetic", {k: CatalogObject(k, p.stem, p.stem, [])
+                                         for k, p in enumerate(self.mesh_paths())})
+        library = bundled_catalog("synthetic")
+        ids = sorted(self.object_ids) if self.object_ids is not None else [o.id for o in library]
+        return Catalog(library.dataset, {i: library[i] for i in ids})
+
+    def to_json(self) -> dict:
+        doc = asdict(self)
+        doc.pop("out")  # the files do not depend on where the root lives or how it is named
+        doc["cameras"] = list(self.cameras)
+        doc["object_ids"] = None if self.object_ids is None else list(self.object_ids)
+        doc.pop("workers")  # never changes the output
+        doc.pop("overwrite")
+        return doc
+
+
+@dataclass
+class SynthResult:
+    """What :func:`synthesize` made, with timings (seconds) for the benchmark."""
+
+    root: Path
+    num_objects: int
+    num_scenes: int
+    num_frames: int
+    object_seconds: dict[int, float] = field(default_factory=dict)
+    """Build + grasp labelling + writing, per object (wall time inside its worker)."""
+    scene_seconds: dict[int, float] = field(default_factory=dict)
+    render_seconds: list[float] = field(default_factory=list)
+    """Rendering only (RGB, depth, labels; no file writing), per frame."""
+    total_seconds: float = 0.0
+
+
+# --------------------------------------------------------------------------------------------------
+# objects
+
+
+def _load_object(cfg: SynthConfig, catalog: Catalog, obj_id: int, root: Path | None = None) -> SynthObject:
+    """The object ``obj_id``: built from the library, or (for user meshes) loaded from its file, or, once
+    written, read back from ``root`` (the written PLY is the reference geometry)."""
+    if cfg.objects is None:
+        return build_object(catalog[obj_id], cfg.seed)
+    if root is not None and graspnet.model_mesh_path(root, obj_id).is_file():
+        mesh = graspnet.read_model_mesh(root, obj_id)
+        faces = np.asarray(mesh.faces, dtype=np.int32)
+        entry = catalog[obj_id]
+        return SynthObject(obj_id, entry.name, entry.category, (), np.asarray(mesh.vertices, np.float32), faces,
+                           np.zeros(len(faces), np.uint8), user_object_colors(cfg.seed, obj_id, len(faces)))
+    return load_user_object(cfg.mesh_paths()[obj_id], obj_id, cfg.seed)
+
+
+def _nthreads(cfg: SynthConfig) -> int:
+    return max(1, (os.cpu_count() or 1) // cfg.workers)
+
+
+def _object_task(cfg: SynthConfig, root: Path, obj_id: int) -> tuple[int, float]:
+    start = time.perf_counter()
+    catalog = cfg.catalog()
+    obj = _load_object(cfg, catalog, obj_id)
+    labels = antipodal.label_object(obj.vertices, obj.faces, cfg.grasp_points,
+                                    np.random.default_rng([cfg.seed, _LABEL_STREAM, obj_id]),
+                                    nthreads=_nthreads(cfg))
+    graspnet.write_model(root, obj_id, obj.to_trimesh())
+    graspnet.write_grasp_label(root, obj_id, labels.points, labels.offsets, labels.scores, labels.collision)
+    if cfg.objects is None:
+        graspnet.write_part_ground_truth(root, obj_id, obj.face_labels, list(obj.parts))
+    seconds = time.perf_counter() - start
+    log.debug("object %03d %s: %d faces, %d grasp points, %.2f s", obj_id, obj.name, len(obj.faces),
+              len(labels.points), seconds)
+    return obj_id, seconds
+
+
+# --------------------------------------------------------------------------------------------------
+# scenes
+
+
+def scene_collisions(objects: list[SynthObject], poses: np.ndarray, labels: list[graspnet.GraspLabel],
+                     clouds: list[np.ndarray]) -> list[np.ndarray]:
+    """Scene collision labels: a grasp collides if its gripper hits the object itself, another object
+    or the table.
+
+    Only force-closure candidates (μ > 0) that are free of self-collision are tested against the
+    scene; the others keep their self-collision flag.
+
+    Parameters
+    ----------
+    objects : N SynthObject
+    poses : (N, 4, 4) float
+        ``T_table←obj``.
+    labels : N GraspLabel
+        Each object's grasp labels (with self-collision).
+    clouds : N (M_k, 3) float
+        Each object's collision cloud, model frame.
+
+    Returns
+    -------
+    collisions : N (Np_k, 300, 12, 4) bool
+    """
+    rotations = template_rotations(NUM_VIEWS, NUM_ANGLES).reshape(-1, 3, 3)
+    depths = np.asarray(DEPTHS, dtype=np.float32)
+    table_clouds = [c @ P[:3, :3].T + P[:3, 3] for c, P in zip(clouds, poses, strict=True)]
+    out = []
+    for k, (label, pose) in enumerate(zip(labels, poses, strict=True)):
+        grid = label.scores.shape
+        flat = (label.points.shape[0], NUM_VIEWS * NUM_ANGLES, len(depths))
+        widths = label.offsets[..., 2].reshape(flat)
+        self_hit = label.collision.reshape(flat)
+        todo = (label.scores.reshape(flat) > 0) & ~self_hit
+        others = [c for j, c in enumerate(table_clouds) if j != k]
+        inverse = np.linalg.inv(pose)
+        cloud = (np.concatenate(others) @ inverse[:3, :3].T + inverse[:3, 3]) if others else np.zeros((0, 3))
+        hit = antipodal.gripper_collisions(label.points, rotations, depths, widths, cloud, candidates=todo)
+        # table top z = 0 in the table frame: signed height of a model-frame point x is R[2]·x + t_z
+        hit |= todo & antipodal.table_collisions(label.points, rotations, depths, widths, pose[2, :3], pose[2, 3])
+        out.append((self_hit | hit).reshape(grid))
+    return out
+
+
+def _choose_objects(cfg: SynthConfig, ids: list[int], rng: np.random.Generator) -> np.ndarray:
+    low, high = min(cfg.min_objects, len(ids)), min(cfg.max_objects, len(ids))
+    count = int(rng.integers(low, high + 1))
+    return rng.choice(np.asarray(ids, dtype=np.int64), size=count, replace=False)
+
+
+def _scene_task(cfg: SynthConfig, root: Path, scene_id: int) -> tuple[int, float, list[float]]:
+    """Lay out one scene, write its collision labels, then render and write every camera's frames."""
+    start = time.perf_counter()
+    catalog = cfg.catalog()
+    rng = np.random.default_rng([cfg.seed, _SCENE_STREAM, scene_id])
+    chosen = _choose_objects(cfg, sorted(catalog.objects), rng)
+    candidates = {i: _load_object(cfg, catalog, i, root) for i in chosen.tolist()}
+    rests = {}  # elongated objects lie on their side with probability LYING_PROBABILITY
+    for i, o in candidates.items():
+        if o.category in LYING_CATEGORIES and cfg.objects is None and rng.random() < LYING_PROBABILITY:
+            rests[i] = scenes.lying_pose(o.vertices, 1 if rng.random() < 0.5 else -1)
+    footprints = {i: scenes.footprint(o.vertices @ rests[i][:3, :3].T if i in rests else o.vertices)
+                  for i, o in candidates.items()}
+    layout = scenes.place_objects(chosen, footprints, rng, rests=rests)
+    objects = [candidates[i] for i in layout.obj_ids.tolist()]
+    table_color = np.round(255 * rng.uniform([0.45, 0.38, 0.3], [0.75, 0.68, 0.6])).astype(np.uint8)
+
+    labels = [graspnet.read_grasp_label(root, o.obj_id, mmap=False) for o in objects]
+    clouds = [antipodal.collision_cloud(o.vertices, o.faces, np.random.default_rng([cfg.seed, _CLOUD_STREAM, o.obj_id]))
+              for o in objects]
+    collisions = scene_collisions(objects, layout.poses, labels, clouds)
+    graspnet.write_collision_labels(root, scene_id, collisions)
+    graspnet.write_object_id_list(graspnet.object_id_list_path(root, scene_id), layout.obj_ids)
+
+    meshes = [(o.vertices.astype(np.float64) @ P[:3, :3].T + P[:3, 3], o.faces)
+              for o, P in zip(objects, layout.poses, strict=True)]
+    renderer = SceneRenderer(meshes, layout.obj_ids, [o.face_colors for o in objects], table_color,
+                             nthreads=_nthreads(cfg))
+    render_seconds: list[float] = []
+    trajectories = {}
+    for c, camera in enumerate(graspnet.CAMERAS):
+        if camera in cfg.cameras:
+            trajectories[camera] = scenes.camera_trajectory(
+                cfg.frames, np.random.default_rng([cfg.seed, _CAMERA_STREAM, scene_id, c]),
+                scenes.DISTANCE_SCALE[camera])
+            render_seconds += _write_camera(cfg, root, scene_id, camera, c, trajectories[camera], renderer,
+                                            layout, labels, collisions)
+    if "kinect" in trajectories and "realsense" in trajectories:
+        rs_wrt_kn = np.linalg.inv(trajectories["kinect"]) @ trajectories["realsense"]
+        graspnet.write_rs_wrt_kn(graspnet.rs_wrt_kn_path(root, scene_id), rs_wrt_kn)
+    return scene_id, time.perf_counter() - start, render_seconds
+
+
+def _write_camera(cfg: SynthConfig, root: Path, scene_id: int, camera: str, camera_index: int,
+                  trajectory: np.ndarray, renderer: SceneRenderer, layout: scenes.SceneLayout,
+                  labels: list[graspnet.GraspLabel], collisions: list[np.ndarray]) -> list[float]:
+    """Write one camera's files of one scene; returns the render time of each frame (seconds)."""
+    K = camera_matrix(camera)
+    cam0_wrt_table, camera_poses, object_poses = scenes.frame_poses(trajectory, layout.poses)
+    graspnet.write_camK(graspnet.camera_file(root, scene_id, camera, "camK"), K)
+    graspnet.write_camera_poses(graspnet.camera_file(root, scene_id, camera, "camera_poses"), camera_poses)
+    graspnet.write_cam0_wrt_table(graspnet.camera_file(root, scene_id, camera, "cam0_wrt_table"), cam0_wrt_table)
+    obj_ids = layout.obj_ids
+    names = [f"{i:03d}.ply" for i in obj_ids]
+    paths = [f"models/{i:03d}/nontextured.ply" for i in obj_ids]
+    depth_rng = np.random.default_rng([cfg.seed, _DEPTH_STREAM, scene_id, camera_index])
+    render_seconds = []
+    for ann_id in range(cfg.frames):
+        t0 = time.perf_counter()
+        frame = renderer.render(K, np.linalg.inv(trajectory[ann_id]), IMAGE_WIDTH, IMAGE_HEIGHT)
+        render_seconds.append(time.perf_counter() - t0)
+        depth = degrade_depth(frame.depth_mm, depth_rng) if cfg.depth_noise else frame.depth_mm
+
+        def path(kind: str, ann_id: int = ann_id) -> Path:
+            return graspnet.frame_path(root, scene_id, camera, kind, ann_id)
+
+        graspnet.write_rgb(path("rgb"), frame.rgb)
+        graspnet.write_depth(path("depth"), depth)
+        graspnet.write_label(path("label"), frame.label)
+        graspnet.write_meta(path("meta"), object_poses[ann_id], obj_ids, K)
+        graspnet.write_annotation(path("annotations"), obj_ids, object_poses[ann_id], names, paths)
+        # rect labels from the poses as stored (rounded in the XML): exactly what a reader recomputes
+        _, stored_poses = graspnet.read_annotation(path("annotations"))
+        grasps = scene_grasps(((int(obj_ids[k]), labels[k], stored_poses[k], collisions[k]) for k in range(len(obj_ids))),
+                              fric_coef_thresh=RECT_FRIC_COEF_THRESH)
+        rects, _ = grasps_to_rects(grasps, K)
+        graspnet.write_rect_labels(path("rect"), rects)
+    return render_seconds
+
+
+# --------------------------------------------------------------------------------------------------
+# orchestration
+
+
+def _git_sha() -> str | None:
+    try:
+        out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=Path(__file__).resolve().parent,
+                             capture_output=True, text=True, timeout=5, check=True)
+        return out.stdout.strip() or None
+    except (OSError, subprocess.SubprocessError):
+        return None
+
+
+def _run(tasks: list, fn, cfg: SynthConfig, root: Path, desc: str, unit: str) -> list:
+    """Run ``fn(cfg, root, task)`` for every task, in this process or on the job runner; results in task order."""
+    executor = "serial" if cfg.workers == 1 or len(tasks) == 1 else "process"
+    with progress.bar(len(tasks), desc, unit=unit) as bar:
+        return map_jobs(functools.partial(fn, cfg, root), tasks, executor, cfg.workers, on_result=bar.update)
+
+
+def synthesize(cfg: SynthConfig) -> SynthResult:
+    """Build the dataset described by ``cfg`` at ``cfg.out`` and return what was made.
+
+    Raises
+    ------
+    ConfigError
+        For an invalid configuration (before any work).
+    DataError
+        For an unusable user mesh (naming the file), before any scene is made.
+    """
+    cfg.validate()
+    start = time.perf_counter()
+    out = Path(cfg.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    work = out.parent / f".{out.name}.synth-{os.getpid()}"
+    if work.exists():
+        shutil.rmtree(work)
+    work.mkdir()
+    try:
+        catalog = cfg.catalog()
+        if cfg.objects is not None:  # check every user mesh first: one clear error, nothing half-made
+            for obj_id in catalog.objects:
+                load_user_object(cfg.mesh_paths()[obj_id], obj_id, cfg.seed)
+        fileio.write_json(graspnet.catalog_path(work), catalog.to_json())
+        result = SynthResult(work, len(catalog), cfg.scenes, cfg.scenes * cfg.frames * len(cfg.cameras))
+        for obj_id, seconds in _run(sorted(catalog.objects), _object_task, cfg, work, "synth objects", "obj"):
+            result.object_seconds[obj_id] = seconds
+        for scene_id, seconds, render in _run(list(range(cfg.scenes)), _scene_task, cfg, work, "synth scenes",
+                                              "scene"):
+            result.scene_seconds[scene_id] = seconds
+            result.render_seconds.extend(render)
+        fileio.write_json(work / "config.json", {"command": "rgtools synth", "config": cfg.to_json(),
+                                                 "rgtools_version": __version__, "git_sha": _git_sha()})
+        if out.exists():  # cfg.validate() checked that it is an rgtools synth root and overwrite is set
+            trash = out.parent / f".{out.name}.old-{os.getpid()}"
+            os.replace(out, trash)
+            os.replace(work, out)
+            shutil.rmtree(trash)
+        else:
+            os.replace(work, out)
+    except BaseException:
+        shutil.rmtree(work, ignore_errors=True)
+        raise
+    result.root = out
+    result.total_seconds = time.perf_counter() - start
+    log.info("synth: %d objects, %d scenes, %d frames in %s (%.1f s)", result.num_objects, cfg.scenes,
+             result.num_frames, out, result.total_seconds)
+    return result

@@ -1,0 +1,420 @@
+"""Training loop of the bundled models: ``rgtools train`` and :func:`train`.
+
+Usage::
+
+    rgtools train --data export/ --model reasoning-grconvnet --epochs 5 --out runs/reasoning
+    torchrun --standalone --nproc_per_node 2 --no-python rgtools train --data export/ --model grconvnet  # DDP
+
+    from rgtools.train import TrainConfig, train
+    result = train(TrainConfig(data="export/", model=ModelConfig(name="text-grconvnet")))
+
+The run folder holds::
+
+    RUN/model.safetensors    weights (frozen encoders loaded from their own source are not stored)
+    RUN/config.json          {"model": ModelConfig, "train": TrainConfig, "epoch", "step", "rgtools_version", "git_sha"}
+    RUN/training_state.pt    optimizer state, epoch, step, seed and RNG states (``--resume``)
+    RUN/history.json         per-step losses and per-epoch means
+    RUN/loss.png             the loss curves
+
+Order inside :func:`train` (nanoGPT style): device / DDP setup, data, model, optimizer, resume, the loop,
+checkpoint. Schedule: Adam, learning rate 5e-4 with cosine annealing over all steps (the paper); for
+``reasoning-grconvnet`` λt = λg = 1 for the first two epochs, then λt = 0 and the reasoning backend is
+frozen. Device: CUDA when available, else CPU; under ``torchrun`` the shard reader gives each process
+its own shards and the same number of samples per epoch, and DDP averages the gradients (gloo on CPU,
+NCCL on CUDA).
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import math
+import os
+import random
+import subprocess
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from rgtools._optional import require
+
+torch = require("torch")
+
+from rgtools import __version__, progress  # noqa: E402
+from rgtools.errors import ConfigError, DataError  # noqa: E402
+from rgtools.fileio import atomic_path, write_json  # noqa: E402
+from rgtools.models.config import ModelConfig, TrainConfig  # noqa: E402,F401  (TrainConfig lives with ModelConfig: importable without torch)
+
+log = logging.getLogger(__name__)
+
+CHECKPOINT = "model.safetensors"
+CONFIG = "config.json"
+STATE = "training_state.pt"
+
+
+@dataclass
+class TrainResult:
+    """What :func:`train` returns."""
+
+    run_dir: Path
+    checkpoint: Path
+    config: Path
+    loss_png: Path | None
+    history: dict
+    samples_per_s: float
+    """Training throughput (samples per second, all processes, excluding start-up)."""
+    epochs: int
+    steps: int
+    final_loss: float
+
+
+# ---------------------------------------------------------------------------------------------------
+# data
+
+
+def collate_fn():
+    """The reader's ``collate`` (``rgtools.data.collate``)."""
+    from rgtools import data
+
+    return data.collate
+
+
+def open_dataset(path: str, *, split: str, image_size: int, scenarios: list[str] | None = None,
+                 shuffle: bool = False, seed: int = 0, world: int = 1, instructions_per_target: int = 0):
+    """The export's ``split`` as a ``rgtools.data.ReasoningGraspDataset``.
+
+    Under DDP (``world`` > 1) every rank yields the same number of samples per epoch
+    (``samples_per_epoch`` = the split's size / world, rounded up), so all ranks run the same steps.
+    """
+    from rgtools import data
+
+    if not Path(path).exists():
+        raise DataError(path, "shard folder not found (expected the output of `rgtools export`)")
+    per_target = instructions_per_target or None
+    ds = data.ReasoningGraspDataset(path, split=split, scenarios=scenarios, image_size=image_size,
+                                    shuffle=shuffle, seed=seed, instructions_per_target=per_target)
+    if world > 1:
+        total = ds.count()
+        if total:
+            ds = data.ReasoningGraspDataset(path, split=split, scenarios=scenarios, image_size=image_size,
+                                            shuffle=shuffle, seed=seed, instructions_per_target=per_target,
+                                            samples_per_epoch=math.ceil(total / world))
+    return ds
+
+
+class RankSlice(torch.utils.data.IterableDataset):
+    """Every ``world``-th sample of an iterable starting at ``rank`` (DDP without a sharding reader)."""
+
+    def __init__(self, dataset, rank: int, world: int):
+        self.dataset, self.rank, self.world = dataset, rank, world
+
+    def __iter__(self):
+        for i, sample in enumerate(self.dataset):
+            if i % self.world == self.rank:
+                yield sample
+
+
+def to_device(batch: dict, device) -> dict:
+    return {k: v.to(device, non_blocking=True) if isinstance(v, torch.Tensor) else v for k, v in batch.items()}
+
+
+def make_loader(dataset, cfg: TrainConfig, collate, rank: int, world: int, *, shuffle: bool = True):
+    """A DataLoader over ``dataset``: an IterableDataset (the shard reader) or a list of samples."""
+    if world > 1 and not hasattr(dataset, "set_epoch"):  # the shard reader splits shards by rank itself
+        dataset = RankSlice(dataset, rank, world)
+    iterable = isinstance(dataset, torch.utils.data.IterableDataset)
+    return torch.utils.data.DataLoader(dataset, batch_size=cfg.batch_size, collate_fn=collate,
+                                       num_workers=cfg.num_workers, shuffle=shuffle and not iterable,
+                                       persistent_workers=cfg.num_workers > 0)
+
+
+# ---------------------------------------------------------------------------------------------------
+# helpers
+
+
+def git_sha() -> str | None:
+    try:
+        out = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, timeout=5,
+                             cwd=Path(__file__).resolve().parent)
+        return out.stdout.strip() or None
+    except (OSError, subprocess.SubprocessError):
+        return None
+
+
+def pick_device(name: str):
+    if name == "auto":
+        return torch.device("cuda" if torch.cuda.is_available() else "cpu")
+    try:
+        device = torch.device(name)
+    except RuntimeError as exc:
+        raise ConfigError(f"--device: {exc}") from exc
+    if device.type == "cuda" and not torch.cuda.is_available():
+        raise ConfigError(f"--device {name}: CUDA is not available on this machine")
+    return device
+
+
+def seed_everything(seed: int) -> None:
+    random.seed(seed)
+    torch.manual_seed(seed)
+
+
+def cosine_lr(base: float, progress_fraction: float) -> float:
+    """Cosine annealing from ``base`` (progress 0) to 0 (progress 1)."""
+    return base * 0.5 * (1.0 + math.cos(math.pi * min(max(progress_fraction, 0.0), 1.0)))
+
+
+def save_checkpoint(run: Path, model, cfg: TrainConfig, *, epoch: int, step: int, optimizer=None,
+                    extra: dict | None = None) -> Path:
+    """Write weights (safetensors), ``config.json`` and the resumable training state, atomically."""
+    safetensors_torch = require("safetensors.torch")
+    run.mkdir(parents=True, exist_ok=True)
+    state = {k: v.detach().cpu().contiguous() for k, v in model.persistent_state().items()}
+    with atomic_path(run / CHECKPOINT) as tmp:
+        safetensors_torch.save_file(state, str(tmp), metadata={"rgtools": __version__, "model": cfg.model.name})
+    doc = {"model": cfg.model.to_dict(), "train": cfg.to_dict(), "epoch": epoch, "step": step,
+           "rgtools_version": __version__, "git_sha": git_sha()}
+    if extra:
+        doc.update(extra)
+    write_json(run / CONFIG, doc)
+    if optimizer is not None:
+        payload = {"optimizer": optimizer.state_dict(), "epoch": epoch, "step": step, "seed": cfg.seed,
+                   "torch_rng": torch.get_rng_state(),
+                   "python_rng": random.getstate()}
+        with atomic_path(run / STATE) as tmp:
+            torch.save(payload, tmp)
+    return run / CHECKPOINT
+
+
+def load_model(ckpt: str | Path, device: str | Any = "cpu"):
+    """Rebuild a trained model from a run folder or its ``model.safetensors``; returns (model, config doc)."""
+    from rgtools.models import build_model
+
+    safetensors_torch = require("safetensors.torch")
+    path = Path(ckpt)
+    run = path if path.is_dir() else path.parent
+    weights = run / CHECKPOINT if path.is_dir() else path
+    if not weights.is_file():
+        raise DataError(weights, "checkpoint not found (expected a run folder written by `rgtools train`)")
+    if not (run / CONFIG).is_file():
+        raise DataError(run / CONFIG, "config.json missing next to the checkpoint")
+    doc = json.loads((run / CONFIG).read_text(encoding="utf-8"))
+    model = build_model(ModelConfig.from_dict(doc["model"]))
+    try:
+        model.load_persistent_state(safetensors_torch.load_file(str(weights)))
+    except (KeyError, RuntimeError) as exc:
+        raise DataError(weights, f"weights do not match config.json ({exc})") from exc
+    return model.to(device).eval(), doc
+
+
+def plot_losses(history: dict, path: Path) -> Path:
+    """Loss curves (per step, smoothed, and per-epoch means) as a PNG."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    steps = history["steps"]
+    fig, ax = plt.subplots(figsize=(7, 4), dpi=110)
+    if steps:
+        names = [k for k in steps[0] if k not in ("step", "epoch", "lr")]
+        xs = np.array([s["step"] for s in steps])
+        for name in names:
+            ys = np.array([s.get(name, np.nan) for s in steps], dtype=float)
+            if np.all(np.isnan(ys)):
+                continue
+            win = max(1, len(ys) // 50)
+            smooth = np.convolve(np.nan_to_num(ys), np.ones(win) / win, mode="same") if win > 1 else ys
+            ax.plot(xs, smooth, label=name, lw=1.5 if name == "loss" else 1.0)
+        ax.set_yscale("log")
+    ax.set_xlabel("step")
+    ax.set_ylabel("loss")
+    ax.set_title(history.get("title", "training loss"))
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, format="png")
+    plt.close(fig)
+    return path
+
+
+# ---------------------------------------------------------------------------------------------------
+# the loop
+
+
+def train(cfg: TrainConfig, *, dataset=None, collate=None) -> TrainResult:
+    """Train ``cfg.model`` on ``cfg.data``; ``dataset``/``collate`` override the shard reader (tests)."""
+    cfg.validate()
+    from rgtools.models import build_model
+
+    # -- device and DDP ---------------------------------------------------------------------------
+    world = int(os.environ.get("WORLD_SIZE", "1"))
+    rank = int(os.environ.get("RANK", "0"))
+    device = pick_device(cfg.device)
+    distributed = world > 1
+    if distributed:
+        import torch.distributed as dist
+
+        if device.type == "cuda":
+            device = torch.device("cuda", int(os.environ.get("LOCAL_RANK", "0")))
+            torch.cuda.set_device(device)
+        if not dist.is_initialized():
+            dist.init_process_group(backend="nccl" if device.type == "cuda" else "gloo")
+    master = rank == 0
+    seed_everything(cfg.seed + rank)
+    run = Path(cfg.out)
+
+    # -- data ---------------------------------------------------------------------------------------
+    if dataset is None:
+        dataset = open_dataset(cfg.data, split=cfg.split, image_size=cfg.model.image_size,
+                               scenarios=cfg.scenarios, shuffle=True, seed=cfg.seed, world=world,
+                               instructions_per_target=cfg.instructions_per_target)
+        collate = collate or collate_fn()
+    if collate is None:
+        collate = collate_fn()
+    loader = make_loader(dataset, cfg, collate, rank, world)
+
+    # -- model and optimizer ------------------------------------------------------------------------
+    model = build_model(cfg.model).to(device)
+    params = [p for p in model.parameters() if p.requires_grad]
+    optimizer = torch.optim.Adam(params, lr=cfg.lr, weight_decay=cfg.weight_decay)
+    start_epoch, step = 0, 0
+    history: dict = {"steps": [], "epochs": [], "title": f"{cfg.model.label} ({cfg.model.image_size} px)"}
+    if cfg.resume:
+        start_epoch, step, history = _resume(run, model, optimizer, cfg, device)
+    if cfg.text_warmup_steps and start_epoch == 0 and step == 0 and hasattr(model, "warm_up_text"):
+        pairs = dataset.instruction_pairs() if hasattr(dataset, "instruction_pairs") else []
+        if not pairs:
+            raise DataError(cfg.data, "--text-warmup-steps needs the export's instruction index (index/targets.jsonl)")
+        losses = model.warm_up_text(pairs, cfg.text_warmup_steps, lr=cfg.lr, seed=cfg.seed)
+        history["warmup"] = {"pairs": len(pairs), "steps": len(losses), "first_loss": losses[0] if losses else None,
+                             "final_loss": float(np.mean(losses[-20:])) if losses else None}
+        log.info("reasoner warm-up: %d steps on %d pairs, text loss %.3f → %.3f", len(losses), len(pairs),
+                 losses[0] if losses else float("nan"), history["warmup"]["final_loss"] or float("nan"))
+    instruct = None
+    if cfg.instruct_json:
+        from rgtools.models.llava import InstructMixer
+
+        instruct = InstructMixer(cfg.instruct_json, seed=cfg.seed + rank)
+    ddp_model = model
+    if distributed:
+        from torch.nn.parallel import DistributedDataParallel
+
+        ddp_model = DistributedDataParallel(model, device_ids=[device.index] if device.type == "cuda" else None,
+                                            find_unused_parameters=True)
+
+    # -- loop ---------------------------------------------------------------------------------------
+    steps_per_epoch = cfg.max_steps_per_epoch or _known_len(dataset, cfg.batch_size, world)
+    samples, busy = 0, 0.0
+    for epoch in range(start_epoch, cfg.epochs):
+        model.train()
+        model.on_epoch_start(epoch)
+        if hasattr(dataset, "set_epoch"):
+            dataset.set_epoch(epoch)
+        sums: dict[str, float] = {}
+        count = 0
+        t0 = time.perf_counter()
+        join = ddp_model.join() if distributed else _nullcontext()
+        with join, progress.bar(steps_per_epoch or 0, f"epoch {epoch + 1}/{cfg.epochs}", unit="batch") as pbar:
+            for i, batch in enumerate(loader):
+                if cfg.max_steps_per_epoch and i >= cfg.max_steps_per_epoch:
+                    break
+                frac = (epoch + (i / steps_per_epoch if steps_per_epoch else 0.0)) / cfg.epochs
+                for group in optimizer.param_groups:
+                    group["lr"] = cosine_lr(cfg.lr, frac)
+                batch = to_device(batch, device)
+                loss, parts = ddp_model(batch, epoch)
+                if instruct is not None and epoch < 2 and step % cfg.instruct_every == 0:
+                    extra = model.reasoner.instruct_loss(instruct.sample(cfg.batch_size))
+                    loss = loss + extra
+                    parts["instruct"] = float(extra.detach())
+                optimizer.zero_grad(set_to_none=True)
+                loss.backward()
+                if cfg.grad_clip > 0:
+                    torch.nn.utils.clip_grad_norm_(params, cfg.grad_clip)
+                optimizer.step()
+                n = len(batch["instruction"])
+                samples += n
+                count += 1
+                step += 1
+                parts["loss"] = float(loss.detach())
+                for k, v in parts.items():
+                    sums[k] = sums.get(k, 0.0) + v
+                if master:
+                    history["steps"].append({"step": step, "epoch": epoch, "lr": optimizer.param_groups[0]["lr"],
+                                             **parts})
+                    if step % cfg.log_every == 0:
+                        log.info("epoch %d step %d loss %.4f", epoch + 1, step, parts["loss"])
+                pbar.update()
+                pbar.set_postfix(loss=f"{parts['loss']:.3f}")
+        busy += time.perf_counter() - t0
+        if count == 0 and not distributed:
+            raise DataError(cfg.data, f"split {cfg.split!r} yielded no samples")
+        if not steps_per_epoch:
+            steps_per_epoch = count
+        means = {k: v / max(count, 1) for k, v in sums.items()}
+        if master:
+            history["epochs"].append({"epoch": epoch, "steps": count, **means})
+            log.info("epoch %d/%d: %s", epoch + 1, cfg.epochs, ", ".join(f"{k} {v:.4f}" for k, v in means.items()))
+            save_checkpoint(run, model, cfg, epoch=epoch, step=step, optimizer=optimizer)
+            write_json(run / "history.json", history)
+
+    throughput = samples * world / busy if busy > 0 else 0.0
+    loss_png = None
+    if master:
+        if not (run / CHECKPOINT).is_file():  # resumed an already finished run
+            save_checkpoint(run, model, cfg, epoch=cfg.epochs - 1, step=step, optimizer=optimizer)
+        history["samples_per_s"] = throughput
+        write_json(run / "history.json", history)
+        loss_png = plot_losses(history, run / "loss.png")
+    if distributed:
+        import torch.distributed as dist
+
+        dist.barrier()
+    final = history["epochs"][-1]["loss"] if history["epochs"] else float("nan")
+    return TrainResult(run_dir=run, checkpoint=run / CHECKPOINT, config=run / CONFIG, loss_png=loss_png,
+                       history=history, samples_per_s=throughput, epochs=cfg.epochs, steps=step, final_loss=final)
+
+
+class _nullcontext:
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        return False
+
+
+def _known_len(dataset, batch_size: int, world: int) -> int:
+    """Optimiser steps per epoch and process, when the dataset knows its size (else 0)."""
+    n = getattr(dataset, "samples_per_epoch", None)
+    if n is not None:
+        return math.ceil(n / batch_size)
+    n = dataset.count() if hasattr(dataset, "count") else None
+    if n is None:
+        try:
+            n = len(dataset)
+        except TypeError:
+            return 0
+    return math.ceil(math.ceil(n / world) / batch_size)
+
+
+def _resume(run: Path, model, optimizer, cfg: TrainConfig, device):
+    safetensors_torch = require("safetensors.torch")
+    if not (run / STATE).is_file() or not (run / CHECKPOINT).is_file():
+        raise ConfigError(f"--resume: {run} has no {CHECKPOINT} and {STATE} to resume from")
+    doc = json.loads((run / CONFIG).read_text(encoding="utf-8"))
+    saved = ModelConfig.from_dict(doc["model"])
+    if saved != cfg.model:
+        raise ConfigError(f"--resume: the model options differ from the run's config.json ({run / CONFIG})")
+    model.load_persistent_state(safetensors_torch.load_file(str(run / CHECKPOINT), device=str(device)))
+    state = torch.load(run / STATE, map_location=device, weights_only=False)
+    optimizer.load_state_dict(state["optimizer"])
+    torch.set_rng_state(state["torch_rng"])
+    random.setstate(state["python_rng"])
+    history = json.loads((run / "history.json").read_text(encoding="utf-8")) if (run / "history.json").is_file() \
+        else {"steps": [], "epochs": []}
+    log.info("resuming %s after epoch %d (step %d)", run, state["epoch"] + 1, state["step"])
+    return state["epoch"] + 1, state["step"], history
