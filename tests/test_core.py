@@ -3,11 +3,11 @@
 import json
 
 import pytest
+from typer.testing import CliRunner
 
 from rgtools import catalog, fileio
 from rgtools.cli import main
 from rgtools.errors import DataError
-from typer.testing import CliRunner
 
 
 def test_atomic_write_replaces_and_leaves_no_temp(tmp_path):

@@ -30,11 +30,11 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from rgtools.annotator import selection as sel
-from rgtools.annotator.session import AnnotationSession
 
 from rgtools import parts as P
 from rgtools._optional import require
+from rgtools.annotator import selection as sel
+from rgtools.annotator.session import AnnotationSession
 from rgtools.errors import ConfigError, RgtoolsError
 from rgtools.workspace import Workspace
 

@@ -75,10 +75,9 @@ def settled_camera(state, timeout_s: float = 30.0, quiet_s: float = 1.5):
 
 def screenshot(path: str | Path, width: int = 1280, height: int = 800) -> Path:
     """Serve the sample data (mug with imported ground truth), open it headless, write a PNG."""
+    from rgtools import parts
     from rgtools.annotator.app import AnnotateConfig, AnnotatorApp
     from rgtools.annotator.sample_data import make_sample_root
-
-    from rgtools import parts
     from rgtools.workspace import Workspace
 
     path = Path(path)

@@ -28,10 +28,10 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from rgtools.annotator import assists
-from rgtools.annotator import selection as sel
 
 from rgtools import parts as P
+from rgtools.annotator import assists
+from rgtools.annotator import selection as sel
 from rgtools.errors import ConfigError
 from rgtools.workspace import Workspace
 
