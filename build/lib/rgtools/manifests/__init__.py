@@ -1,1 +1,0 @@
-"""Bundled manifests (catalogs, lexicons, instruction files), installed as ``rgtools.manifests``."""

@@ -1,1 +1,0 @@
-"""Bundled prompt templates and their JSON schemas, installed as ``rgtools.prompts``."""
