@@ -2,12 +2,16 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
-from rgtools.cli.options import examples
+from rgtools.cli.options import config_command, examples
+from rgtools.instructions.assemble import AssembleConfig
+from rgtools.instructions.merge import MergeConfig
+from rgtools.instructions.validate import ReviewConfig
 
 DatasetOpt = Annotated[str, typer.Option("--dataset", help="Catalog and lexicon to use: synthetic or graspnet.")]
 CatalogOpt = Annotated[Path | None, typer.Option(
@@ -149,41 +153,26 @@ def describe(
     typer.echo(f"wrote descriptions of {len(result)} objects to {out}")
 
 
+@config_command(AssembleConfig, arguments=("texts",), required=("out",), flags={"out": "--out -o"})
 def assemble(
-    texts: Annotated[Path, typer.Argument(help="Authoring YAML (manifests/<dataset>/texts.yaml).")],
-    out: Annotated[Path, typer.Option("--out", "-o", help="Instruction JSONL to write.")],
-    explicit_templates: Annotated[Path | None, typer.Option(
-        "--explicit-templates", help="Explicit templates YAML (default: prompts/explicit/explicit.v1.yaml).")] = None,
+    cfg: AssembleConfig,
     no_explicit: Annotated[bool, typer.Option("--no-explicit", help="Write implicit records only.")] = False,
-    catalog: CatalogOpt = None,
 ) -> None:
-    from rgtools.instructions.assemble import AssembleConfig
     from rgtools.instructions.assemble import assemble as run
-    from rgtools.instructions.prompts import DEFAULT_EXPLICIT_TEMPLATES
 
-    templates = Path("") if no_explicit else (explicit_templates or DEFAULT_EXPLICIT_TEMPLATES)
-    records = run(AssembleConfig(texts=texts, out=out, explicit_templates=templates, catalog=catalog))
+    out = cfg.out
+    if no_explicit:
+        cfg = dataclasses.replace(cfg, explicit_templates=Path(""))
+    records = run(cfg)
     num_test = sum(r.split == "test" for r in records)
     typer.echo(f"wrote {len(records)} records ({num_test} held out for test) to {out}")
 
 
-def merge(
-    inputs: Annotated[list[Path], typer.Argument(help="Reviewed instruction files.")],
-    out: Annotated[Path, typer.Option("--out", "-o", help="Merged JSONL (approved records only).")],
-    report: Annotated[Path | None, typer.Option(
-        "--report", help="JSON report of conflicts and duplicates (default: <out>.report.json).")] = None,
-    catalog: CatalogOpt = None,
-    near_jaccard: Annotated[float, typer.Option(
-        "--near-jaccard", help="Token-Jaccard threshold for near duplicates within a target.")] = 0.8,
-    near_ratio: Annotated[float, typer.Option(
-        "--near-ratio", help="difflib ratio threshold for near duplicates within a target.")] = 0.9,
-    drop_near_duplicates: Annotated[bool, typer.Option(
-        "--drop-near-duplicates", help="Drop the larger id of each near-duplicate pair.")] = False,
-) -> None:
-    from rgtools.instructions.merge import MergeConfig, merge_files
+@config_command(MergeConfig, arguments=("inputs",), required=("out",), flags={"out": "--out -o"})
+def merge(cfg: MergeConfig) -> None:
+    from rgtools.instructions.merge import merge_files
 
-    cfg = MergeConfig(inputs=tuple(inputs), out=out, report=report, catalog=catalog, near_jaccard=near_jaccard,
-                      near_ratio=near_ratio, drop_near_duplicates=drop_near_duplicates)
+    out = cfg.out
     result = merge_files(cfg)
     typer.echo(f"wrote {len(result.records)} approved records to {out}; report: {cfg.report_path}")
     typer.echo(f"rejected {len(result.rejected)}, drafts {len(result.drafts)}, "
@@ -194,23 +183,13 @@ def merge(
         typer.echo(f"conflict: {conflict['id']} -> {conflict['resolved']} ({', '.join(conflict['reviews'])})")
 
 
-def review(
-    drafts: Annotated[Path, typer.Argument(help="Draft records (the output of generate).")],
-    out: Annotated[Path, typer.Option("--out", "-o", help="Review file to write.")],
-    reviewer: Annotated[str, typer.Option("--reviewer", help="Reviewer name recorded with each decision.")],
-    approve_valid: Annotated[bool, typer.Option(
-        "--approve-valid", help="Approve the drafts that pass every check (default: leave them as drafts).")] = False,
-    time: Annotated[str, typer.Option("--time", help="ISO 8601 review time (default: now).")] = "",
-    catalog: CatalogOpt = None,
-    lexicon: Annotated[Path | None, typer.Option(
-        "--lexicon", help="Lexicon JSON (default: manifests/<dataset>/lexicon.json).")] = None,
-) -> None:
+@config_command(ReviewConfig, arguments=("drafts",), required=("out", "reviewer"), flags={"out": "--out -o"})
+def review(cfg: ReviewConfig) -> None:
     from collections import Counter
 
-    from rgtools.instructions.validate import ReviewConfig, auto_review
+    from rgtools.instructions.validate import auto_review
 
-    cfg = ReviewConfig(drafts=drafts, out=out, reviewer=reviewer, approve_valid=approve_valid, time=time,
-                       catalog=catalog, lexicon=lexicon)
+    out = cfg.out
     counts = Counter(r.status for r in auto_review(cfg))
     typer.echo(f"wrote {out}: {counts['approved']} approved, {counts['rejected']} rejected, "
                f"{counts['draft']} left as drafts")

@@ -176,12 +176,14 @@ def _build(cls: type, values: dict[tuple[str, ...], Any], prefix: tuple[str, ...
 
 def config_command(config: type, *, flags: dict[str, str] | None = None, exclude: tuple[str, ...] = (),
                    nested: tuple[str, ...] = (), helps: dict[str, str] | None = None,
-                   required: tuple[str, ...] = ()) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
+                   required: tuple[str, ...] = (), arguments: tuple[str, ...] = ()
+                   ) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
     """Decorate ``fn(cfg, **extra)`` into a typer command with one option per field of ``config``.
 
     ``flags`` renames options (``{"model.use_depth": "--depth"}``), ``exclude`` hides fields (dotted paths),
     ``nested`` lists dataclass fields whose own fields become options, ``helps`` overrides a field's help
-    where the command needs other words, ``required`` makes options mandatory. Parameters of ``fn`` after
+    where the command needs other words, ``required`` makes options mandatory, ``arguments`` makes fields
+    positional (``rgtools instructions merge A.jsonl B.jsonl``). Parameters of ``fn`` after
     the config are extra command options declared the usual typer way (``--json`` and the like).
     """
     flags, helps = flags or {}, helps or {}
@@ -196,9 +198,12 @@ def config_command(config: type, *, flags: dict[str, str] | None = None, exclude
         for opt, flag, doc in options:
             key = ".".join(opt.path)
             help_text = helps.get(key, doc)
-            default = ... if key in required else opt.default
-            typer_opt = typer.Option(*flag.split(" "), help=help_text, show_default=default not in (..., None),
-                                     metavar=_metavar(opt.annotation, opt.convert))
+            default = ... if key in required or (key in arguments and opt.default is ...) else opt.default
+            if key in arguments:
+                typer_opt = typer.Argument(help=help_text, show_default=default not in (..., None))
+            else:
+                typer_opt = typer.Option(*flag.split(" "), help=help_text, show_default=default not in (..., None),
+                                         metavar=_metavar(opt.annotation, opt.convert))
             ann = Annotated[opt.annotation, typer_opt]
             if opt.param in taken:
                 raise TypeError(f"{fn.__name__}: option {opt.param!r} is both a config field and a parameter")
