@@ -200,7 +200,8 @@ def config_command(config: type, *, flags: dict[str, str] | None = None, exclude
             help_text = helps.get(key, doc)
             default = ... if key in required or (key in arguments and opt.default is ...) else opt.default
             if key in arguments:
-                typer_opt = typer.Argument(help=help_text, show_default=default not in (..., None))
+                typer_opt = typer.Argument(help=help_text, show_default=default not in (..., None),
+                                           metavar=opt.param.upper())
             else:
                 typer_opt = typer.Option(*flag.split(" "), help=help_text, show_default=default not in (..., None),
                                          metavar=_metavar(opt.annotation, opt.convert))
