@@ -15,7 +15,7 @@ Layout under a dataset root::
     scenes/scene_%04d/<camera>/annotations/%04d.xml object poses T_cam_i<-obj (quaternion w x y z)
     scenes/scene_%04d/<camera>/rect/%04d.npy        (N, 7) float32 rectangle grasps (optional)
     scenes/scene_%04d/<camera>/{camK,camera_poses,cam0_wrt_table}.npy
-    models/%03d/{nontextured.ply,textured.obj}
+    models/%03d/{nontextured.ply,textured.obj,textured.sdf}
     grasp_label/%03d_labels.npz                     points, offsets, scores, collision
     collision_label/scene_%04d/collision_labels.npz arr_0 .. arr_{n-1}, object_id_list order
     catalog.json                                    rgtools extension: object names, parts
@@ -102,6 +102,7 @@ from rgtools.graspnet.layout import (  # noqa: F401
     model_dir,
     model_mesh_path,
     model_obj_path,
+    model_sdf_path,
     models_dir,
     object_id_list_path,
     part_ground_truth_path,
@@ -123,5 +124,12 @@ from rgtools.graspnet.objects import (  # noqa: F401
     write_grasp_label,
     write_model,
     write_part_ground_truth,
+)
+from rgtools.graspnet.sdf import (  # noqa: F401
+    SignedDistanceField,
+    read_model_sdf,
+    read_sdf,
+    write_model_sdf,
+    write_sdf,
 )
 from rgtools.ids import parse_scene_ids  # noqa: E402,F401  (the one id parser; kept importable here)

@@ -159,6 +159,11 @@ def model_obj_path(root: PathLike, obj_id: int) -> Path:
     return model_dir(root, obj_id) / "textured.obj"
 
 
+def model_sdf_path(root: PathLike, obj_id: int) -> Path:
+    """``models/%03d/textured.sdf``: dex-net's signed distance field (graspnetAPI's force-closure check)."""
+    return model_dir(root, obj_id) / "textured.sdf"
+
+
 def grasp_labels_dir(root: PathLike) -> Path:
     """``<root>/grasp_label``."""
     return Path(root) / "grasp_label"

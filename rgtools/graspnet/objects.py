@@ -31,6 +31,7 @@ from rgtools.graspnet.layout import (
     model_obj_path,
     part_ground_truth_path,
 )
+from rgtools.graspnet.sdf import SignedDistanceField, write_model_sdf
 
 if TYPE_CHECKING:
     import trimesh
@@ -62,11 +63,14 @@ def read_model_points(root: PathLike, obj_id: int) -> np.ndarray:
     return np.asarray(read_model_mesh(root, obj_id).vertices, dtype=np.float32)
 
 
-def write_model(root: PathLike, obj_id: int, mesh: trimesh.Trimesh) -> None:
-    """Write ``models/%03d/nontextured.ply`` (binary PLY) and ``textured.obj``.
+def write_model(root: PathLike, obj_id: int, mesh: trimesh.Trimesh, sdf: SignedDistanceField | None = None) -> None:
+    """Write ``models/%03d/nontextured.ply`` (binary PLY), ``textured.obj`` and, given ``sdf``, ``textured.sdf``.
 
     ``mesh`` is a :class:`trimesh.Trimesh` in metres, model frame. It is exported without processing,
-    so vertex and face order are kept (part ground truth refers to face indices).
+    so vertex and face order are kept (part ground truth refers to face indices). graspnetAPI reads the
+    PLY's vertices as the object's point cloud, so ``mesh`` should be dense (:mod:`rgtools.synth.remesh`).
+    ``sdf`` (dex-net's signed distance field of the same surface, model frame) is what graspnetAPI's
+    evaluator needs besides ``textured.obj``.
     """
     import trimesh
 
@@ -77,6 +81,8 @@ def write_model(root: PathLike, obj_id: int, mesh: trimesh.Trimesh) -> None:
                                           include_texture=False, write_texture=False)
     fileio.write_bytes(model_mesh_path(root, obj_id), ply)
     fileio.write_text(model_obj_path(root, obj_id), obj)
+    if sdf is not None:
+        write_model_sdf(root, obj_id, sdf)
 
 
 # ---------------------------------------------------------------------------------------------------

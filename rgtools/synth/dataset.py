@@ -37,7 +37,7 @@ from rgtools.grasps.camera import IMAGE_HEIGHT, IMAGE_WIDTH
 from rgtools.grasps.columns import DEPTHS, NUM_ANGLES, NUM_VIEWS
 from rgtools.grasps.rotations import template_rotations
 from rgtools.jobs import map_jobs
-from rgtools.synth import antipodal, scenes
+from rgtools.synth import antipodal, remesh, scenes
 from rgtools.synth.objects import (
     LYING_CATEGORIES,
     SynthObject,
@@ -85,6 +85,13 @@ class SynthConfig:
     """Most objects per scene."""
     depth_noise: bool = False
     """Add sensor-like depth noise and holes (off: depth is exact to the millimetre)."""
+    model_max_edge: float = remesh.MAX_EDGE
+    """Longest edge (m) of the written models: every mesh is subdivided until no edge is longer, so that
+    the PLY's vertices cover the surface like a scan (every point within model_max_edge/√3 of a vertex)."""
+    max_model_faces: int = remesh.MAX_FACES
+    """A model whose subdivision would need more faces stops the run (naming the mesh)."""
+    sdf: bool = True
+    """Write ``models/%03d/textured.sdf`` (dex-net's SDF, needed by graspnetAPI's evaluator; 0.3-7 MB each)."""
     workers: int = 1
     """Processes (1 = run in this process); output is identical for any value."""
     overwrite: bool = False
@@ -97,6 +104,10 @@ class SynthConfig:
             raise ConfigError(f"--frames must be ≥ 1, got {self.frames}")
         if self.grasp_points < 1:
             raise ConfigError(f"--grasp-points must be ≥ 1, got {self.grasp_points}")
+        if not 0 < self.model_max_edge <= 0.1:
+            raise ConfigError(f"model_max_edge must be in (0, 0.1] m, got {self.model_max_edge}")
+        if self.max_model_faces < 4:
+            raise ConfigError(f"max_model_faces must be ≥ 4, got {self.max_model_faces}")
         if self.workers < 1:
             raise ConfigError(f"--workers must be ≥ 1, got {self.workers}")
         if not 1 <= self.min_objects <= self.max_objects:
@@ -171,18 +182,33 @@ class SynthResult:
 # objects
 
 
-def _load_object(cfg: SynthConfig, catalog: Catalog, obj_id: int, root: Path | None = None) -> SynthObject:
-    """The object ``obj_id``: built from the library, or (for user meshes) loaded from its file, or, once
-    written, read back from ``root`` (the written PLY is the reference geometry)."""
+def _source_object(cfg: SynthConfig, catalog: Catalog, obj_id: int) -> SynthObject:
+    """The object ``obj_id`` as built (manifold3d) or loaded from the user's file, before remeshing."""
     if cfg.objects is None:
         return build_object(catalog[obj_id], cfg.seed)
+    return load_user_object(cfg.mesh_paths()[obj_id], obj_id, cfg.seed)
+
+
+def _dense(cfg: SynthConfig, obj: SynthObject) -> SynthObject:
+    """``obj`` subdivided to ``cfg.model_max_edge`` (user meshes are also checked to be manifold)."""
+    user = cfg.objects is not None
+    return remesh.remesh_object(obj, cfg.model_max_edge, max_faces=cfg.max_model_faces, check=user,
+                                source=cfg.mesh_paths()[obj.obj_id] if user else f"library object {obj.name!r}")
+
+
+def _load_object(cfg: SynthConfig, catalog: Catalog, obj_id: int, root: Path | None = None) -> SynthObject:
+    """The dense object ``obj_id`` (what ``models/%03d/nontextured.ply`` holds): built from the library, or
+    (for user meshes) loaded from its file, or, once written, read back from ``root`` (the written PLY is
+    the reference geometry)."""
+    if cfg.objects is None:
+        return _dense(cfg, build_object(catalog[obj_id], cfg.seed))
     if root is not None and graspnet.model_mesh_path(root, obj_id).is_file():
         mesh = graspnet.read_model_mesh(root, obj_id)
         faces = np.asarray(mesh.faces, dtype=np.int32)
         entry = catalog[obj_id]
         return SynthObject(obj_id, entry.name, entry.category, (), np.asarray(mesh.vertices, np.float32), faces,
                            np.zeros(len(faces), np.uint8), user_object_colors(cfg.seed, obj_id, len(faces)))
-    return load_user_object(cfg.mesh_paths()[obj_id], obj_id, cfg.seed)
+    return _dense(cfg, load_user_object(cfg.mesh_paths()[obj_id], obj_id, cfg.seed))
 
 
 def _nthreads(cfg: SynthConfig) -> int:
@@ -192,11 +218,14 @@ def _nthreads(cfg: SynthConfig) -> int:
 def _object_task(cfg: SynthConfig, root: Path, obj_id: int) -> tuple[int, float]:
     start = time.perf_counter()
     catalog = cfg.catalog()
-    obj = _load_object(cfg, catalog, obj_id)
+    source = _source_object(cfg, catalog, obj_id)
+    obj = _dense(cfg, source)
     labels = antipodal.label_object(obj.vertices, obj.faces, cfg.grasp_points,
                                     np.random.default_rng([cfg.seed, _LABEL_STREAM, obj_id]),
                                     nthreads=_nthreads(cfg))
-    graspnet.write_model(root, obj_id, obj.to_trimesh())
+    # the SDF from the source mesh: the same surface as the dense one, far fewer triangles to query
+    sdf = remesh.signed_distance_field(source.vertices, source.faces, nthreads=_nthreads(cfg)) if cfg.sdf else None
+    graspnet.write_model(root, obj_id, obj.to_trimesh(), sdf=sdf)
     graspnet.write_grasp_label(root, obj_id, labels.points, labels.offsets, labels.scores, labels.collision)
     if cfg.objects is None:
         graspnet.write_part_ground_truth(root, obj_id, obj.face_labels, list(obj.parts))
@@ -380,7 +409,7 @@ def synthesize(cfg: SynthConfig) -> SynthResult:
         catalog = cfg.catalog()
         if cfg.objects is not None:  # check every user mesh first: one clear error, nothing half-made
             for obj_id in catalog.objects:
-                load_user_object(cfg.mesh_paths()[obj_id], obj_id, cfg.seed)
+                _dense(cfg, load_user_object(cfg.mesh_paths()[obj_id], obj_id, cfg.seed))
         fileio.write_json(graspnet.catalog_path(work), catalog.to_json())
         result = SynthResult(work, len(catalog), cfg.scenes, cfg.scenes * cfg.frames * len(cfg.cameras))
         for obj_id, seconds in _run(sorted(catalog.objects), _object_task, cfg, work, "synth objects", "obj"):
