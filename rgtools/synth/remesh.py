@@ -249,8 +249,8 @@ def signed_distance_field(vertices: np.ndarray, faces: np.ndarray, dim: int = SD
     Grid as SDFGen makes it: spacing dx = longest bounding-box extent / ``dim``, origin = box minimum −
     ``padding``·dx, ``floor(extent / dx) + 2·padding`` nodes per axis; values in metres, negative inside.
     Inside/outside comes from Open3D's ray-parity occupancy; the distance is exact (Open3D's closest point)
-    within ``_SDF_BAND`` cells of the surface, where dex-net's contact search reads it, and from a Euclidean
-    distance transform of the occupancy (within about one cell) farther out, which is 20× cheaper than
+    within ``_SDF_BAND`` cells (at least 2.5 true cells) of the surface, where dex-net's contact search reads it, and from a Euclidean
+    distance transform of the occupancy (within 1.5 cells) farther out, which is 20× cheaper than
     exact distances at every node.
 
     Returns
