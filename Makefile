@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed
 SUDO   := $(shell [ "$$(id -u)" = "0" ] || echo sudo)
 DEB_PACKAGES := libusb-1.0-0 libgomp1 chromium
 
-.PHONY: setup demo test lint bench clean
+.PHONY: setup demo test lint bench clean gnapi
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -27,6 +27,19 @@ $(STAMP): $(BIN)/python pyproject.toml .debs
 
 setup: $(STAMP)
 
+# graspnetAPI 1.2.11 in its own venv, for tests/test_graspnetapi.py (skipped without it). Its metadata pins
+# numpy==1.20.3 and transforms3d==0.3.1, which do not work on Python 3.11 / NumPy 2: install it without
+# dependencies, then the ones it imports (docs/graspnet.md).
+GNAPI := .gnapi-venv
+$(GNAPI)/.installed: .debs
+	$(PYTHON) -m venv $(GNAPI)
+	$(GNAPI)/bin/pip install -q --no-deps graspnetapi==1.2.11
+	$(GNAPI)/bin/pip install -q numpy scipy transforms3d==0.4.2 open3d-cpu trimesh cvxopt autolab_core \
+	  scikit-image Pillow tqdm grasp_nms
+	@touch $@
+
+gnapi: $(GNAPI)/.installed
+
 demo: setup
 	$(BIN)/rgtools demo
 
@@ -38,4 +51,4 @@ bench: setup
 	for f in benchmarks/bench_*.py; do $(BIN)/python $$f || exit 1; done
 
 clean:
-	rm -rf $(VENV) .debs .pytest_cache .ruff_cache
+	rm -rf $(VENV) $(GNAPI) .debs .pytest_cache .ruff_cache

@@ -215,3 +215,68 @@ def test_synth_writes_dense_models_and_sdfs(tiny_dataset):
         assert np.abs(sdf.sample(vertices[::50])).max() < sdf.resolution  # the SDF's zero set is this surface
         inside = vertices.mean(axis=0)
         assert sdf.sample(inside[None])[0] < 0 or len(gt[1]) > 0  # solid objects: the centroid is inside
+
+
+# --------------------------------------------------------------------------------------------------
+# bad input: users' meshes (--objects)
+
+
+def _write_obj(path, vertices, faces):
+    lines = [f"v {x:.6f} {y:.6f} {z:.6f}" for x, y, z in vertices] + [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in faces]
+    path.write_text("\n".join(lines) + "\n")
+
+
+def _synth_cfg(tmp_path, pattern, **kw):
+    from rgtools.synth import SynthConfig
+
+    return SynthConfig(out=tmp_path / "out", scenes=1, frames=1, cameras=("kinect",), objects=str(pattern),
+                       grasp_points=4, min_objects=1, max_objects=2, **kw)
+
+
+def _nothing_written(tmp_path):
+    return not (tmp_path / "out").exists() and not any(p.name.startswith(".out.") for p in tmp_path.iterdir())
+
+
+def test_a_coarse_user_mesh_is_remeshed(tmp_path):
+    from rgtools.synth import synthesize
+
+    meshes = tmp_path / "meshes"
+    meshes.mkdir()
+    _write_obj(meshes / "box.obj", *_box(0.08, 0.05, 0.03))
+    root = synthesize(_synth_cfg(tmp_path, meshes / "*.obj")).root
+    mesh = graspnet.read_model_mesh(root, 0)
+    assert len(mesh.faces) > 1000  # was 12
+    assert _edge_lengths(np.asarray(mesh.vertices), np.asarray(mesh.faces)).max() <= remesh.MAX_EDGE * (1 + 1e-5)
+    gaps = remesh.surface_gaps(np.asarray(mesh.vertices), np.asarray(mesh.faces), 5000)
+    assert np.percentile(gaps, 95) <= 0.003
+    sdf = graspnet.read_model_sdf(root, 0)
+    assert sdf.sample(np.array([[0, 0, 0.015]]))[0] == pytest.approx(-0.015, abs=1.5 * sdf.resolution)  # centre
+
+
+def test_a_non_manifold_user_mesh_stops_the_run_naming_the_file(tmp_path):
+    from rgtools.synth import synthesize
+
+    meshes = tmp_path / "meshes"
+    meshes.mkdir()
+    _write_obj(meshes / "a_box.obj", *_box(0.08, 0.05, 0.03))
+    s = 0.04  # two tetrahedra touching at one vertex: watertight edges, but not a manifold
+    tet_v = np.array([[0, 0, 0], [s, 0, 0], [0, s, 0], [0, 0, s]], float)
+    tet_f = np.array([[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]])
+    _write_obj(meshes / "b_bowtie.obj", np.concatenate([tet_v, -tet_v[1:]]),
+               np.concatenate([tet_f, np.where(tet_f == 0, 0, tet_f + 3)[:, ::-1]]))
+    with pytest.raises(DataError, match=r"b_bowtie\.obj.*non-manifold") as info:
+        synthesize(_synth_cfg(tmp_path, meshes / "*.obj"))
+    assert "\n" not in str(info.value)
+    assert _nothing_written(tmp_path)
+
+
+def test_a_user_mesh_over_the_size_limit_stops_the_run_naming_the_file(tmp_path):
+    from rgtools.synth import synthesize
+
+    meshes = tmp_path / "meshes"
+    meshes.mkdir()
+    _write_obj(meshes / "crate.obj", *_box(0.4, 0.3, 0.3))
+    with pytest.raises(DataError, match=r"crate\.obj.*more than 20,000 faces") as info:
+        synthesize(_synth_cfg(tmp_path, meshes / "*.obj", max_model_faces=20_000))
+    assert "\n" not in str(info.value)
+    assert _nothing_written(tmp_path)
