@@ -296,6 +296,16 @@ def run_assign(cfg: AssignConfig) -> AssignReport:
     """
     cfg.validate()
     ws = Workspace.for_root(cfg.root, cfg.workspace)
+    # one assign run per workspace; a killed run's temp files are removed before this one starts
+    with fileio.output_lock(ws.assign_dir, "assign"):
+        fileio.clean_orphan_temps(ws.assign_dir)
+        return _run_assign(cfg, ws)
+
+
+def _run_assign(cfg: AssignConfig, ws: Workspace) -> AssignReport:
+    labels_dir = graspnet.grasp_labels_dir(cfg.root)
+    if not labels_dir.is_dir():  # else nothing would be assigned, silently
+        raise DataError(labels_dir, "missing folder (expected the grasp labels, <id>_labels.npz)")
     catalog = catalog_for_root(cfg.root)
     obj_ids = sorted(cfg.objects) if cfg.objects is not None else sorted(graspnet.list_grasp_labels(cfg.root))
     settings = cfg.settings()

@@ -170,14 +170,55 @@ def rects_bbox(rects_crop: np.ndarray) -> np.ndarray:
 # --------------------------------------------------------------------------------------------------
 
 
-def _resolve_shards(shards: str | Path | Sequence[str | Path], split: str) -> tuple[list[str], Path | None]:
+def read_shard_manifest(folder: Path) -> dict[str, Any]:
+    """``<folder>/manifest.json`` checked for what the reader relies on; DataError naming it otherwise."""
+    from rgtools.validate import read_json
+
+    path = folder / "manifest.json"
+    if not path.is_file():
+        raise DataError(path, "no manifest in the shards folder (run `rgtools export`)")
+    manifest = read_json(path, "an export manifest")
+    shards = manifest.get("shards") if isinstance(manifest, dict) else None
+    if not isinstance(shards, list):
+        raise DataError(path, "not an export manifest (no 'shards' list)")
+    for i, shard in enumerate(shards):
+        ok = isinstance(shard, dict) and isinstance(shard.get("name"), str) and "/" not in shard["name"] \
+            and shard.get("split") in ("train", "test") and isinstance(shard.get("bytes"), int) \
+            and isinstance(shard.get("sha256"), str) and len(shard["sha256"]) == 64
+        if not ok:
+            raise DataError(path, f"shards[{i}] is malformed (expected name, split, bytes and sha256)")
+    return manifest
+
+
+def check_shards(folder: Path, manifest: dict[str, Any], split: str | None = None, *, verify: bool = False) -> None:
+    """Every shard of ``split`` (all when None) exists with the manifest's size; with ``verify`` also its sha256.
+
+    The size check costs one ``stat`` per shard and catches a missing or truncated shard before training
+    starts; the hash (a streaming read of every byte) also catches a flipped bit.
+    """
+    from rgtools.fileio import sha256_file
+
+    for shard in manifest["shards"]:
+        if split is not None and shard["split"] != split:
+            continue
+        path = folder / shard["name"]
+        if not path.is_file():
+            raise DataError(path, f"missing shard (listed in {folder / 'manifest.json'}); run `rgtools export` again")
+        size = path.stat().st_size
+        if size != shard["bytes"]:
+            raise DataError(path, f"{size} bytes, the manifest says {shard['bytes']} (truncated or replaced); "
+                                  "run `rgtools export` again")
+        if verify and sha256_file(path) != shard["sha256"]:
+            raise DataError(path, "sha256 differs from the manifest (corrupt shard); run `rgtools export` again")
+
+
+def _resolve_shards(shards: str | Path | Sequence[str | Path], split: str,
+                    verify: bool = False) -> tuple[list[str], Path | None]:
     """Shard URLs of ``split`` and the export folder (for the manifest and the index), if known."""
     if isinstance(shards, (str, Path)) and Path(shards).is_dir():
         folder = Path(shards)
-        manifest_path = folder / "manifest.json"
-        if not manifest_path.is_file():
-            raise DataError(manifest_path, "no manifest in the shards folder (run `rgtools export`)")
-        manifest = json.loads(manifest_path.read_text(encoding="utf-8"))
+        manifest = read_shard_manifest(folder)
+        check_shards(folder, manifest, split, verify=verify)
         urls = [str(folder / s["name"]) for s in manifest["shards"] if s["split"] == split]
         return urls, folder
     if isinstance(shards, (str, Path)):
@@ -198,7 +239,21 @@ def _instruction_rows(instructions: Any, folder: Path | None, dataset: str | Non
         path = folder / "index" / "instructions.jsonl"
         if not path.is_file():
             raise DataError(path, "no instruction index beside the shards")
-        rows = [json.loads(line) for line in path.read_text(encoding="utf-8").splitlines() if line.strip()]
+        from rgtools.validate import iter_text_lines
+
+        rows = []
+        for n, line in iter_text_lines(path, "the export's instruction index"):
+            if not line.strip():
+                continue
+            try:
+                row = json.loads(line)
+                ok = isinstance(row, dict) and {"id", "object_id", "part", "text", "split"} <= row.keys()
+            except ValueError:
+                ok = False
+            if not ok:
+                raise DataError(f"{path}:{n}", "malformed instruction row (expected JSON with id, object_id, "
+                                               "part, text, split); run `rgtools export` again")
+            rows.append(row)
         return rows, False
     if isinstance(instructions, (str, Path)) or (
             isinstance(instructions, Sequence) and instructions and isinstance(instructions[0], (str, Path))):
@@ -301,7 +356,7 @@ class ReasoningGraspDataset(_torch_dataset_base()):  # type: ignore[misc]
                  scenarios: Iterable[str] | None = None, image_size: int = 224, shuffle: bool = False,
                  seed: int = 0, instructions: Any = None, dataset: str | None = None, crop_pad: float = 0.1,
                  shuffle_buffer: int = 256, instructions_per_target: int | None = None,
-                 samples_per_epoch: int | None = None):
+                 samples_per_epoch: int | None = None, verify: bool = False):
         super().__init__()
         if split not in ("train", "test"):
             raise ConfigError(f"split: expected train or test, found {split!r}")
@@ -322,10 +377,10 @@ class ReasoningGraspDataset(_torch_dataset_base()):  # type: ignore[misc]
             raise ConfigError(f"samples_per_epoch: expected a positive count, found {samples_per_epoch}")
         self.samples_per_epoch = samples_per_epoch
         self.epoch = 0
-        self.urls, self.folder = _resolve_shards(shards, split)
+        self.urls, self.folder = _resolve_shards(shards, split, verify)
         manifest = None
         if self.folder is not None:
-            manifest = json.loads((self.folder / "manifest.json").read_text(encoding="utf-8"))
+            manifest = read_shard_manifest(self.folder)
         self.dataset = dataset or (manifest or {}).get("dataset")
         rows, self.by_target = _instruction_rows(instructions, self.folder, self.dataset)
         self.instructions = {row["id"]: row for row in rows}
@@ -407,13 +462,30 @@ class ReasoningGraspDataset(_torch_dataset_base()):  # type: ignore[misc]
 
     def _stream(self, pipeline, rng: random.Random) -> Iterator[dict[str, Any]]:
         def samples() -> Iterator[dict[str, Any]]:
-            for raw in pipeline:
-                fields = {k: v for k, v in raw.items() if not k.startswith("__")}
-                yield from self.expand(fields, rng)
+            url = None
+            try:
+                for raw in pipeline:
+                    url = raw.get("__url__", url)
+                    fields = {k: v for k, v in raw.items() if not k.startswith("__")}
+                    yield from self.expand(fields, rng)
+            except DataError:
+                raise
+            except Exception as exc:  # tarfile / decoder errors deep inside webdataset: name the shard
+                raise self._corrupt(url, exc) from exc
 
         if self.shuffle:
             return _buffer_shuffle(samples(), self.shuffle_buffer, rng)
         return samples()
+
+    def _corrupt(self, url: str | None, exc: Exception) -> DataError:
+        """The error for a shard that fails while streaming: the first shard whose hash is wrong, if any."""
+        if self.folder is not None:
+            try:
+                check_shards(self.folder, read_shard_manifest(self.folder), self.split, verify=True)
+            except DataError as bad:
+                return bad
+        return DataError(url or (self.urls[0] if self.urls else "shards"),
+                         f"corrupt shard ({type(exc).__name__}: {exc}); run `rgtools export` again")
 
     def __iter__(self) -> Iterator[dict[str, Any]]:
         wds = require("webdataset")

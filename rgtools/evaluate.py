@@ -342,6 +342,15 @@ def _iter_batches(cfg: EvalConfig, image_size: int, batch_size: int):
     return loader, total
 
 
+def _head(batch: dict, n: int | None) -> dict:
+    """The first ``n`` samples of a collated batch (all of it when ``n`` is None or not smaller): --max-samples
+    counts samples, not batches."""
+    if n is None or n >= len(batch["key"]):
+        return batch
+    return {k: v[:n] if hasattr(v, "__getitem__") and not isinstance(v, (str, dict)) else v
+            for k, v in batch.items()}
+
+
 def evaluate_checkpoint(ckpt: str, cfg: EvalConfig, out: Path, *, batches_for=None) -> dict:
     """R@k (and text accuracy) of one trained model; writes its predictions JSONL and overlays."""
     from rgtools.train import load_model, pick_device, to_device
@@ -367,6 +376,7 @@ def evaluate_checkpoint(ckpt: str, cfg: EvalConfig, out: Path, *, batches_for=No
     done = 0
     with progress.bar(total or 0, f"eval {label}", unit="sample") as pbar:
         for batch in batches:
+            batch = _head(batch, cfg.max_samples - done if cfg.max_samples else None)
             t0 = time.perf_counter()
             inf = model.infer(to_device(batch, device))
             maps = inf.maps.numpy()
@@ -436,19 +446,26 @@ def catalog_names(data: str) -> list[str]:
 
 def read_predictions(path: str | Path) -> dict[tuple[str, str], dict]:
     """Read a predictions JSONL file into {(key, instruction_id): record}; malformed lines raise DataError."""
+    from rgtools.validate import iter_text_lines
+
     records = {}
-    with open(path, encoding="utf-8") as f:
-        for n, line in enumerate(f, 1):
-            if not line.strip():
-                continue
-            try:
-                rec = json.loads(line)
-                rects = np.asarray(rec["rects"], dtype=np.float32).reshape(-1, 7) if rec["rects"] else \
-                    np.zeros((0, 7), np.float32)
-                records[(str(rec["key"]), str(rec["instruction_id"]))] = {**rec, "rects": rects}
-            except (ValueError, KeyError, TypeError) as exc:
-                raise DataError(path, f"line {n}: expected {{\"key\", \"instruction_id\", \"rects\": (K, 7)}}, "
-                                      f"got {line.strip()[:80]!r} ({exc})") from exc
+    first_line: dict[tuple[str, str], int] = {}
+    for n, line in iter_text_lines(path, "a predictions JSONL file"):
+        if not line.strip():
+            continue
+        try:
+            rec = json.loads(line)
+            rects = np.asarray(rec["rects"], dtype=np.float32).reshape(-1, 7) if rec["rects"] else \
+                np.zeros((0, 7), np.float32)
+            key = (str(rec["key"]), str(rec["instruction_id"]))
+        except (ValueError, KeyError, TypeError) as exc:
+            raise DataError(path, f"line {n}: expected {{\"key\", \"instruction_id\", \"rects\": (K, 7)}}, "
+                                  f"got {line.strip()[:80]!r} ({exc})") from exc
+        if key in first_line:  # a later line silently replacing an earlier one would change the score
+            raise DataError(f"{path}:{n}", f"duplicate prediction for key {key[0]!r}, instruction {key[1]!r} "
+                                           f"(also on line {first_line[key]})")
+        first_line[key] = n
+        records[key] = {**rec, "rects": rects}
     return records
 
 
@@ -469,6 +486,7 @@ def evaluate_predictions(path: str, cfg: EvalConfig, out: Path, *, batches_for=N
     t_start = time.perf_counter()
     with progress.bar(total or 0, f"eval {label}", unit="sample") as pbar:
         for batch in batches:
+            batch = _head(batch, cfg.max_samples - done if cfg.max_samples else None)
             for i in range(len(batch["key"])):
                 rec = records.get((str(batch["key"][i]), str(batch["instruction_id"][i])))
                 gt = np.asarray(batch["rects"][i], dtype=np.float32)

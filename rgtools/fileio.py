@@ -9,11 +9,15 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import json
+import logging
 import os
+import re
 import tempfile
 from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import IO, Any
+
+log = logging.getLogger(__name__)
 
 
 def _default_mode() -> int:
@@ -85,3 +89,105 @@ def sha256_file(path: str | Path, chunk: int = 1 << 20) -> str:
         while block := f.read(chunk):
             h.update(block)
     return h.hexdigest()
+
+
+# ---------------------------------------------------------------------------------------------------
+# Orphan temporary files and a cross-process lock on an output folder
+# ---------------------------------------------------------------------------------------------------
+
+#: Names of the temporary files :func:`atomic_path` creates (``.<stem>.<8 random>.tmp<suffix>``) and of the
+#: export writer's ``<shard>.tar.tmp``; a process killed mid-write leaves one behind.
+_TEMP_RE = re.compile(r"^(\..+\.[A-Za-z0-9_]{8}\.tmp(\.[^/]*)?|.+\.tar\.tmp)$")
+
+LOCK_NAME = ".rgtools.lock"
+
+
+def clean_orphan_temps(folder: str | Path, *, recursive: bool = True) -> int:
+    """Delete temporary files left by killed writers under ``folder``; returns how many were removed.
+
+    Call it only while holding :func:`output_lock` on ``folder``: another live writer's temp files would go too.
+    """
+    folder = Path(folder)
+    if not folder.is_dir():
+        return 0
+    removed = 0
+    for dirpath, _, files in os.walk(folder) if recursive else [(str(folder), None, os.listdir(folder))]:
+        for name in files:
+            if _TEMP_RE.match(name) and os.path.isfile(p := os.path.join(dirpath, name)):
+                with contextlib.suppress(FileNotFoundError):
+                    os.unlink(p)
+                    removed += 1
+    if removed:
+        log.warning("%s: removed %d temporary file(s) left by an interrupted run", folder, removed)
+    return removed
+
+
+#: Lock file descriptors this process holds. A forked child (a process-pool worker) closes its copies at
+#: once: an ``flock`` lives as long as any descriptor of it, so a worker orphaned by a killed run would
+#: otherwise keep the folder locked.
+_HELD_LOCKS: set[int] = set()
+
+
+def _close_inherited_locks() -> None:
+    for fd in list(_HELD_LOCKS):
+        with contextlib.suppress(OSError):
+            os.close(fd)
+    _HELD_LOCKS.clear()
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_close_inherited_locks)
+
+
+def die_with_parent() -> None:
+    """Linux: have the kernel SIGKILL this (worker) process when its parent dies, so a killed run leaves no
+    orphan workers writing into its output folder. A no-op elsewhere."""
+    import ctypes
+    import signal
+
+    with contextlib.suppress(OSError, AttributeError):
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, int(signal.SIGKILL), 0, 0, 0)  # PR_SET_PDEATHSIG
+        if os.getppid() == 1:  # the parent died before prctl: do not linger
+            os._exit(1)
+
+
+@contextlib.contextmanager
+def output_lock(folder: str | Path, stage: str, *, wait: float = 0.0) -> Iterator[Path]:
+    """Hold an exclusive lock on the output ``folder`` of ``stage`` (``<folder>/.rgtools.lock``).
+
+    ``flock`` locks belong to the open file, so they work across processes and vanish with a killed process
+    (no stale lock to clear by hand). A second run on the same folder waits up to ``wait`` seconds, then
+    raises :class:`~rgtools.errors.ConfigError` naming the folder and the other run's pid and stage.
+    """
+    import fcntl
+    import time
+
+    from rgtools.errors import ConfigError
+
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / LOCK_NAME
+    fd = os.open(path, os.O_RDWR | os.O_CREAT, _FILE_MODE)
+    try:
+        deadline = time.monotonic() + wait
+        while True:
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                break
+            except BlockingIOError:
+                if time.monotonic() >= deadline:
+                    holder = os.pread(fd, 200, 0).decode("utf-8", "replace").strip() or "another process"
+                    raise ConfigError(f"{folder}: another rgtools run is writing here ({holder}); wait for it "
+                                      "to finish or choose another output folder") from None
+                time.sleep(0.1)
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, f"rgtools {stage}, pid {os.getpid()}\n".encode(), 0)
+        _HELD_LOCKS.add(fd)
+        try:
+            yield path
+        finally:
+            os.ftruncate(fd, 0)  # the file stays (unlinking a lock file races with a waiter) but empty
+    finally:
+        _HELD_LOCKS.discard(fd)
+        os.close(fd)  # releases the lock

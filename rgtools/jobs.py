@@ -45,6 +45,9 @@ _initialized: set[int] = set()  # Ray: initializers already run in this worker p
 
 
 def _worker_start(initializer: Callable[..., None] | None, initargs: tuple) -> None:
+    from rgtools.fileio import die_with_parent
+
+    die_with_parent()  # a killed run leaves no orphan worker writing into its output folder
     os.environ["OMP_NUM_THREADS"] = "1"
     import cv2
 

@@ -676,6 +676,13 @@ def run_project(cfg: ProjectConfig) -> ProjectReport:
     """
     cfg.validate()
     ws = Workspace.for_root(cfg.root, cfg.workspace)
+    # one project run per workspace; a killed run's temp files are removed before this one starts
+    with fileio.output_lock(ws.frames_dir, "project"):
+        fileio.clean_orphan_temps(ws.frames_dir)
+        return _run_project(cfg, ws)
+
+
+def _run_project(cfg: ProjectConfig, ws: Workspace) -> ProjectReport:
     root = Path(cfg.root)
     label_ids = graspnet.list_grasp_labels(root)
     models = load_part_models(root, ws, sorted(set(graspnet.list_models(root)) | set(label_ids)))

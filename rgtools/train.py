@@ -27,7 +27,6 @@ NCCL on CUDA).
 from __future__ import annotations
 
 import contextlib
-import json
 import logging
 import math
 import os
@@ -84,7 +83,8 @@ def collate_fn():
 
 
 def open_dataset(path: str, *, split: str, image_size: int, scenarios: list[str] | None = None,
-                 shuffle: bool = False, seed: int = 0, world: int = 1, instructions_per_target: int = 0):
+                 shuffle: bool = False, seed: int = 0, world: int = 1, instructions_per_target: int = 0,
+                 verify: bool = False):
     """The export's ``split`` as a ``rgtools.data.ReasoningGraspDataset``.
 
     Under DDP (``world`` > 1) every rank yields the same number of samples per epoch
@@ -96,7 +96,7 @@ def open_dataset(path: str, *, split: str, image_size: int, scenarios: list[str]
         raise DataError(path, "shard folder not found (expected the output of `rgtools export`)")
     per_target = instructions_per_target or None
     ds = data.ReasoningGraspDataset(path, split=split, scenarios=scenarios, image_size=image_size,
-                                    shuffle=shuffle, seed=seed, instructions_per_target=per_target)
+                                    shuffle=shuffle, seed=seed, instructions_per_target=per_target, verify=verify)
     if world > 1:
         total = ds.count()
         if total:
@@ -201,13 +201,31 @@ def load_model(ckpt: str | Path, device: str | Any = "cpu"):
         raise DataError(weights, "checkpoint not found (expected a run folder written by `rgtools train`)")
     if not (run / CONFIG).is_file():
         raise DataError(run / CONFIG, "config.json missing next to the checkpoint")
-    doc = json.loads((run / CONFIG).read_text(encoding="utf-8"))
-    model = build_model(ModelConfig.from_dict(doc["model"]))
+    doc = read_run_config(run / CONFIG)
+    model = build_model(doc.pop("_model"))
     try:
-        model.load_persistent_state(safetensors_torch.load_file(str(weights)))
-    except (KeyError, RuntimeError) as exc:
+        state = safetensors_torch.load_file(str(weights))
+    except Exception as exc:  # safetensors raises its own error types for truncated/garbage files
+        raise DataError(weights, f"unreadable or truncated checkpoint ({type(exc).__name__}: {exc})") from exc
+    try:
+        model.load_persistent_state(state)
+    except (KeyError, RuntimeError, ValueError) as exc:
         raise DataError(weights, f"weights do not match config.json ({exc})") from exc
     return model.to(device).eval(), doc
+
+
+def read_run_config(path: Path) -> dict:
+    """A run's ``config.json`` with its model config parsed into ``doc["_model"]``; DataError if malformed."""
+    from rgtools.validate import read_json
+
+    doc = read_json(path, "a run config written by `rgtools train`")
+    if not isinstance(doc, dict) or not isinstance(doc.get("model"), dict):
+        raise DataError(path, "not a run config (expected an object with a 'model' entry)")
+    try:
+        doc["_model"] = ModelConfig.from_dict(doc["model"])
+    except (KeyError, TypeError, ValueError) as exc:
+        raise DataError(path, f"malformed model config ({type(exc).__name__}: {exc})") from exc
+    return doc
 
 
 def plot_losses(history: dict, path: Path) -> Path:
@@ -246,9 +264,38 @@ def plot_losses(history: dict, path: Path) -> Path:
 # the loop
 
 
+#: What a run folder holds (a folder with only other entries is not a run).
+RUN_OWNS = (CHECKPOINT, CONFIG, STATE, "history.json", "loss.png")
+
+
+def guard_run_dir(cfg: TrainConfig) -> None:
+    """Refuse an ``--out`` that would destroy something: inside the shards, a dataset root, unrelated files,
+    or a previous run without ``--resume`` / ``--overwrite``."""
+    from rgtools.validate import guard_output_dir
+
+    run = Path(cfg.out)
+    inputs = [cfg.data] if cfg.data and Path(cfg.data).exists() else []
+    guard_output_dir(run, option="--out", stage="training", inputs=inputs, owns=RUN_OWNS, overwrite=cfg.overwrite)
+    if not cfg.resume and not cfg.overwrite and run.is_dir() and any((run / n).exists() for n in RUN_OWNS):
+        raise ConfigError(f"--out {run}: holds a previous run; --resume to continue it or --overwrite to "
+                          "replace it (or choose another folder)")
+
+
 def train(cfg: TrainConfig, *, dataset=None, collate=None) -> TrainResult:
     """Train ``cfg.model`` on ``cfg.data``; ``dataset``/``collate`` override the shard reader (tests)."""
+    import contextlib
+
+    from rgtools.fileio import output_lock
+
     cfg.validate()
+    if int(os.environ.get("RANK", "0")) != 0:  # DDP: rank 0 checks and locks the run folder for all
+        return _train(cfg, dataset=dataset, collate=collate)
+    guard_run_dir(cfg)
+    with output_lock(cfg.out, "train") if cfg.out else contextlib.nullcontext():
+        return _train(cfg, dataset=dataset, collate=collate)
+
+
+def _train(cfg: TrainConfig, *, dataset=None, collate=None) -> TrainResult:
     from rgtools.models import build_model
 
     # -- device and DDP ---------------------------------------------------------------------------
@@ -272,7 +319,7 @@ def train(cfg: TrainConfig, *, dataset=None, collate=None) -> TrainResult:
     if dataset is None:
         dataset = open_dataset(cfg.data, split=cfg.split, image_size=cfg.model.image_size,
                                scenarios=cfg.scenarios, shuffle=True, seed=cfg.seed, world=world,
-                               instructions_per_target=cfg.instructions_per_target)
+                               instructions_per_target=cfg.instructions_per_target, verify=cfg.verify)
         collate = collate or collate_fn()
     if collate is None:
         collate = collate_fn()
@@ -398,16 +445,31 @@ def _resume(run: Path, model, optimizer, cfg: TrainConfig, device):
     safetensors_torch = require("safetensors.torch")
     if not (run / STATE).is_file() or not (run / CHECKPOINT).is_file():
         raise ConfigError(f"--resume: {run} has no {CHECKPOINT} and {STATE} to resume from")
-    doc = json.loads((run / CONFIG).read_text(encoding="utf-8"))
-    saved = ModelConfig.from_dict(doc["model"])
+    doc = read_run_config(run / CONFIG)
+    saved = doc["_model"]
     if saved != cfg.model:
         raise ConfigError(f"--resume: the model options differ from the run's config.json ({run / CONFIG})")
-    model.load_persistent_state(safetensors_torch.load_file(str(run / CHECKPOINT), device=str(device)))
-    state = torch.load(run / STATE, map_location=device, weights_only=False)
-    optimizer.load_state_dict(state["optimizer"])
-    torch.set_rng_state(state["torch_rng"])
-    random.setstate(state["python_rng"])
-    history = json.loads((run / "history.json").read_text(encoding="utf-8")) if (run / "history.json").is_file() \
-        else {"steps": [], "epochs": []}
+    try:
+        model.load_persistent_state(safetensors_torch.load_file(str(run / CHECKPOINT), device=str(device)))
+    except Exception as exc:  # safetensors raises its own error types for truncated/garbage files
+        raise DataError(run / CHECKPOINT, f"unreadable or truncated checkpoint ({type(exc).__name__}: {exc})") from exc
+    try:
+        state = torch.load(run / STATE, map_location=device, weights_only=False)
+        optimizer.load_state_dict(state["optimizer"])
+        torch.set_rng_state(state["torch_rng"])
+        random.setstate(state["python_rng"])
+        int(state["epoch"]), int(state["step"])
+    except Exception as exc:  # a truncated zip, a pickle error, a missing key: the state is unusable
+        raise DataError(run / STATE, f"unreadable or truncated training state ({type(exc).__name__}: {exc}); "
+                                     "--overwrite to start the run afresh") from exc
+    if (run / "history.json").is_file():
+        from rgtools.validate import read_json
+
+        history = read_json(run / "history.json", "the run's loss history")
+        if not isinstance(history, dict) or not isinstance(history.get("steps"), list) \
+                or not isinstance(history.get("epochs"), list):
+            raise DataError(run / "history.json", "expected an object with 'steps' and 'epochs' lists")
+    else:
+        history = {"steps": [], "epochs": []}
     log.info("resuming %s after epoch %d (step %d)", run, state["epoch"] + 1, state["step"])
     return state["epoch"] + 1, state["step"], history

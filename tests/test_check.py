@@ -146,8 +146,8 @@ def test_cls_indexes_mismatch_and_deep_decoding(root):
     data[40:60] = b"\x00" * 20
     label.write_bytes(bytes(data))
     g.write_label(g.frame_path(root, 1, "realsense", "label", 0), np.full((24, 32), 9))
-    fast = check(root)
-    assert fast.ok
+    fast = check(root)  # meta.mat is decoded even by the fast check; the PNGs' pixels only by --deep
+    assert [p.path for p in fast.errors] == ["scenes/scene_0000/realsense/meta/0000.mat"]
     deep = check(root, deep=True)
     assert "cls_indexes - 1 = [0, 3]" in problems_at(deep, "scenes/scene_0000/realsense/meta/0000.mat")[0]
     assert problems_at(deep, "scenes/scene_0001/kinect/label/0001.png") == ["corrupt PNG (the decoder failed)"]
@@ -161,8 +161,9 @@ def test_optional_and_compatibility_findings(root):
     g.rs_wrt_kn_path(root, 1).unlink()
     fileio.write_json(g.catalog_path(root), {"dataset": "t", "objects": [{"id": 0, "name": "box", "category": "box"}]})
     report = check(root)
-    assert problems_at(report, "catalog.json", "warning") == ["no entry for object(s) [2] (models without a name)"]
-    assert report.ok  # warnings and notes only
+    # object 2 is in the scenes: without a catalog entry export and stats would drop it, so it is an error
+    assert problems_at(report, "catalog.json") == ["object(s) [2] used by scenes have no catalog entry"]
+    assert [p.path for p in report.errors] == ["catalog.json"]  # the rest: warnings and notes only
     assert problems_at(report, "scenes/scene_0000/kinect/rect/0002.npy", "warning")
     assert problems_at(report, "scenes/scene_0000/kinect/rect/0000.npy", "note")
     assert "rs_wrt_kn.npy" in problems_at(report, "scenes/scene_0001/rs_wrt_kn.npy", "warning")[0]

@@ -70,5 +70,41 @@ def main(argv: list[str] | None = None) -> None:
     except RgtoolsError as exc:
         if _state["debug"]:
             raise
-        err_console.print(f"[bold red]error:[/] {exc}", highlight=False, soft_wrap=True)
-        sys.exit(1)
+        _fail(str(exc))
+    except KeyboardInterrupt:
+        if _state["debug"]:
+            raise
+        err_console.print("[bold red]interrupted[/]", highlight=False)
+        sys.exit(130)
+    except Exception as exc:  # last resort: one line, never a traceback without --debug
+        if _state["debug"]:
+            raise
+        _fail(describe_exception(exc))
+
+
+def _fail(message: str) -> None:
+    # one line: newlines inside a message (e.g. from a library) would read as several errors
+    err_console.print(f"[bold red]error:[/] {' '.join(message.split())}", highlight=False, soft_wrap=True)
+    sys.exit(1)
+
+
+def describe_exception(exc: BaseException) -> str:
+    """One line for an exception that is not an :class:`RgtoolsError` (the CLI's last resort)."""
+    import errno
+
+    if isinstance(exc, OSError):
+        # permission denied, read-only file system, disk full, a symlink loop...: name the file and the cause
+        where = exc.filename if exc.filename is not None else "(file system)"
+        if exc.filename2 is not None:
+            where = f"{where} -> {exc.filename2}"
+        name = errno.errorcode.get(exc.errno or 0, "")
+        cause = exc.strerror or str(exc)
+        hint = {errno.ENOSPC: "; free some space and rerun (completed outputs are kept)",
+                errno.EROFS: "; choose an output folder on a writable file system",
+                errno.EACCES: "; check the permissions or choose another folder"}.get(exc.errno or 0, "")
+        return f"{where}: {cause}{f' ({name})' if name else ''}{hint}"
+    if isinstance(exc, UnicodeDecodeError):
+        return f"a text input is not UTF-8 ({exc.reason} at byte {exc.start}); rerun with --debug to see which"
+    return (f"unexpected {type(exc).__name__}: {exc} (a bug in rgtools or an unchecked input; "
+            "rerun with --debug for the traceback)")
+

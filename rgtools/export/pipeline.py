@@ -29,7 +29,7 @@ import numpy as np
 
 from rgtools import __version__, fileio, progress
 from rgtools.constants import SCENARIOS
-from rgtools.errors import ConfigError
+from rgtools.errors import ConfigError, RgtoolsError
 from rgtools.export.encode import encode_json
 from rgtools.export.sample import FORMAT_VERSION, LabelledFrame, SampleSettings
 from rgtools.export.source import DatasetSource
@@ -118,6 +118,7 @@ class ExportConfig:
             raise ConfigError(f"--out {self.out}: exists and is not a folder")
         if self.out.resolve() == self.root.resolve():
             raise ConfigError(f"--out {self.out}: must not be the dataset root")
+        guard_export_out(self)
         bad = [s for s in self.splits if s not in SPLITS]
         if bad or not self.splits:
             raise ConfigError(f"--split: expected train and/or test, found {', '.join(bad) or 'nothing'}")
@@ -152,6 +153,44 @@ class ExportConfig:
         doc["cameras"] = None if self.cameras is None else list(self.cameras)
         doc["rgtools_version"] = __version__
         return doc
+
+
+#: What an export writes into ``--out`` (a folder holding only other things is not a previous export).
+EXPORT_OWNS = ("manifest.json", "config.json", "_parts", "index", "index.jsonl", "train", "test")
+#: Settings that define which dataset an export holds: a rerun with other values is another export.
+_IDENTITY = ("root", "format", "cornell_level")
+
+
+def guard_export_out(config: ExportConfig) -> None:
+    """Refuse an ``--out`` that is an input, lies inside one, or holds something other than this export.
+
+    A previous export of the same root and format is resumed; a different one (another root or format),
+    another stage's folder (a training run, a dataset root) or unrelated files need ``--overwrite``.
+    """
+    from rgtools.validate import guard_output_dir, read_json
+    from rgtools.workspace import Workspace
+
+    inputs = [config.root, Workspace.for_root(config.root, config.workspace).path, *config.instructions]
+    guard_output_dir(config.out, option="--out", stage="export", inputs=inputs,
+                     owns=EXPORT_OWNS, overwrite=config.overwrite)
+    previous = config.out / "config.json"
+    if config.overwrite or not previous.is_file():
+        return
+    try:
+        doc = read_json(previous, "an export config")
+    except RgtoolsError as exc:
+        raise ConfigError(f"--out {config.out}: its config.json is unreadable ({exc}); not a previous "
+                          "export (--overwrite to write there anyway)") from None
+    if not isinstance(doc, dict) or not {"root", "format"} <= doc.keys():
+        raise ConfigError(f"--out {config.out}: holds another stage's output (config.json is not an export "
+                          "config); choose an empty folder (--overwrite to write there anyway)")
+    mine = config.to_json()
+    diff = [k for k in _IDENTITY if k in doc and k in mine and doc[k] != mine[k]
+            and not (k == "root" and Path(doc[k]).resolve() == Path(mine[k]).resolve())]
+    if diff:
+        k = diff[0]
+        raise ConfigError(f"--out {config.out}: holds another export ({k} {doc[k]!r}, this run {mine[k]!r}); "
+                          "choose another folder (--overwrite to replace it)")
 
 
 def scene_split(config: ExportConfig, available: list[int]) -> tuple[SceneSplit, str]:
@@ -252,10 +291,17 @@ def export(config: ExportConfig, source: FrameSource | None = None) -> dict[str,
     with the same methods); it must pickle for the process and Ray executors.
     """
     config.validate()
-    if config.format == "cornell":
-        from rgtools.export.cornell import export_cornell
+    # One export per folder at a time; a second one refuses instead of tripping over the first's temp files.
+    with fileio.output_lock(config.out, "export"):
+        fileio.clean_orphan_temps(config.out)
+        if config.format == "cornell":
+            from rgtools.export.cornell import export_cornell
 
-        return export_cornell(config, source)
+            return export_cornell(config, source)
+        return _export_webdataset(config, source)
+
+
+def _export_webdataset(config: ExportConfig, source: FrameSource | None) -> dict[str, Any]:
     source, split, rule, plans = plan_export(config, source)
     catalog = source.catalog()
     dataset = source.dataset_name()

@@ -48,6 +48,7 @@ from rgtools.graspnet.files import (  # noqa: F401
 from rgtools.graspnet.frames import (  # noqa: F401
     Frame,
     Meta,
+    check_frame_arrays,
     load_frame,
     matrix_to_quat_wxyz,
     quat_wxyz_to_matrix,

@@ -27,6 +27,7 @@ from rgtools.graspnet.files import (
 )
 from rgtools.graspnet.frames import (
     Meta,
+    _read_matrix_npy,
     read_annotation,
     read_camera_poses,
     read_depth,
@@ -259,12 +260,15 @@ class _Checker:
         return grid
 
     def _check_label_values(self, path: Path, label: GraspLabel) -> None:
-        if not np.all(np.isfinite(label.points)) or not np.all(np.isfinite(label.offsets)):
-            self.add("error", path, "points or offsets contain NaN or inf")
+        # read_grasp_label has already refused NaN / inf points, offsets and scores
         scores = np.asarray(label.scores)
-        bad = ~((scores == -1) | (scores > 0)) | ~np.isfinite(scores)
+        bad = ~((scores == -1) | (scores > 0))
         if bad.any():
             self.add("warning", path, f"{int(bad.sum())} scores are neither -1 nor a positive friction coefficient")
+        widths = np.asarray(label.offsets[..., 2])
+        if widths.size and (widths.min() < 0 or widths.max() > 1.0):
+            self.add("error", path, f"gripper widths span [{widths.min():.4g}, {widths.max():.4g}] m, expected "
+                                    "[0, 1] m (offsets[..., 2])")
 
     def check_part_gt(self, obj_id: int) -> None:
         path = part_ground_truth_path(self.root, obj_id)
@@ -342,6 +346,9 @@ class _Checker:
         shape, dtype = header
         if not _shape_ok(shape, expected) or dtype.kind not in "fiu":
             self.add("error", path, f"expected {what} {_fmt_shape(expected, 'F')} float, found {dtype} {shape}")
+            return None
+        # the per-camera matrices are a few KB: read them to check finiteness and rigid rotations
+        if self.guard(_read_matrix_npy, path, expected, what) is None:
             return None
         return shape
 
@@ -464,10 +471,12 @@ class _Checker:
         if ann_id not in present["meta"]:
             return None
         path = frame_path(self.root, scene_id, camera, "meta", ann_id)
-        if not (self.cfg.deep or self.cfg.poses):
-            self._meta_header(path, None if xml_ids is None else len(xml_ids))
-            return None
+        # meta.mat is small: even the fast check decodes it, so NaN poses, scaled rotations and a zero focal
+        # length are found without --deep (read_meta validates them)
         meta = self.guard(read_meta, path)
+        if meta is not None and xml_ids is not None and len(meta.obj_ids) != len(xml_ids):
+            self.add("error", path, f"has {len(meta.obj_ids)} objects, the annotation XML has {len(xml_ids)}")
+            return meta
         if meta is None or xml_ids is None:
             return meta
         if not np.array_equal(meta.obj_ids, xml_ids):
@@ -593,7 +602,11 @@ def check_root(cfg: CheckConfig) -> CheckReport:
     counts["grasp_labels"] = len([i for i in label_ids if i in set(labels)])
     counts["part_ground_truth"] = len(gt_ids)
     if catalog is not None:
-        unnamed = sorted(i for i in model_ids if i not in catalog)
+        # a scene object the catalog does not know has no name or parts: export and stats would drop it
+        unknown = sorted(i for i in used if i not in catalog)
+        if unknown:
+            checker.add("error", catalog_path(root), f"object(s) {unknown[:10]} used by scenes have no catalog entry")
+        unnamed = sorted(i for i in model_ids if i not in catalog and i not in used)
         if unnamed:
             checker.add("warning", catalog_path(root), f"no entry for object(s) {unnamed[:10]} (models without a name)")
     _compatibility_notes(checker, root, scene_ids, present_scenes)

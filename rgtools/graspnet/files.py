@@ -27,6 +27,8 @@ log = logging.getLogger(__name__)
 
 def _require_file(path: Path, what: str) -> None:
     if not path.is_file():
+        if path.is_symlink():
+            raise DataError(path, f"broken or looping symbolic link (expected {what})")
         raise DataError(path, f"missing file (expected {what})")
 
 

@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import io
 import logging
 import xml.dom.minidom
 import xml.etree.ElementTree as ET
@@ -25,6 +26,7 @@ from rgtools.graspnet.files import (
     _shape_ok,
 )
 from rgtools.graspnet.layout import FACTOR_DEPTH, PathLike, camera_file, frame_path
+from rgtools.validate import MAX_METRES, iter_text_lines, require_finite, require_poses, require_range
 
 log = logging.getLogger(__name__)
 
@@ -178,12 +180,27 @@ def read_meta(path: PathLike) -> Meta:
     fd = np.asarray(mat["factor_depth"]).reshape(-1)
     if fd.size != 1 or not np.issubdtype(fd.dtype, np.number):
         raise DataError(path, f"factor_depth is {_describe(fd)}, expected one number")
+    poses = np.moveaxis(poses.astype(np.float64), 2, 0)
+    require_poses(path, "poses", poses)
+    if cls.size and cls.min() < 1:
+        raise DataError(path, f"cls_indexes must be ≥ 1 (obj_id + 1), found {int(cls.min())}")
+    K = K.astype(np.float64)
+    _check_intrinsics(path, "intrinsic_matrix", K)
+    if not (np.isfinite(fd[0]) and fd[0] > 0):
+        raise DataError(path, f"factor_depth must be a positive number, found {fd[0]}")
     return Meta(
-        poses=_homogeneous(np.moveaxis(poses.astype(np.float64), 2, 0)),
+        poses=_homogeneous(poses),
         obj_ids=cls.astype(np.int64) - 1,
-        intrinsics=K.astype(np.float64),
+        intrinsics=K,
         factor_depth=float(fd[0]),
     )
+
+
+def _check_intrinsics(path: Path, name: str, K: np.ndarray) -> None:
+    """A pinhole camera matrix: finite, fx and fy > 0 (a zero focal length divides by zero downstream)."""
+    require_finite(path, name, K)
+    if not (K[0, 0] > 0 and K[1, 1] > 0):
+        raise DataError(path, f"{name}: focal lengths fx = {K[0, 0]:g}, fy = {K[1, 1]:g}, expected > 0")
 
 
 def _check_poses(poses: np.ndarray, n: int | None = None) -> np.ndarray:
@@ -222,7 +239,14 @@ def write_meta(path: PathLike, poses: np.ndarray, obj_ids: Sequence[int] | np.nd
         "intrinsic_matrix": K,
         "factor_depth": np.array([[float(factor_depth)]], dtype=np.float64),
     }
-    fileio.write_with(path, lambda f: scipy.io.savemat(f, mat))
+    buf = io.BytesIO()
+    scipy.io.savemat(buf, mat)
+    fileio.write_bytes(path, _MAT_HEADER + buf.getvalue()[len(_MAT_HEADER):])
+
+
+#: The 116-byte descriptive text of a MAT 5 header. scipy writes "Created on: <now>" there, so two runs
+#: of ``rgtools synth`` would differ in every meta.mat; a fixed text makes the files byte-reproducible.
+_MAT_HEADER = b"MATLAB 5.0 MAT-file Platform: posix, Created by: rgtools".ljust(116, b" ")
 
 
 def quat_wxyz_to_matrix(quats: np.ndarray) -> np.ndarray:
@@ -295,6 +319,9 @@ def read_annotation_objects(path: PathLike) -> tuple[np.ndarray, np.ndarray, lis
     norms = np.linalg.norm(q, axis=1)
     if np.any(norms < 1e-6):
         raise DataError(path, f"object {int(np.argmax(norms < 1e-6))}: zero quaternion in ori_in_world")
+    require_range(path, "pos_in_world", t, -MAX_METRES, MAX_METRES, "m")
+    if len(ids) and min(ids) < 0:
+        raise DataError(path, f"object {ids.index(min(ids))}: negative obj_id {min(ids)}")
     poses = np.tile(np.eye(4), (len(ids), 1, 1))
     poses[:, :3, :3] = quat_wxyz_to_matrix(q)
     poses[:, :3, 3] = t
@@ -372,6 +399,10 @@ def _read_matrix_npy(path: Path, expected: tuple[int | None, ...], what: str) ->
         bad = int(np.argmax(~np.isclose(arr.reshape(-1, 4, 4)[:, 3, :], [0, 0, 0, 1], atol=1e-6).all(axis=1)))
         raise DataError(path, f"{what}: matrix {bad} has last row {arr.reshape(-1, 4, 4)[bad, 3].tolist()}, "
                               "expected [0, 0, 0, 1] (homogeneous transforms)")
+    if arr.shape[-2:] == (4, 4):
+        require_poses(path, what, arr)
+    elif arr.shape == (3, 3):
+        _check_intrinsics(path, what, arr)
     return arr
 
 
@@ -428,15 +459,16 @@ def write_rs_wrt_kn(path: PathLike, poses: np.ndarray) -> None:
 def read_object_id_list(path: PathLike) -> np.ndarray:
     """Read ``object_id_list.txt`` -> (N,) int64 0-based ids, file order (= collision label order)."""
     path = Path(path)
-    data = _read_bytes(path, "a text file of object ids, one per line")
     ids = []
-    for lineno, line in enumerate(data.decode("utf-8", errors="replace").splitlines(), start=1):
+    for lineno, line in iter_text_lines(path, "a text file of object ids, one per line"):
         if not line.strip():
             continue
         try:
             ids.append(int(line.strip()))
         except ValueError:
             raise DataError(path, f"line {lineno}: expected an integer object id, found {line.strip()!r}") from None
+        if ids[-1] < 0:
+            raise DataError(path, f"line {lineno}: negative object id {ids[-1]}")
     return np.array(ids, dtype=np.int64)
 
 
@@ -467,7 +499,7 @@ def read_rect_labels(path: PathLike) -> np.ndarray:
         arr = arr.reshape(0, 7)
     if arr.ndim != 2 or arr.shape[1] not in (6, 7) or not np.issubdtype(arr.dtype, np.number):
         raise DataError(path, f"expected rectangle grasps (N, 7) float32 (or legacy (N, 6)), found {_describe(arr)}")
-    rects = arr.astype(np.float32)
+    rects = require_finite(path, "rect grasps", arr.astype(np.float32))
     if rects.shape[1] == 6:
         legacy = rects
         rects = np.empty((len(legacy), 7), dtype=np.float32)
@@ -529,7 +561,8 @@ FRAME_IMAGES: tuple[str, ...] = ("rgb", "depth", "label")
 
 def load_frame(root: PathLike, scene_id: int, camera: str, ann_id: int,
                images: Sequence[str] = FRAME_IMAGES) -> Frame:
-    """Read one frame: the ``images`` asked for (others are None), meta.mat, camK and the camera pose."""
+    """Read one frame: the ``images`` asked for (others are None), meta.mat, camK and the camera pose; the
+    images read are checked together (:func:`check_frame_arrays`)."""
     unknown = set(images) - set(FRAME_IMAGES)
     if unknown:
         raise ValueError(f"images: unknown {sorted(unknown)}, expected some of {FRAME_IMAGES}")
@@ -541,9 +574,37 @@ def load_frame(root: PathLike, scene_id: int, camera: str, ann_id: int,
     loaded = {k: readers[k](frame_path(root, scene_id, camera, k, ann_id)) if k in images else None
               for k in FRAME_IMAGES}
     meta = read_meta(frame_path(root, scene_id, camera, "meta", ann_id))
+    if loaded["label"] is not None:
+        check_frame_arrays(root, scene_id, camera, ann_id, label=loaded["label"], depth=loaded["depth"],
+                           rgb=loaded["rgb"], obj_ids=meta.obj_ids)
     return Frame(scene_id=int(scene_id), camera=camera, ann_id=int(ann_id), **loaded, meta=meta,
                  K=read_camK(camera_file(root, scene_id, camera, "camK")), obj_ids=meta.obj_ids,
                  poses=meta.poses, camera_pose=cam_poses[ann_id])
+
+
+def check_frame_arrays(root: PathLike, scene_id: int, camera: str, ann_id: int, *, label: np.ndarray,
+                       depth: np.ndarray | None = None, rgb: np.ndarray | None = None,
+                       obj_ids: np.ndarray | Sequence[int] | None = None) -> None:
+    """The images of one frame agree: depth and RGB have the label's size, and every label value is 0 or
+    ``obj_id + 1`` of an object of the frame (a stray value would silently drop or misplace an object mask).
+
+    Raises :class:`DataError` naming the offending file.
+    """
+    shape = label.shape[:2]
+    for kind, img in (("depth", depth), ("rgb", rgb)):
+        if img is not None and img.shape[:2] != shape:
+            raise DataError(frame_path(root, scene_id, camera, kind, ann_id),
+                            f"image is {img.shape[1]}×{img.shape[0]}, the label image is {shape[1]}×{shape[0]}")
+    if obj_ids is not None:
+        allowed = np.zeros(max(int(label.max(initial=0)), int(np.max(obj_ids, initial=-1)) + 1) + 1, bool)
+        allowed[0] = True
+        allowed[np.asarray(obj_ids, dtype=np.int64) + 1] = True
+        present = np.flatnonzero(np.bincount(label.ravel().astype(np.int64), minlength=len(allowed)))
+        extra = present[~allowed[present]]
+        if extra.size:
+            raise DataError(frame_path(root, scene_id, camera, "label", ann_id),
+                            f"label values {extra.tolist()[:5]} are not obj_id + 1 of any object of the frame "
+                            f"(objects {np.asarray(obj_ids).tolist()})")
 
 
 # ---------------------------------------------------------------------------------------------------

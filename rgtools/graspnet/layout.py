@@ -204,7 +204,11 @@ def _ids_in(folder: Path, pattern: re.Pattern[str], want_dir: bool, width: int) 
             m = pattern.match(entry.name)
             if m is None or m.group(1) != f"{int(m.group(1)):0{width}d}":
                 continue
-            if (entry.is_dir() if want_dir else entry.is_file()):
+            try:
+                kind_ok = entry.is_dir() if want_dir else entry.is_file()
+            except OSError:  # a symlink loop: list the file so that its reader reports it by name
+                kind_ok = not want_dir and entry.is_symlink()
+            if kind_ok:
                 ids.append(int(m.group(1)))
     return sorted(ids)
 

@@ -31,6 +31,7 @@ from rgtools.graspnet.layout import (
     model_obj_path,
     part_ground_truth_path,
 )
+from rgtools.validate import MAX_METRES, require_range
 
 if TYPE_CHECKING:
     import trimesh
@@ -54,6 +55,12 @@ def read_model_mesh(root: PathLike, obj_id: int) -> trimesh.Trimesh:
         raise DataError(path, f"malformed PLY mesh ({type(exc).__name__}: {exc})") from exc
     if not isinstance(mesh, trimesh.Trimesh) or len(mesh.vertices) == 0:
         raise DataError(path, "expected a triangle mesh with vertices")
+    # metres in the model frame: NaN or a huge coordinate (1e30, a unit error) wrecks every later stage
+    require_range(path, "vertices", np.asarray(mesh.vertices), -MAX_METRES, MAX_METRES, "m")
+    faces = np.asarray(mesh.faces)
+    if faces.size and (faces.min() < 0 or faces.max() >= len(mesh.vertices)):
+        raise DataError(path, f"face indices span [{faces.min()}, {faces.max()}], the mesh has "
+                              f"{len(mesh.vertices)} vertices")
     return mesh
 
 
@@ -160,6 +167,7 @@ def read_grasp_label(root: PathLike, obj_id: int, *, collision: bool = True, mma
         if dtype.kind not in ("bu" if key == "collision" else "f"):
             raise DataError(path, f"{key} has dtype {dtype}, expected {'bool' if key == 'collision' else 'float'}")
     arrays = _load_npz(path, keys, mmap=mmap)
+    check_grasp_label_values(path, arrays)
     return GraspLabel(
         obj_id=int(obj_id),
         points=arrays["points"].astype(np.float32, copy=False),
@@ -167,6 +175,21 @@ def read_grasp_label(root: PathLike, obj_id: int, *, collision: bool = True, mma
         scores=arrays["scores"].astype(np.float32, copy=False),
         collision=arrays["collision"].astype(bool, copy=False) if collision else None,
     )
+
+
+def check_grasp_label_values(path: Path, arrays: dict[str, np.ndarray]) -> None:
+    """Values a consumer relies on: finite points within reach, finite offsets and scores (NaN scores would
+    silently drop every grasp of the object). One vectorised pass per array, in chunks so memory-mapped
+    labels are not copied whole."""
+    require_range(path, "points", np.asarray(arrays["points"]), -MAX_METRES, MAX_METRES, "m")
+    for key in ("offsets", "scores"):
+        if key not in arrays:
+            continue
+        flat = np.asarray(arrays[key]).reshape(-1)
+        step = 1 << 24
+        bad = sum(int(np.count_nonzero(~np.isfinite(flat[i:i + step]))) for i in range(0, flat.size, step))
+        if bad:
+            raise DataError(path, f"{key}: {bad} of {flat.size} values are NaN or inf")
 
 
 def write_grasp_label(root: PathLike, obj_id: int, points: np.ndarray, offsets: np.ndarray,

@@ -42,6 +42,7 @@ from rgtools.instructions.records import (
     bundled_instruction_files,
     normalise_text,
     read_records_with_lines,
+    time_key,
 )
 
 log = logging.getLogger(__name__)
@@ -123,7 +124,8 @@ def merge_records(sources: Sequence[Source], near_jaccard: float = 0.8, near_rat
             result.status_conflicts.append({
                 "id": rec_id, "resolved": status,
                 "reviews": sorted(f"{r.reviewer or '?'}:{r.status}" for r in reviews)})
-        deciding = sorted((r for r in reviews if r.status == status), key=lambda r: (r.time, r.reviewer, r.text))
+        deciding = sorted((r for r in reviews if r.status == status),
+                          key=lambda r: (time_key(r.time), r.time, r.reviewer, r.text))
         splits = {r.split for r in reviews}
         split = "test" if "test" in splits else "train"
         if len(splits) > 1:
@@ -133,7 +135,7 @@ def merge_records(sources: Sequence[Source], near_jaccard: float = 0.8, near_rat
         merged = deciding[-1].with_(
             status=status, split=split,
             reviewer=",".join(sorted({r.reviewer for r in deciding if r.reviewer})),
-            time=max(r.time for r in deciding),
+            time=deciding[-1].time,  # the latest as a datetime (sorted above), not as a string
             note="; ".join(sorted({r.note for r in deciding if r.note})))
         if status == "rejected":
             result.rejected.append(rec_id)
@@ -220,6 +222,8 @@ class MergeConfig:
         for path in self.inputs:
             if not Path(path).is_file():
                 raise ConfigError(f"merge: input {path} does not exist")
+        if Path(self.out).is_dir() or Path(self.report_path).is_dir():
+            raise ConfigError(f"-o: {self.out} is a folder; give the merged file's path (e.g. {self.out}/merged.jsonl)")
         if Path(self.out).resolve() in {Path(p).resolve() for p in self.inputs}:
             raise ConfigError(f"-o: {self.out} is also an input; write the merge to a new file")
         for name in ("near_jaccard", "near_ratio"):

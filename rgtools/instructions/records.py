@@ -40,7 +40,7 @@ import re
 import unicodedata
 from collections.abc import Iterable
 from dataclasses import asdict, dataclass, replace
-from datetime import datetime
+from datetime import UTC, datetime
 from functools import lru_cache
 from pathlib import Path
 
@@ -175,23 +175,37 @@ def read_records(path: str | Path) -> list[InstructionRecord]:
 
 def read_records_with_lines(path: str | Path) -> list[tuple[int, InstructionRecord]]:
     """Like :func:`read_records`, with the 1-based line number of each record."""
+    from rgtools.validate import iter_text_lines
+
     path = Path(path)
     if not path.is_file():
         raise DataError(path, "instruction file not found")
     out = []
-    with open(path, encoding="utf-8") as f:
-        for lineno, line in enumerate(f, start=1):
-            if not line.strip():
-                continue
-            try:
-                obj = json.loads(line)
-            except json.JSONDecodeError as exc:
-                raise DataError(f"{path}:{lineno}", f"not valid JSON ({exc.msg} at column {exc.colno})") from exc
-            try:
-                out.append((lineno, parse_record(obj)))
-            except ValueError as exc:
-                raise DataError(f"{path}:{lineno}", f"not an instruction record ({exc})") from exc
+    # strict UTF-8 and no NUL bytes: a bad byte is reported with its line, not as a UnicodeDecodeError
+    for lineno, line in iter_text_lines(path, "an instruction JSONL file"):
+        if not line.strip():
+            continue
+        try:
+            obj = json.loads(line)
+        except json.JSONDecodeError as exc:
+            raise DataError(f"{path}:{lineno}", f"not valid JSON ({exc.msg} at column {exc.colno})") from exc
+        try:
+            out.append((lineno, parse_record(obj)))
+        except ValueError as exc:
+            raise DataError(f"{path}:{lineno}", f"not an instruction record ({exc})") from exc
     return out
+
+
+def time_key(time: str) -> datetime:
+    """A record's ``time`` as an aware datetime for ordering (naive = UTC; empty = the earliest time).
+
+    ISO strings do not sort as text across offsets: ``10:00+05:00`` is before ``09:00Z``.
+    """
+
+    if not time:
+        return datetime.min.replace(tzinfo=UTC)
+    t = datetime.fromisoformat(time)
+    return t if t.tzinfo is not None else t.replace(tzinfo=UTC)
 
 
 def sort_key(record: InstructionRecord) -> tuple:

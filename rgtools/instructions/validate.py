@@ -139,6 +139,9 @@ def validate_files(paths: Sequence[str | Path], catalog_path: str | Path | None 
         except DataError as exc:
             report.errors.append(Issue(str(exc.path), None, exc.problem))
             continue
+        if not rows:  # an empty file would otherwise pass (no dataset, so no coverage check either)
+            report.errors.append(Issue(path, None, "no instruction records (the file is empty)"))
+            continue
         seen_ids: dict[str, int] = {}
         for lineno, rec in rows:
             report.num_records += 1

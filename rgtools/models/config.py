@@ -3,6 +3,7 @@ and the options of ``rgtools train``. Importable without torch, so the command l
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 
@@ -146,6 +147,10 @@ class TrainConfig:
     """``auto`` (CUDA when present), ``cpu`` or ``cuda[:N]``."""
     resume: bool = False
     """Continue the run in ``out`` from its last completed epoch."""
+    verify: bool = field(default=False, metadata={"help": "Check every shard's sha256 against the manifest first."})
+    """Hash every shard before training (sizes are always checked against the manifest)."""
+    overwrite: bool = field(default=False, metadata={"help": "Replace the run in --out (default: refuse)."})
+    """Start afresh in an ``out`` that holds a previous run (without it, and without ``resume``, refused)."""
     instruct_json: str | None = None
     """LLaVA backend only: LLaVA-Instruct-style JSON conversations mixed in during the first two epochs."""
     instruct_every: int = 2
@@ -162,8 +167,14 @@ class TrainConfig:
                               f"{self.instructions_per_target}, {self.text_warmup_steps}")
         if self.epochs < 1 or self.batch_size < 1:
             raise ConfigError(f"--epochs and --batch-size must be ≥ 1, got {self.epochs}, {self.batch_size}")
-        if self.lr <= 0:
-            raise ConfigError(f"--lr must be positive, got {self.lr}")
+        if not (math.isfinite(self.lr) and self.lr > 0):
+            raise ConfigError(f"--lr must be a positive number, got {self.lr}")
+        for name in ("grad_clip", "weight_decay"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value >= 0):
+                raise ConfigError(f"--{name.replace('_', '-')} must be a number ≥ 0, got {value}")
+        if self.resume and self.overwrite:
+            raise ConfigError("--resume continues the run in --out, --overwrite replaces it: choose one")
         if self.instruct_json and self.model.backend != "llava":
             raise ConfigError("--instruct-json mixes LLaVA-Instruct conversations; it needs --backend llava")
         if self.instruct_json and not Path(self.instruct_json).is_file():
