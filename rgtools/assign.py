@@ -296,9 +296,7 @@ def run_assign(cfg: AssignConfig) -> AssignReport:
     """
     cfg.validate()
     ws = Workspace.for_root(cfg.root, cfg.workspace)
-    # one assign run per workspace; a killed run's temp files are removed before this one starts
-    with fileio.output_lock(ws.assign_dir, "assign"):
-        fileio.clean_orphan_temps(ws.assign_dir)
+    with fileio.exclusive_output(ws.assign_dir, "assign"):  # one run per workspace; a killed run's temps go
         return _run_assign(cfg, ws)
 
 

@@ -191,3 +191,11 @@ def output_lock(folder: str | Path, stage: str, *, wait: float = 0.0) -> Iterato
     finally:
         _HELD_LOCKS.discard(fd)
         os.close(fd)  # releases the lock
+
+
+@contextlib.contextmanager
+def exclusive_output(folder: str | Path, stage: str) -> Iterator[Path]:
+    """:func:`output_lock` on ``folder``, then remove the temp files a killed run of ``stage`` left there."""
+    with output_lock(folder, stage) as lock:
+        clean_orphan_temps(folder)
+        yield lock

@@ -676,9 +676,7 @@ def run_project(cfg: ProjectConfig) -> ProjectReport:
     """
     cfg.validate()
     ws = Workspace.for_root(cfg.root, cfg.workspace)
-    # one project run per workspace; a killed run's temp files are removed before this one starts
-    with fileio.output_lock(ws.frames_dir, "project"):
-        fileio.clean_orphan_temps(ws.frames_dir)
+    with fileio.exclusive_output(ws.frames_dir, "project"):  # one run per workspace; a killed run's temps go
         return _run_project(cfg, ws)
 
 

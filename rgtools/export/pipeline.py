@@ -292,8 +292,7 @@ def export(config: ExportConfig, source: FrameSource | None = None) -> dict[str,
     """
     config.validate()
     # One export per folder at a time; a second one refuses instead of tripping over the first's temp files.
-    with fileio.output_lock(config.out, "export"):
-        fileio.clean_orphan_temps(config.out)
+    with fileio.exclusive_output(config.out, "export"):
         if config.format == "cornell":
             from rgtools.export.cornell import export_cornell
 
