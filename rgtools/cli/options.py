@@ -221,6 +221,8 @@ def config_command(config: type, *, flags: dict[str, str] | None = None, exclude
             values = {}
             for name, opt in by_param.items():
                 value = kwargs.pop(name)
+                if value is None and opt.convert is not None:
+                    continue  # a list option not given: the field's own default (a factory's [] or None)
                 values[opt.path] = opt.convert(value) if opt.convert else value
             return fn(_build(config, values), **kwargs)
 
