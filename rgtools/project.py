@@ -676,6 +676,11 @@ def run_project(cfg: ProjectConfig) -> ProjectReport:
     """
     cfg.validate()
     ws = Workspace.for_root(cfg.root, cfg.workspace)
+    with fileio.exclusive_output(ws.frames_dir, "project"):  # one run per workspace; a killed run's temps go
+        return _run_project(cfg, ws)
+
+
+def _run_project(cfg: ProjectConfig, ws: Workspace) -> ProjectReport:
     root = Path(cfg.root)
     label_ids = graspnet.list_grasp_labels(root)
     models = load_part_models(root, ws, sorted(set(graspnet.list_models(root)) | set(label_ids)))
