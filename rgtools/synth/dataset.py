@@ -91,7 +91,7 @@ class SynthConfig:
     max_model_faces: int = remesh.MAX_FACES
     """A model whose subdivision would need more faces stops the run (naming the mesh)."""
     sdf: bool = True
-    """Write ``models/%03d/textured.sdf`` (dex-net's SDF, needed by graspnetAPI's evaluator; 0.04-12 MB each)."""
+    """Write ``models/%03d/textured.sdf`` (dex-net's SDF, needed by graspnetAPI's evaluator; 0.4-12.5 MB each)."""
     workers: int = 1
     """Processes (1 = run in this process); output is identical for any value."""
     overwrite: bool = False
