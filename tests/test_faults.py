@@ -652,8 +652,10 @@ def test_kill_project_at_random_instants(base_world: World, tmp_path):
     full = time.monotonic() - t0
     rng = random.Random(2026)
     killed = finished = temps_seen = 0
+    rewritten: list[int] = []  # per kill: frames rewritten before it (0 = killed while starting up)
     for i in range(KILLS):
         workers = "2" if i % 4 == 3 else "1"
+        stamps = {p: p.stat().st_mtime_ns for p in frames.rglob("*.npz")}
         proc = subprocess.Popen([*base_cmd, "--workers", workers, "--force"], env=env, cwd=repo,
                                 stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
         time.sleep(rng.uniform(0.05, full))
@@ -661,6 +663,7 @@ def test_kill_project_at_random_instants(base_world: World, tmp_path):
         _, err = proc.communicate()
         if proc.returncode == -signal.SIGKILL:
             killed += 1
+            rewritten.append(sum(p.stat().st_mtime_ns != t for p, t in stamps.items()))
         else:
             assert proc.returncode == 0, err.decode()  # finished before the kill (never refused or failed)
             finished += 1
@@ -675,8 +678,9 @@ def test_kill_project_at_random_instants(base_world: World, tmp_path):
     assert done.returncode == 0, done.stderr
     assert _frame_files(frames) == reference
     assert _temp_files(frames) == []  # orphans of killed runs are removed when the next run starts
-    print(f"\nkills: {killed} killed mid-run, {finished} finished first; {temps_seen} orphan temp file(s) seen "
-          "after kills and cleaned on restart; every state consistent")
+    print(f"\nkills: {killed} killed mid-run ({sum(0 < r < 12 for r in rewritten)} while writing frames, "
+          f"frames rewritten before each kill: {sorted(rewritten)}), {finished} finished first; {temps_seen} "
+          "orphan temp file(s) seen after kills and cleaned on restart; every state consistent")
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -788,27 +792,34 @@ def time_sleep(seconds: float) -> None:
     time.sleep(seconds)
 
 
-def test_two_exports_into_one_folder_at_once(base_world: World, tmp_path):
-    """A second export into the same --out while the first runs refuses with one clear line (real processes)."""
+def test_second_export_into_a_locked_folder_refuses_then_runs_after_a_kill(base_world: World, tmp_path):
+    """Another process holds ``--out`` (a run in progress): export refuses with one line; once that process is
+    SIGKILLed the kernel drops its lock and the same export runs."""
+    import signal
     import subprocess
-    import time
 
     out = tmp_path / "out"
     env = {**os.environ, "RGTOOLS_NO_PROGRESS": "1"}
-    cmd = [sys.executable, "-c", "from rgtools.cli import main; main()", "-q", "export", "--root", str(base_world.root),
-           "--out", str(out), "--executor", "serial", "--frames-per-shard", "1", "--overwrite"]
-    first = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    lock = out / fileio.LOCK_NAME
-    deadline = time.monotonic() + 60
-    while not (lock.is_file() and lock.read_bytes()) and first.poll() is None and time.monotonic() < deadline:
-        time.sleep(0.02)
-    second = subprocess.run(cmd, env=env, capture_output=True, text=True)
-    assert first.wait(timeout=300) == 0, first.stderr.read().decode()
-    if first.returncode == 0 and second.returncode == 0:
-        pytest.skip("the first export finished before the second started (machine too fast to overlap)")
-    assert second.returncode == 1
-    assert second.stderr.strip().splitlines()[-1].startswith(f"error: {out}: another rgtools run is writing here")
-    assert "Traceback" not in second.stderr
+    holder = subprocess.Popen(
+        [sys.executable, "-c", "import sys, time\nfrom rgtools import fileio\n"
+         "with fileio.output_lock(sys.argv[1], 'export'):\n    print('locked', flush=True)\n    time.sleep(120)",
+         str(out)], env=env, stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline().strip() == "locked"
+        cmd = [sys.executable, "-c", "from rgtools.cli import main; main()", "-q", "export", "--root",
+               str(base_world.root), "--out", str(out), "--executor", "serial"]
+        second = subprocess.run(cmd, env=env, capture_output=True, text=True)
+        assert second.returncode == 1 and "Traceback" not in second.stderr
+        assert second.stderr.strip().splitlines() == [
+            f"error: {out}: another rgtools run is writing here (rgtools export, pid {holder.pid}); wait for it to "
+            "finish or choose another output folder"]
+        assert sorted(p.name for p in out.iterdir()) == [fileio.LOCK_NAME]  # nothing written meanwhile
+    finally:
+        holder.send_signal(signal.SIGKILL)
+        holder.wait()
+    third = subprocess.run(cmd, env=env, capture_output=True, text=True)
+    assert third.returncode == 0, third.stderr
+    assert (out / "manifest.json").is_file()
 
 
 def test_write_meta_is_byte_reproducible(tmp_path, monkeypatch):
