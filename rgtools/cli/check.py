@@ -18,7 +18,8 @@ def register(app: typer.Typer) -> None:
     app.command(
         "check",
         help="Report what is present, missing or malformed in a GraspNet-1Billion dataset root: one line per "
-        "problem naming the file, summary counts, exit code 1 if any error. Fast by default (headers only).",
+        "problem naming the file, summary counts, exit code 1 if any error. Fast by default (headers, and the "
+        "small meta/XML/camera files decoded: NaN, non-rigid poses, zero focal lengths); --deep decodes everything.",
         epilog=examples(
             "rgtools check --root data/graspnet",
             "rgtools check --root data/synth --deep --poses",

@@ -489,27 +489,6 @@ class _Checker:
                                         f"(tolerance {self.cfg.pose_tolerance})")
         return meta
 
-    def _meta_header(self, path: Path, num_objects: int | None) -> None:
-        import scipy.io
-
-        try:
-            info = {name: (shape, cls) for name, shape, cls in scipy.io.whosmat(path)}
-        except Exception as exc:  # scipy raises many types for broken files
-            self.add("error", path, f"truncated or malformed .mat file ({type(exc).__name__}: {exc})")
-            return
-        missing = [k for k in ("poses", "cls_indexes", "intrinsic_matrix", "factor_depth") if k not in info]
-        if missing:
-            self.add("error", path, f"missing key(s) {', '.join(missing)}")
-            return
-        n = int(np.prod(info["cls_indexes"][0]))
-        poses_shape = tuple(info["poses"][0])
-        if poses_shape != (3, 4, n) and not (n == 1 and poses_shape == (3, 4)):
-            self.add("error", path, f"poses has shape {poses_shape}, expected (3, 4, {n}) for {n} objects")
-        if tuple(info["intrinsic_matrix"][0]) != (3, 3):
-            self.add("error", path, f"intrinsic_matrix has shape {info['intrinsic_matrix'][0]}, expected (3, 3)")
-        if num_objects is not None and n != num_objects:
-            self.add("error", path, f"has {n} objects, the annotation XML has {num_objects}")
-
     def check_rect(self, path: Path) -> None:
         if self.cfg.deep:
             self.guard(read_rect_labels, path)
@@ -549,7 +528,8 @@ def check_root(cfg: CheckConfig) -> CheckReport:
     """Report what is present, missing or malformed under a GraspNet-1Billion root.
 
     Fast by default: file existence plus headers (PNG IHDR/IEND, npy headers, npz member headers via
-    :mod:`zipfile`, mat variable list, the small XML files). ``deep`` decodes everything; ``poses``
+    :mod:`zipfile`), and the small files decoded and validated (meta.mat, XML, camera matrices: finite,
+    rigid poses, positive focal lengths). ``deep`` decodes everything; ``poses``
     checks the pose invariants. Problems are listed one per file, with paths relative to the root.
     """
     cfg.validate()
