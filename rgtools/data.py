@@ -11,11 +11,15 @@ Each sample is a dict:
 key                value
 =================  ======================================================================================
 ``rgb``            (3, S, S) float32 tensor in [0, 1]
-``depth``          (1, S, S) float32 tensor, metres (0 = invalid)
+``depth``          (1, S, S) float32 tensor, metres (0 = invalid; with ``depth_fill="inpaint"`` the holes
+                   are inpainted, :func:`inpaint_depth`)
 ``maps``           (4, S, S) float32 GR-ConvNet targets of the target's rectangles
                    (quality, cos 2θ, sin 2θ, width; :func:`rgtools.maps.rects_to_maps`)
 ``rects``          (M, 7) float32 tensor, the target's ground-truth rectangles in crop pixels
-``bbox``           (4,) float32 tensor, x0, y0, x1, y1 of the target's mask in crop pixels
+``bbox``           (4,) float32 tensor, x0, y0, x1, y1 of the target's mask in crop pixels (a part
+                   target: the part's mask)
+``object_bbox``    (4,) float32 tensor, the same for the whole object's mask (equal to ``bbox`` for an
+                   object target); the modular baseline's ``part_box = "object"`` uses it
 ``crop``           (3,) float32 tensor ``(x0, y0, scale)``: image px = crop px / scale + (x0, y0)
 ``instruction``    str; also ``instruction_id``, ``kind`` (question | instruction), ``style``
                    (implicit | explicit)
@@ -65,7 +69,7 @@ from rgtools.export.sample import decode_sample
 log = logging.getLogger(__name__)
 
 #: Tensor fields stacked by :func:`collate`; every other field stays a list.
-STACKED: tuple[str, ...] = ("rgb", "depth", "maps", "bbox", "crop")
+STACKED: tuple[str, ...] = ("rgb", "depth", "maps", "bbox", "object_bbox", "crop")
 
 
 # --------------------------------------------------------------------------------------------------
@@ -157,6 +161,36 @@ def mask_bbox(mask: np.ndarray, crop: tuple[float, float, float]) -> np.ndarray 
     box[[0, 2]] = (box[[0, 2]] - x0) * scale
     box[[1, 3]] = (box[[1, 3]] - y0) * scale
     return box.astype(np.float32)
+
+
+def inpaint_depth(depth: np.ndarray) -> np.ndarray:
+    """Fill the invalid pixels (0, negative or not finite) of a depth image as GR-ConvNet's reference does.
+
+    ``DepthImage.inpaint`` of skumra/robotic-grasping: a 1-pixel reflected border (OpenCV's inpainting
+    mishandles the image edge), the image scaled into [-1, 1] as float32, ``cv2.inpaint`` with Navier-Stokes
+    and radius 1, border removed, scale restored.
+
+    Parameters
+    ----------
+    depth : (H, W) float, metres (any unit works: the result has the same unit)
+
+    Returns
+    -------
+    (H, W) float32 with no invalid pixel left (valid pixels unchanged); all zeros when every pixel is invalid.
+    """
+    d = np.asarray(depth, dtype=np.float32)
+    missing = ~(np.isfinite(d) & (d > 0))
+    if not missing.any():
+        return d.copy()
+    if missing.all():
+        return np.zeros_like(d)
+    d = np.where(missing, np.float32(0), d)
+    padded = cv2.copyMakeBorder(d, 1, 1, 1, 1, cv2.BORDER_DEFAULT)
+    mask = cv2.copyMakeBorder(missing.astype(np.uint8), 1, 1, 1, 1, cv2.BORDER_DEFAULT)
+    scale = float(np.abs(padded).max())
+    filled = cv2.inpaint(padded / np.float32(scale), mask, 1, cv2.INPAINT_NS)
+    # Valid pixels keep their exact value (the reference's scale round trip changes them by float rounding).
+    return np.where(missing, filled[1:-1, 1:-1] * np.float32(scale), d).astype(np.float32)
 
 
 def rects_bbox(rects_crop: np.ndarray) -> np.ndarray:
@@ -345,6 +379,10 @@ class ReasoningGraspDataset(_torch_dataset_base()):  # type: ignore[misc]
         Samples held by the shuffle buffer.
     instructions_per_target : int, optional
         Use at most this many instructions per (frame, target), drawn with the sample RNG (all by default).
+    depth_fill : "zero" | "inpaint"
+        ``zero``: invalid depth stays 0 (the model fills it; ``ModelConfig.depth_fill``); ``inpaint``: the
+        crop's holes are inpainted here (:func:`inpaint_depth`), off the training process with DataLoader
+        workers.
     samples_per_epoch : int, optional
         For DDP training: every rank yields exactly this many samples per epoch (split over its
         DataLoader workers), cycling through its shards as often as needed, so that all ranks run the
@@ -356,8 +394,11 @@ class ReasoningGraspDataset(_torch_dataset_base()):  # type: ignore[misc]
                  scenarios: Iterable[str] | None = None, image_size: int = 224, shuffle: bool = False,
                  seed: int = 0, instructions: Any = None, dataset: str | None = None, crop_pad: float = 0.1,
                  shuffle_buffer: int = 256, instructions_per_target: int | None = None,
-                 samples_per_epoch: int | None = None, verify: bool = False):
+                 samples_per_epoch: int | None = None, verify: bool = False, depth_fill: str = "zero"):
         super().__init__()
+        if depth_fill not in ("zero", "inpaint"):
+            raise ConfigError(f"depth_fill: expected zero or inpaint, found {depth_fill!r}")
+        self.depth_fill = depth_fill
         if split not in ("train", "test"):
             raise ConfigError(f"split: expected train or test, found {split!r}")
         self.scenarios = tuple(SCENARIOS if scenarios is None else scenarios)
@@ -430,6 +471,8 @@ class ReasoningGraspDataset(_torch_dataset_base()):  # type: ignore[misc]
             crop_square(frame["rgb"], x0, y0, side, size, nearest=False).transpose(2, 0, 1))).float().div_(255.0)
         depth_m = crop_square(frame["depth"], x0, y0, side, size, nearest=True).astype(np.float32)
         depth_m /= np.float32(meta.get("depth_scale", DEPTH_SCALE))
+        if self.depth_fill == "inpaint":
+            depth_m = inpaint_depth(depth_m)
         depth = torch.from_numpy(depth_m[None])
         crop_t = torch.tensor(crop, dtype=torch.float32)
         rects_all, rect_parts = frame["rects"], frame["rect_parts"]
@@ -438,22 +481,28 @@ class ReasoningGraspDataset(_torch_dataset_base()):  # type: ignore[misc]
         for target, ids in plan:
             obj_id, part_index = int(target["obj_id"]), int(target["part_index"])
             select = rect_obj == obj_id
-            mask = frame["inst"] == obj_id + 1
+            obj_mask = frame["inst"] == obj_id + 1
+            mask = obj_mask
             if part_index:
                 select &= rect_parts == part_index
-                mask &= frame["part"] == part_index
+                mask = obj_mask & (frame["part"] == part_index)
             rects = rects_to_crop(rects_all[select], crop)
             bbox = mask_bbox(mask, crop)
             if bbox is None:
                 bbox = rects_bbox(rects)
+            obj_bbox = mask_bbox(obj_mask, crop) if part_index else bbox
+            if obj_bbox is None:
+                obj_bbox = bbox
             maps = torch.from_numpy(rects_to_maps(rects, size))
             rects_t = torch.from_numpy(rects)
             bbox_t = torch.from_numpy(bbox)
+            obj_bbox_t = bbox_t if obj_bbox is bbox else torch.from_numpy(obj_bbox)
             for i in ids:
                 row = self.instructions[i]
                 level = "part" if part_index else "object"
                 samples.append({
-                    "rgb": rgb, "depth": depth, "maps": maps, "rects": rects_t, "bbox": bbox_t, "crop": crop_t,
+                    "rgb": rgb, "depth": depth, "maps": maps, "rects": rects_t, "bbox": bbox_t,
+                    "object_bbox": obj_bbox_t, "crop": crop_t,
                     "instruction": row["text"], "instruction_id": i, "kind": row["kind"], "style": row["style"],
                     "level": level, "scenario": f"{level}/{row['style']}", "obj_id": obj_id,
                     "part": target["part"] or None, "target_name": target["target_name"], "key": meta["key"],

@@ -84,8 +84,11 @@ def collate_fn():
 
 def open_dataset(path: str, *, split: str, image_size: int, scenarios: list[str] | None = None,
                  shuffle: bool = False, seed: int = 0, world: int = 1, instructions_per_target: int = 0,
-                 verify: bool = False):
+                 verify: bool = False, depth_fill: str = "zero"):
     """The export's ``split`` as a ``rgtools.data.ReasoningGraspDataset``.
+
+    ``depth_fill="inpaint"`` inpaints the depth holes in the reader (in the DataLoader workers); the model
+    fills whatever holes reach it with its own ``depth_fill``, so training and evaluation agree either way.
 
     Under DDP (``world`` > 1) every rank yields the same number of samples per epoch
     (``samples_per_epoch`` = the split's size / world, rounded up), so all ranks run the same steps.
@@ -96,13 +99,14 @@ def open_dataset(path: str, *, split: str, image_size: int, scenarios: list[str]
         raise DataError(path, "shard folder not found (expected the output of `rgtools export`)")
     per_target = instructions_per_target or None
     ds = data.ReasoningGraspDataset(path, split=split, scenarios=scenarios, image_size=image_size,
-                                    shuffle=shuffle, seed=seed, instructions_per_target=per_target, verify=verify)
+                                    shuffle=shuffle, seed=seed, instructions_per_target=per_target, verify=verify,
+                                    depth_fill=depth_fill)
     if world > 1:
         total = ds.count()
         if total:
             ds = data.ReasoningGraspDataset(path, split=split, scenarios=scenarios, image_size=image_size,
                                             shuffle=shuffle, seed=seed, instructions_per_target=per_target,
-                                            samples_per_epoch=math.ceil(total / world))
+                                            samples_per_epoch=math.ceil(total / world), depth_fill=depth_fill)
     return ds
 
 
@@ -319,7 +323,9 @@ def _train(cfg: TrainConfig, *, dataset=None, collate=None) -> TrainResult:
     if dataset is None:
         dataset = open_dataset(cfg.data, split=cfg.split, image_size=cfg.model.image_size,
                                scenarios=cfg.scenarios, shuffle=True, seed=cfg.seed, world=world,
-                               instructions_per_target=cfg.instructions_per_target, verify=cfg.verify)
+                               instructions_per_target=cfg.instructions_per_target, verify=cfg.verify,
+                               depth_fill="inpaint" if cfg.model.use_depth and cfg.model.depth_fill == "inpaint"
+                               else "zero")
         collate = collate or collate_fn()
     if collate is None:
         collate = collate_fn()
@@ -346,7 +352,7 @@ def _train(cfg: TrainConfig, *, dataset=None, collate=None) -> TrainResult:
     if cfg.instruct_json:
         from rgtools.models.llava import InstructMixer
 
-        instruct = InstructMixer(cfg.instruct_json, seed=cfg.seed + rank)
+        instruct = InstructMixer(cfg.instruct_json, seed=cfg.seed + rank, turns=cfg.instruct_turns)
     ddp_model = model
     if distributed:
         from torch.nn.parallel import DistributedDataParallel
@@ -376,7 +382,7 @@ def _train(cfg: TrainConfig, *, dataset=None, collate=None) -> TrainResult:
                 batch = to_device(batch, device)
                 loss, parts = ddp_model(batch, epoch)
                 if instruct is not None and epoch < 2 and step % cfg.instruct_every == 0:
-                    extra = model.reasoner.instruct_loss(instruct.sample(cfg.batch_size))
+                    extra = model.reasoner.instruct_loss(instruct.sample(cfg.batch_size), cfg.instruct_max_tokens)
                     loss = loss + extra
                     parts["instruct"] = float(extra.detach())
                 optimizer.zero_grad(set_to_none=True)

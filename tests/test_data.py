@@ -236,3 +236,59 @@ def test_samples_per_epoch_gives_every_rank_the_same_count(tiny_shards, monkeypa
         ReasoningGraspDataset(tiny_shards.path, image_size=16, samples_per_epoch=11), batch_size=4, num_workers=2,
         collate_fn=collate)
     assert sum(len(b["key"]) for b in loader) == 11
+
+
+def test_object_bbox_is_the_whole_objects_box(tiny_shards):
+    from rgtools.data import mask_bbox
+
+    size = 48
+    seen = set()
+    for sample in ReasoningGraspDataset(tiny_shards.path, image_size=size, instructions_per_target=1):
+        frame = _frame_of(tiny_shards, sample["key"])
+        expected = mask_bbox(frame.inst == sample["obj_id"] + 1, tuple(sample["crop"].tolist()))
+        np.testing.assert_allclose(sample["object_bbox"].numpy(), expected, atol=1e-4)
+        if sample["part"] is None:
+            assert np.array_equal(sample["object_bbox"].numpy(), sample["bbox"].numpy())
+        else:  # the part's box lies inside its object's box
+            ox0, oy0, ox1, oy1 = sample["object_bbox"].tolist()
+            bx0, by0, bx1, by1 = sample["bbox"].tolist()
+            assert ox0 <= bx0 + 1e-4 and oy0 <= by0 + 1e-4 and bx1 <= ox1 + 1e-4 and by1 <= oy1 + 1e-4
+            seen.add(not np.array_equal(sample["object_bbox"].numpy(), sample["bbox"].numpy()))
+    assert True in seen  # some part box is smaller than its object's
+
+
+def test_inpaint_depth_fills_holes_like_the_reference():
+    import cv2
+
+    from rgtools.data import inpaint_depth
+
+    yy, xx = np.mgrid[0:40, 0:50].astype(np.float32)
+    depth = 0.6 + 0.004 * xx + 0.002 * yy  # a tilted plane, metres
+    holed = depth.copy()
+    holed[10:14, 20:26] = 0
+    holed[0, :5] = 0  # at the border too
+    holed[30, 30] = np.nan
+    out = inpaint_depth(holed)
+    assert out.dtype == np.float32 and out.shape == depth.shape and np.isfinite(out).all() and (out > 0).all()
+    assert np.abs(out - depth).max() < 0.02
+    valid = np.isfinite(holed) & (holed > 0)
+    np.testing.assert_allclose(out[valid], depth[valid], atol=1e-6)
+    # The reference recipe (skumra/robotic-grasping DepthImage.inpaint), written out for a hole-only image.
+    ref = np.where(valid, holed, 0).astype(np.float32)
+    ref = cv2.copyMakeBorder(ref, 1, 1, 1, 1, cv2.BORDER_DEFAULT)
+    mask = (ref == 0).astype(np.uint8)
+    scale = np.abs(ref).max()
+    ref = cv2.inpaint(ref / scale, mask, 1, cv2.INPAINT_NS)[1:-1, 1:-1] * scale
+    np.testing.assert_allclose(out, ref, atol=1e-6)
+    assert np.array_equal(inpaint_depth(depth), depth)
+    assert not inpaint_depth(np.zeros((4, 4))).any()
+
+
+def test_reader_inpaints_depth_on_request(tiny_shards):
+    plain = next(iter(ReasoningGraspDataset(tiny_shards.path, image_size=32)))
+    filled = next(iter(ReasoningGraspDataset(tiny_shards.path, image_size=32, depth_fill="inpaint")))
+    holes = plain["depth"] <= 0
+    assert bool(holes.any()) and bool((filled["depth"] > 0).all())
+    assert torch.equal(filled["depth"][~holes], plain["depth"][~holes])
+    with pytest.raises(ConfigError):
+        ReasoningGraspDataset(tiny_shards.path, depth_fill="mean")

@@ -7,7 +7,7 @@ from test_models_fakes import FakeDataset, fake_collate
 
 from rgtools.errors import ConfigError
 from rgtools.models import ModelConfig, build_model
-from rgtools.models.baselines import BoxGrounder, box_mask
+from rgtools.models.baselines import TrainedBoxPredictor, box_mask
 from rgtools.models.grconvnet import GRConvNet, grasp_loss, prepare_input
 from rgtools.models.reasoning import OfflineReasoner, answer_text, masked_mean, name_mask
 
@@ -122,9 +122,9 @@ def test_offline_reasoner_learns_to_generate_spt_names():
     assert not any(p.requires_grad for p in reasoner.parameters())
 
 
-def test_box_grounder_and_mask():
+def test_trained_box_predictor_and_mask():
     torch.manual_seed(0)
-    g = BoxGrounder(text_dim=4, image_size=32, cells=8)
+    g = TrainedBoxPredictor(text_dim=4, image_size=32, cells=8)
     rgb = torch.rand(2, 3, 32, 32)
     text = torch.randn(2, 4)
     boxes = torch.tensor([[2.0, 2.0, 10.0, 12.0], [16.0, 8.0, 30.0, 20.0]])

@@ -39,6 +39,7 @@ def make_sample(rng: np.random.Generator, size: int = 32, *, split: str = "train
     implicit = bool(rng.integers(2))
     name, _, imp_obj, part, imp_part = OBJECTS[target]
     x0, y0, x1, y1 = boxes[target]
+    object_box = (x0, y0, x1, y1)
     if part_level:
         x1 = x0 + (x1 - x0) // 3
     cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
@@ -59,6 +60,7 @@ def make_sample(rng: np.random.Generator, size: int = 32, *, split: str = "train
         "maps": torch.from_numpy(rects_to_maps(rects, size)),
         "rects": torch.from_numpy(rects),
         "bbox": torch.tensor([x0, y0, x1, y1], dtype=torch.float32),
+        "object_bbox": torch.tensor(object_box, dtype=torch.float32),
         "instruction": instruction,
         "instruction_id": f"{split}-{index}",
         "kind": "part" if part_level else "object",

@@ -110,3 +110,38 @@ def test_instruct_mixer_and_loss(tiny_llava, tmp_path):
 
     with pytest.raises(DataError):
         InstructMixer(tmp_path / "bad.json")
+
+
+def test_instruct_turns_and_answer_cut(tiny_llava, tmp_path):
+    import json
+
+    path, _ = tiny_llava
+    conv = [{"from": "human", "value": "<image>\ndescribe it"}, {"from": "gpt", "value": "it is a photo a photo"},
+            {"from": "human", "value": "describe a mug"}, {"from": "gpt", "value": "a mug"}]
+    (tmp_path / "i.json").write_text(json.dumps([{"conversations": conv}]))
+    first = InstructMixer(tmp_path / "i.json", turns="first").items[0]
+    every = InstructMixer(tmp_path / "i.json", turns="all").items[0]
+    assert first["turns"] == [("<image>\ndescribe it", "it is a photo a photo")]
+    assert every["turns"] == [*first["turns"], ("describe a mug", "a mug")]
+    r = LlavaReasoner.from_pretrained(path, ModelConfig(lora_rank=4, lora_alpha=8))
+    ids, labels = r.instruct_sequence(every["turns"], with_image=False, max_answer_tokens=3)
+    assert len(ids) == len(labels)
+    taught = [t for t in labels if t != -100]
+    tok = r.tokenizer
+    assert taught == tok("it is a", add_special_tokens=False)["input_ids"] + [r.eos_id] + \
+        tok("a mug", add_special_tokens=False)["input_ids"] + [r.eos_id]
+    assert "USER" in tok.decode(ids) and tok.decode(ids).count("ASSISTANT") == 2
+    full, _ = r.instruct_sequence(every["turns"], with_image=False, max_answer_tokens=0)
+    assert len(full) == len(ids) + 3  # "it is a photo a photo" cut to "it is a"
+    loss = r.instruct_loss([every], max_answer_tokens=0)
+    loss.backward()
+    assert torch.isfinite(loss)
+
+
+def test_llava_v0_template_prompt(tiny_llava):
+    path, _ = tiny_llava
+    v0 = LlavaReasoner.from_pretrained(path, ModelConfig(lora_rank=4, lora_alpha=8, llava_template="v0"))
+    v1 = LlavaReasoner.from_pretrained(path, ModelConfig(lora_rank=4, lora_alpha=8))
+    a, b = v0.prompt_ids("describe it", with_image=False), v1.prompt_ids("describe it", with_image=False)
+    assert a != b and len(a) > len(b)  # the v0 system line
+    assert v0.prompt_ids("describe it").count(v0.image_id) == v0.num_image_tokens

@@ -30,6 +30,11 @@ def register(app: typer.Typer) -> None:
             "rgtools train --data shards/synth --model text-grconvnet --depth --image-size 112 --channels 16",
             "rgtools train --data shards/synth --model grconvnet --epochs 10 --resume --out runs/grconvnet",
             "rgtools train --data shards/rg --model reasoning-grconvnet --backend llava --llava-path llava-7b/",
+            "rgtools train --data shards/synth --model text-grconvnet --text-encoder clip "
+            "--clip-weights models/clip-vit-base-patch32",
+            "rgtools train --data shards/synth --model vlm-bbox-grconvnet --box-source vlm "
+            "--box-base-url http://127.0.0.1:8000/v1 --box-model llava-hf/llava-v1.6-34b-hf",
+            "rgtools train --data shards/synth --model grconvnet --depth --dropout 0.1 --depth-fill inpaint",
             "torchrun --standalone --nproc_per_node 2 --no-python rgtools train --data shards/synth --model grconvnet",
         ),
     )(train_command)

@@ -6,19 +6,31 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
+from typing import Literal
 
 from rgtools.errors import ConfigError
 
-#: Model names accepted by ``--model``, with the row label used in the paper-style tables.
+#: Model names accepted by ``--model``, with the generic family name of each; the row label of a trained
+#: model says what ran (encoder, backend, box source): :func:`rgtools.models.registry.display_name`.
 MODEL_LABELS: dict[str, str] = {
     "grconvnet": "GR-ConvNet (no language)",
     "text-grconvnet": "Text + GR-ConvNet",
     "reasoning-grconvnet": "Reasoning Grasping",
-    "vlm-bbox-grconvnet": "Reasoning → bbox → GR-ConvNet",
+    "vlm-bbox-grconvnet": "VLM box → GR-ConvNet",
 }
 
 #: Reasoning backends of ``reasoning-grconvnet``.
 BACKENDS = ("offline", "llava")
+#: Box sources of ``vlm-bbox-grconvnet``: a CNN trained on ground-truth boxes, a zero-shot VLM behind an
+#: OpenAI-compatible endpoint (the paper's LLaVA-1.6-34B setup), or the ground-truth box (an upper bound).
+BOX_SOURCES = ("trained", "vlm", "gt")
+#: Which box a part target uses (trained on, prompted for, or taken from the ground truth).
+PART_BOXES = ("part", "object")
+#: How invalid (zero) depth pixels are filled before normalisation.
+DEPTH_FILLS = ("mean", "inpaint")
+#: LLaVA conversation templates: ``v1`` (LLaVA-1.5 ``USER: … ASSISTANT:``) or ``v0`` (the original LLaVA's
+#: ``###Human: … ###Assistant:`` with its system line).
+LLAVA_TEMPLATES = ("v1", "v0")
 
 
 @dataclass
@@ -38,15 +50,20 @@ class ModelConfig:
     quality_weight: float = 1.0
     """Weight of grasp pixels in the quality loss (1 = GR-ConvNet's plain mean over pixels)."""
     dropout: float = 0.0
-    """Dropout before the four heads."""
+    """Dropout before each of the four heads, one mask per head (GR-ConvNet's reference trains with 0.1; 0 here,
+    the setting of every measured demo figure)."""
+    depth_fill: Literal["mean", "inpaint"] = "mean"
+    """Invalid depth pixels: ``mean`` (the image's mean valid depth) or ``inpaint`` (OpenCV Navier-Stokes, as
+    GR-ConvNet's reference ``DepthImage.inpaint``)."""
     feature_dim: int = 64
     """D, the size of the fused target feature f."""
     text_encoder: str = "minilm"
-    """``minilm`` (bundled all-MiniLM-L6-v2) or ``clip`` (open_clip, needs ``clip_weights``)."""
+    """``minilm`` (bundled all-MiniLM-L6-v2) or ``clip`` (local weights in ``clip_weights``)."""
     clip_weights: str | None = None
-    """Local open_clip checkpoint for ``text_encoder = clip``."""
+    """Local CLIP weights for ``text_encoder = clip``: a transformers CLIP folder (``config.json``; e.g. a saved
+    ``openai/clip-vit-base-patch32``) or an open_clip checkpoint file (with ``clip_arch``)."""
     clip_arch: str = "ViT-B-32"
-    """open_clip architecture name of ``clip_weights``."""
+    """open_clip architecture name of a ``clip_weights`` file."""
     backend: str = "offline"
     """Reasoning backend of ``reasoning-grconvnet``: ``offline`` (MiniLM + GRU decoder, CPU) or ``llava``."""
     decoder_hidden: int = 256
@@ -63,8 +80,25 @@ class ModelConfig:
     """LoRA scaling alpha."""
     lora_dropout: float = 0.05
     """LoRA dropout."""
+    llava_template: Literal["v1", "v0"] = "v1"
+    """LLaVA prompt template: ``v1`` (LLaVA-1.5 ``USER:``/``ASSISTANT:``) or ``v0`` (the paper's LLaVA-v0:
+    system line, ``###Human:``/``###Assistant:``)."""
     box_cells: int = 8
-    """vlm-bbox baseline: the box head predicts on an (S / box_cells)² grid."""
+    """vlm-bbox baseline, trained box source: the box head predicts on an (S / box_cells)² grid."""
+    box_source: Literal["trained", "vlm", "gt"] = "trained"
+    """vlm-bbox-grconvnet's box: ``trained`` (a CNN trained on ground-truth boxes), ``vlm`` (a zero-shot
+    OpenAI-compatible vision endpoint, the paper's setup) or ``gt`` (the ground-truth box, an upper bound)."""
+    part_box: Literal["object", "part"] = "object"
+    """Box of a part target: ``object`` (the whole object's box, as the paper prompts LLaVA for) or ``part``
+    (the part's own box)."""
+    box_base_url: str | None = None
+    """Box source vlm: the OpenAI-compatible endpoint, e.g. ``http://127.0.0.1:8000/v1``."""
+    box_model: str | None = None
+    """Box source vlm: the model name the endpoint serves (e.g. ``llava-hf/llava-v1.6-34b-hf``)."""
+    box_cache: str | None = None
+    """Box source vlm: JSONL response cache (default ``~/.cache/rgtools/vlm_boxes.jsonl``)."""
+    box_prompt: str | None = None
+    """Box source vlm: prompt file (default the bundled ``prompts/box/box.v1.yaml``)."""
 
     def validate(self) -> ModelConfig:
         if self.name not in MODEL_LABELS:
@@ -83,6 +117,18 @@ class ModelConfig:
             raise ConfigError("--backend llava needs --llava-path DIR (a local LlavaForConditionalGeneration)")
         if self.text_encoder not in ("minilm", "clip"):
             raise ConfigError(f"--text-encoder: expected minilm or clip, got {self.text_encoder!r}")
+        if not 0.0 <= self.dropout < 1.0:
+            raise ConfigError(f"--dropout: expected a probability in [0, 1), got {self.dropout}")
+        for flag, value, allowed in (("--depth-fill", self.depth_fill, DEPTH_FILLS),
+                                     ("--llava-template", self.llava_template, LLAVA_TEMPLATES),
+                                     ("--box-source", self.box_source, BOX_SOURCES),
+                                     ("--part-box", self.part_box, PART_BOXES)):
+            if value not in allowed:
+                raise ConfigError(f"{flag}: expected one of {', '.join(allowed)}, got {value!r}")
+        if self.name == "vlm-bbox-grconvnet" and self.box_source == "vlm" and not (self.box_base_url
+                                                                                   and self.box_model):
+            raise ConfigError("--box-source vlm needs --box-base-url URL and --box-model NAME (an OpenAI-compatible "
+                              "vision endpoint, e.g. `vllm serve llava-hf/llava-v1.6-34b-hf`)")
         return self
 
     @property
@@ -91,11 +137,10 @@ class ModelConfig:
 
     @property
     def label(self) -> str:
-        """Row label of the paper-style tables."""
-        label = MODEL_LABELS[self.name]
-        if self.name == "reasoning-grconvnet" and self.backend == "llava":
-            label += " (LLaVA)"
-        return label + (" (with depth)" if self.use_depth else "")
+        """Row label of the paper-style tables, naming what ran (:func:`rgtools.models.registry.display_name`)."""
+        from rgtools.models.registry import display_name
+
+        return display_name(self)
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -103,7 +148,10 @@ class ModelConfig:
     @classmethod
     def from_dict(cls, data: dict) -> ModelConfig:
         known = {f.name for f in fields(cls)}
-        return cls(**{k: v for k, v in data.items() if k in known})
+        values = {k: v for k, v in data.items() if k in known}
+        if values.get("name") == "vlm-bbox-grconvnet" and "part_box" not in values:
+            values["part_box"] = "part"  # saved before the option: the box predictor was trained on part boxes
+        return cls(**values)
 
 
 @dataclass
@@ -155,6 +203,10 @@ class TrainConfig:
     """LLaVA backend only: LLaVA-Instruct-style JSON conversations mixed in during the first two epochs."""
     instruct_every: int = 2
     """Mix one conversation batch every this many steps (with ``instruct_json``)."""
+    instruct_turns: Literal["first", "all"] = "first"
+    """Turns of each LLaVA-Instruct conversation: ``first`` (one human/gpt pair) or ``all``."""
+    instruct_max_tokens: int = 256
+    """Cut each LLaVA-Instruct answer at this many tokens (0: no cut)."""
     log_every: int = 10
     """Log the running loss every this many steps."""
 
@@ -177,6 +229,9 @@ class TrainConfig:
             raise ConfigError("--resume continues the run in --out, --overwrite replaces it: choose one")
         if self.instruct_json and self.model.backend != "llava":
             raise ConfigError("--instruct-json mixes LLaVA-Instruct conversations; it needs --backend llava")
+        if self.instruct_turns not in ("first", "all") or self.instruct_max_tokens < 0:
+            raise ConfigError(f"--instruct-turns first|all and --instruct-max-tokens ≥ 0, got {self.instruct_turns!r}, "
+                              f"{self.instruct_max_tokens}")
         if self.instruct_json and not Path(self.instruct_json).is_file():
             raise ConfigError(f"--instruct-json {self.instruct_json}: file not found")
         if not self.out:

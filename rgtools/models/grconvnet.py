@@ -11,6 +11,7 @@ Layers (C = ``channels``, input S×S, S divisible by 4)::
     conv5  ConvT 4×4 s2 p2 op1 (2C → C) + BN + ReLU
     conv6  ConvT 9×9 s1 p4 (C → C)
     heads  4 × [Dropout →] Conv 2×2 (C → 1): quality, cos 2θ, sin 2θ, width  → 4 × S × S
+           (one Dropout per head, so each head sees its own mask, as the reference's dropout_pos/cos/sin/wid)
 
 The fusion follows the reasoning-grasping paper: the target feature is concatenated with the visual
 features after the three convolutional and five residual layers, and the concatenation is upsampled by
@@ -20,6 +21,7 @@ encoder too (LGD's ``.detach()`` is a bug we do not copy).
 
 from __future__ import annotations
 
+import numpy as np
 import torch
 import torch.nn.functional as F
 from torch import nn
@@ -70,7 +72,8 @@ class GRConvNet(nn.Module):
         self.conv5 = nn.Sequential(
             nn.ConvTranspose2d(2 * c, c, 4, stride=2, padding=2, output_padding=1), nn.BatchNorm2d(c), nn.ReLU())
         self.conv6 = nn.ConvTranspose2d(c, c, 9, stride=1, padding=4)
-        self.dropout = nn.Dropout(dropout) if dropout > 0 else nn.Identity()
+        # One module per head: independent masks, as the reference (no parameters, so checkpoints are unchanged).
+        self.dropouts = nn.ModuleList([nn.Dropout(dropout) if dropout > 0 else nn.Identity() for _ in range(4)])
         self.heads = nn.ModuleList([nn.Conv2d(c, 1, 2) for _ in range(4)])
         for m in self.modules():
             if isinstance(m, nn.Conv2d | nn.ConvTranspose2d):
@@ -89,8 +92,8 @@ class GRConvNet(nn.Module):
                                  f"got {got}")
             tiled = cond[:, :, None, None].expand(-1, -1, features.shape[2], features.shape[3])
             features = torch.cat([features, tiled.to(features.dtype)], dim=1)
-        x = self.dropout(self.conv6(self.conv5(self.conv4(features))))
-        return torch.cat([head(x) for head in self.heads], dim=1)
+        x = self.conv6(self.conv5(self.conv4(features)))
+        return torch.cat([head(drop(x)) for head, drop in zip(self.heads, self.dropouts, strict=True)], dim=1)
 
     def forward(self, x: torch.Tensor, cond: torch.Tensor | None = None) -> torch.Tensor:
         return self.decode(self.encode(x), cond)
@@ -125,7 +128,7 @@ def grasp_loss(pred: torch.Tensor, target: torch.Tensor, quality_weight: float =
     return sum(losses), {n: float(v.detach()) for n, v in zip(names, losses, strict=True)}
 
 
-def prepare_input(rgb: torch.Tensor | None, depth: torch.Tensor | None) -> torch.Tensor:
+def prepare_input(rgb: torch.Tensor | None, depth: torch.Tensor | None, depth_fill: str = "mean") -> torch.Tensor:
     """Normalise and stack the network input (depth first, then R, G, B, as GR-ConvNet).
 
     Parameters
@@ -133,8 +136,9 @@ def prepare_input(rgb: torch.Tensor | None, depth: torch.Tensor | None) -> torch
     rgb : (B, 3, S, S) float in [0, 1], or None
         Centred by subtracting the per-image mean over all channels.
     depth : (B, 1, S, S) float metres (0 = invalid), or None
-        Invalid pixels are set to the image's mean valid depth, then the mean is subtracted and the
-        result clipped to [-1, 1].
+        Invalid pixels are set to the image's mean valid depth (``depth_fill="mean"``) or inpainted first
+        (``"inpaint"``: :func:`rgtools.data.inpaint_depth`, GR-ConvNet's reference), then the mean is
+        subtracted and the result clipped to [-1, 1].
 
     Returns
     -------
@@ -143,6 +147,11 @@ def prepare_input(rgb: torch.Tensor | None, depth: torch.Tensor | None) -> torch
     parts = []
     if depth is not None:
         depth = depth.float()
+        if depth_fill == "inpaint" and bool((depth <= 0).any()):
+            from rgtools.data import inpaint_depth
+
+            filled_np = [inpaint_depth(d[0]) for d in depth.detach().cpu().numpy()]
+            depth = torch.from_numpy(np.stack(filled_np)[:, None]).to(depth.device)
         valid = depth > 0
         count = valid.sum(dim=(1, 2, 3), keepdim=True).clamp(min=1)
         mean = (depth * valid).sum(dim=(1, 2, 3), keepdim=True) / count

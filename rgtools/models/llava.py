@@ -4,9 +4,12 @@
   (``q/k/v/o_proj``, ``gate/up/down_proj``) and on the multimodal projector (``linear_1``, ``linear_2``);
   the vision tower stays frozen. ``[SPT]`` is added as a special token (asserted to be one id) and its
   input-embedding and output (``lm_head``) rows are trainable, so the model can generate it.
-* Prompt (LLaVA's ``USER: <image>\\n… ASSISTANT:`` conversation)::
+* Prompt (``llava_template``): ``v1``, LLaVA-1.5's ``USER: … ASSISTANT:`` conversation (what the llava-hf
+  checkpoints were tuned on; the default), or ``v0``, the original LLaVA's ``conv_llava_v0`` (the paper's
+  LLaVA-v0-7B; a system line and ``###`` separators)::
 
-      USER: <image>\\n{instruction} ASSISTANT: [SPT] {target name} [SPT]</s>
+      v1: USER: <image>\\n{instruction} ASSISTANT: [SPT] {target name} [SPT]</s>
+      v0: {V0_SYSTEM}###Human: <image>\\n{instruction}###Assistant: [SPT] {target name} [SPT]</s>
 
   ``<image>`` is expanded to the number of patch features (image_size / patch_size)² (+1 with the
   ``full`` feature strategy) before the forward pass, as the HF processor does; the prompt has label −100.
@@ -41,6 +44,16 @@ log = logging.getLogger(__name__)
 CLIP_MEAN = (0.48145466, 0.4578275, 0.40821073)
 CLIP_STD = (0.26862954, 0.26130258, 0.27577711)
 IMAGE_TOKEN = "<image>"
+#: System line of LLaVA's ``conv_llava_v0`` template.
+V0_SYSTEM = ("A chat between a curious human and an artificial intelligence assistant. The assistant gives helpful, "
+             "detailed, and polite answers to the human's questions.")
+#: ``{template: (prompt with image, prompt without image)}``; ``{q}`` is the instruction or question.
+TEMPLATES = {
+    "v1": ("USER: " + IMAGE_TOKEN + "\n{q} ASSISTANT:", "USER: {q} ASSISTANT:"),
+    "v0": (V0_SYSTEM + "###Human: " + IMAGE_TOKEN + "\n{q}###Assistant:", V0_SYSTEM + "###Human: {q}###Assistant:"),
+}
+#: The prompt of a later turn of a multi-turn conversation (after the first answer and its end token).
+NEXT_TURN = {"v1": "USER: {q} ASSISTANT:", "v0": "###Human: {q}###Assistant:"}
 #: PEFT full-matches this against module names: all linear layers of the LLM and the projector.
 LORA_TARGETS = (r"(.*language_model.*\.(q_proj|k_proj|v_proj|o_proj|gate_proj|up_proj|down_proj))"
                 r"|(.*multi_modal_projector\.linear_\d+)")
@@ -52,9 +65,13 @@ class LlavaReasoner(nn.Module):
     frozen_prefixes = ("model.",)
 
     def __init__(self, model: nn.Module, tokenizer, *, lora_rank: int = 64, lora_alpha: int = 128,
-                 lora_dropout: float = 0.05, max_answer_tokens: int = 16, image_mean=CLIP_MEAN, image_std=CLIP_STD):
+                 lora_dropout: float = 0.05, max_answer_tokens: int = 16, image_mean=CLIP_MEAN, image_std=CLIP_STD,
+                 template: str = "v1"):
         super().__init__()
         peft = require("peft")
+        if template not in TEMPLATES:
+            raise ConfigError(f"--llava-template: expected one of {', '.join(TEMPLATES)}, got {template!r}")
+        self.template = template
         if tokenizer.pad_token_id is None:
             tokenizer.pad_token = tokenizer.unk_token or tokenizer.eos_token
         added = [t for t in (IMAGE_TOKEN, SPT) if t not in tokenizer.get_vocab()]
@@ -102,7 +119,7 @@ class LlavaReasoner(nn.Module):
             mean, std = tuple(doc.get("image_mean", mean)), tuple(doc.get("image_std", std))
         return cls(model, tokenizer, lora_rank=cfg.lora_rank, lora_alpha=cfg.lora_alpha,
                    lora_dropout=cfg.lora_dropout, max_answer_tokens=cfg.max_answer_tokens, image_mean=mean,
-                   image_std=std)
+                   image_std=std, template=getattr(cfg, "llava_template", "v1"))
 
     # -- inputs -------------------------------------------------------------------------------------
     def pixel_values(self, rgb: torch.Tensor) -> torch.Tensor:
@@ -113,7 +130,8 @@ class LlavaReasoner(nn.Module):
         return ((x - self.image_mean) / self.image_std).to(dtype)
 
     def prompt_ids(self, instruction: str, with_image: bool = True) -> list[int]:
-        text = f"USER: {IMAGE_TOKEN}\n{instruction} ASSISTANT:" if with_image else f"USER: {instruction} ASSISTANT:"
+        with_img, without = TEMPLATES[self.template]
+        text = (with_img if with_image else without).format(q=instruction)
         ids = self.tokenizer(text, add_special_tokens=True)["input_ids"]
         out = []
         for i in ids:
@@ -190,33 +208,62 @@ class LlavaReasoner(nn.Module):
         """Whether a state-dict key (relative to this module) goes into the checkpoint."""
         return not key.startswith("model.") or self._trainable(key)
 
-    def instruct_loss(self, items: list[dict]) -> torch.Tensor:
-        """Text loss on LLaVA-Instruct-style conversations (one forward per item)."""
+    def instruct_sequence(self, turns: list[tuple[str, str]], *, with_image: bool, max_answer_tokens: int = 256
+                          ) -> tuple[list[int], list[int]]:
+        """Token ids and labels (−100 on prompts) of a conversation's (question, answer) turns.
+
+        The first turn uses the full template (with the image when there is one), later turns
+        :data:`NEXT_TURN`; every answer ends with the end-of-sequence token. ``max_answer_tokens`` cuts each
+        answer (0: no cut).
+        """
+        ids: list[int] = []
+        labels: list[int] = []
+        for j, (question, answer) in enumerate(turns):
+            question = question.replace(IMAGE_TOKEN, "").strip()
+            if j == 0:
+                p = self.prompt_ids(question, with_image=with_image)
+            else:
+                p = self.tokenizer(NEXT_TURN[self.template].format(q=question), add_special_tokens=False)["input_ids"]
+            a = self.tokenizer(answer, add_special_tokens=False)["input_ids"]
+            a = (a[:max_answer_tokens] if max_answer_tokens > 0 else a) + [self.eos_id]
+            ids += p + a
+            labels += [-100] * len(p) + a
+        return ids, labels
+
+    def instruct_loss(self, items: list[dict], max_answer_tokens: int = 256) -> torch.Tensor:
+        """Text loss on LLaVA-Instruct-style conversations (one forward per item): every turn the mixer kept
+        (``turns``; the first one by default), each answer cut at ``max_answer_tokens`` (0: no cut)."""
         import cv2
 
         losses = []
         for item in items:
             pixels = None
-            prompt = item["question"].replace(IMAGE_TOKEN, "").strip()
             if item.get("image"):
                 img = cv2.imread(str(item["image"]), cv2.IMREAD_COLOR)
                 if img is None:
                     raise DataError(item["image"], "instruct image is not readable")
                 rgb = torch.from_numpy(cv2.cvtColor(img, cv2.COLOR_BGR2RGB).transpose(2, 0, 1).copy())
                 pixels = self.pixel_values(rgb[None].float().div(255.0).to(self.image_mean.device))
-            p = self.prompt_ids(prompt, with_image=pixels is not None)
-            a = self.tokenizer(item["answer"], add_special_tokens=False)["input_ids"][:256] + [self.eos_id]
-            ids, att = self._pad([p + a])
-            labels = torch.tensor([[-100] * len(p) + a], device=ids.device)
+            turns = item.get("turns") or [(item["question"], item["answer"])]
+            seq, lab = self.instruct_sequence(turns, with_image=pixels is not None,
+                                              max_answer_tokens=max_answer_tokens)
+            ids, att = self._pad([seq])
+            labels = torch.tensor([lab], device=ids.device)
             out = self.model(input_ids=ids, attention_mask=att, pixel_values=pixels, labels=labels)
             losses.append(out.loss)
         return torch.stack(losses).mean()
 
 
 class InstructMixer:
-    """Random LLaVA-Instruct-style (image, question, answer) items from a JSON file."""
+    """Random LLaVA-Instruct-style (image, question, answer) items from a JSON file.
 
-    def __init__(self, path: str | Path, seed: int = 0):
+    ``turns="first"`` keeps each conversation's first human/gpt pair (short sequences, bounded memory);
+    ``"all"`` keeps every consecutive human → gpt pair, as LLaVA's own training on multi-round conversations.
+    """
+
+    def __init__(self, path: str | Path, seed: int = 0, turns: str = "first"):
+        if turns not in ("first", "all"):
+            raise ConfigError(f"--instruct-turns: expected first or all, got {turns!r}")
         path = Path(path)
         try:
             doc = json.loads(path.read_text(encoding="utf-8"))
@@ -225,13 +272,14 @@ class InstructMixer:
         self.items = []
         for n, entry in enumerate(doc if isinstance(doc, list) else []):
             conv = entry.get("conversations", []) if isinstance(entry, dict) else []
-            human = next((c["value"] for c in conv if c.get("from") == "human"), None)
-            gpt = next((c["value"] for c in conv if c.get("from") == "gpt"), None)
-            if human is None or gpt is None:
-                raise DataError(path, f"entry {n}: needs a human and a gpt turn in 'conversations'")
+            pairs = [(conv[i]["value"], conv[i + 1]["value"]) for i in range(len(conv) - 1)
+                     if conv[i].get("from") == "human" and conv[i + 1].get("from") == "gpt"]
+            if not pairs:
+                raise DataError(path, f"entry {n}: needs a human turn followed by a gpt turn in 'conversations'")
+            pairs = pairs if turns == "all" else pairs[:1]
             image = entry.get("image")
-            self.items.append({"image": str(path.parent / image) if image else None, "question": human,
-                               "answer": gpt})
+            self.items.append({"image": str(path.parent / image) if image else None, "question": pairs[0][0],
+                               "answer": pairs[0][1], "turns": pairs})
         if not self.items:
             raise DataError(path, "no conversations found (expected a non-empty JSON list)")
         self.rng = random.Random(seed)

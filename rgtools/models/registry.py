@@ -14,11 +14,13 @@ Every model takes a collated batch (``rgtools.data.collate``: ``rgb`` (B, 3, S, 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import torch
 from torch import nn
 
-from rgtools.models.baselines import BoxGrounder, box_mask
+from rgtools.errors import ConfigError
+from rgtools.models.baselines import TrainedBoxPredictor, VLMBoxSource, box_mask
 from rgtools.models.config import ModelConfig
 from rgtools.models.fusion import TargetProjection
 from rgtools.models.grconvnet import GRConvNet, grasp_loss, prepare_input
@@ -37,6 +39,8 @@ class Inference:
     """Whether each generated answer had an ``[SPT] … [SPT]`` pair."""
     boxes: torch.Tensor | None = None
     """(B, 4) predicted target boxes (x0, y0, x1, y1) in crop pixels (bbox baseline), else None."""
+    box_ok: list[bool] | None = None
+    """Box source ``vlm``: whether the endpoint gave a valid box (False: the whole crop was used)."""
 
 
 class GraspModel(nn.Module):
@@ -52,7 +56,7 @@ class GraspModel(nn.Module):
 
     def grasp_input(self, batch: dict) -> torch.Tensor:
         return prepare_input(batch["rgb"] if self.cfg.use_rgb else None,
-                             batch["depth"] if self.cfg.use_depth else None)
+                             batch["depth"] if self.cfg.use_depth else None, self.cfg.depth_fill)
 
     def target_feature(self, batch: dict, *, train: bool, epoch: int = 0):
         """(f (B, D) or None, text loss or None, texts, text_ok)."""
@@ -185,36 +189,122 @@ class ReasoningGRConvNet(GraspModel):
 
 
 class BoxGRConvNet(GraspModel):
-    """``vlm-bbox-grconvnet``: box grounder → language-free GR-ConvNet predicts inside the box."""
+    """``vlm-bbox-grconvnet``: a box source (:mod:`rgtools.models.baselines`) → language-free GR-ConvNet predicts
+    inside the box. ``cfg.box_source``: ``trained`` (CNN trained on ground-truth boxes, with the frozen text
+    encoder), ``vlm`` (zero-shot OpenAI-compatible vision endpoint) or ``gt`` (the ground-truth box)."""
 
     uses_text = True
     frozen_prefixes = ("text_encoder.",)
 
-    def __init__(self, cfg: ModelConfig):
+    def __init__(self, cfg: ModelConfig, box_source: VLMBoxSource | None = None):
         super().__init__(cfg)
-        self.text_encoder = build_text_encoder(cfg.text_encoder, clip_weights=cfg.clip_weights,
-                                               clip_arch=cfg.clip_arch)
-        self.grounder = BoxGrounder(self.text_encoder.dim, cfg.image_size, cfg.box_cells)
+        self.vlm: VLMBoxSource | None = None
+        if cfg.box_source == "trained":
+            self.text_encoder = build_text_encoder(cfg.text_encoder, clip_weights=cfg.clip_weights,
+                                                   clip_arch=cfg.clip_arch)
+            self.box_predictor = TrainedBoxPredictor(self.text_encoder.dim, cfg.image_size, cfg.box_cells)
+        elif cfg.box_source == "vlm":
+            self.vlm = box_source or VLMBoxSource(cfg.box_base_url, cfg.box_model, cache=cfg.box_cache,
+                                                  prompt=cfg.box_prompt, part_box=cfg.part_box)
 
     def _text(self, batch: dict) -> torch.Tensor:
-        return self.text_encoder(list(batch["instruction"])).to(self.grounder.text[0].weight.device)
+        return self.text_encoder(list(batch["instruction"])).to(self.box_predictor.text[0].weight.device)
+
+    def true_boxes(self, batch: dict) -> torch.Tensor:
+        """(B, 4) ground-truth boxes of the configured kind: the object's box for every target with
+        ``part_box = "object"`` (the reader's ``object_bbox``), the target's own box (``bbox``) otherwise."""
+        if self.cfg.part_box == "object" and "object_bbox" in batch:
+            return batch["object_bbox"].float()
+        if "bbox" not in batch:
+            raise ConfigError("box source gt (and training the trained box predictor) needs the dataset's "
+                              "ground-truth boxes; a single image has none (use --box-source trained or vlm)")
+        return batch["bbox"].float()
 
     def training_loss(self, batch: dict, epoch: int = 0) -> tuple[torch.Tensor, dict[str, float]]:
         loss, parts = super().training_loss(batch, epoch)
-        box = self.grounder.loss(batch["rgb"].float(), self._text(batch), batch["bbox"].float())
+        if self.cfg.box_source != "trained":
+            return loss, parts
+        box = self.box_predictor.loss(batch["rgb"].float(), self._text(batch), self.true_boxes(batch))
         parts["box"] = float(box.detach())
         return loss + box, parts
 
     @torch.no_grad()
+    def boxes(self, batch: dict) -> tuple[torch.Tensor, list[bool] | None]:
+        """(B, 4) target boxes in crop pixels from the configured source, and (vlm) whether each was answered."""
+        if self.cfg.box_source == "trained":
+            return self.box_predictor.predict(batch["rgb"].float(), self._text(batch)), None
+        if self.cfg.box_source == "vlm":
+            return self.vlm(batch["rgb"], list(batch["instruction"]))
+        return self.true_boxes(batch).to(batch["rgb"].device), None
+
+    @torch.no_grad()
     def infer(self, batch: dict) -> Inference:
-        boxes = self.grounder.predict(batch["rgb"].float(), self._text(batch))
+        boxes, ok = self.boxes(batch)
         maps = self.grasp(self.grasp_input(batch))
-        inside = box_mask(boxes, maps.shape[-1])
+        inside = box_mask(boxes.to(maps.device), maps.shape[-1])
         q = maps[:, 0]
         floor = q.amin(dim=(1, 2), keepdim=True) - 1.0
         maps = maps.clone()
         maps[:, 0] = torch.where(inside, q, floor)
-        return Inference(maps=maps.float().cpu(), boxes=boxes.cpu())
+        return Inference(maps=maps.float().cpu(), boxes=boxes.cpu(), box_ok=ok)
+
+    def load_persistent_state(self, state: dict[str, torch.Tensor]) -> None:
+        # Checkpoints written before the rename call the box predictor "grounder".
+        state = {("box_predictor." + k[len("grounder."):] if k.startswith("grounder.") else k): v
+                 for k, v in state.items()}
+        super().load_persistent_state(state)
+
+
+def _clip_name(cfg: ModelConfig) -> str:
+    """``CLIP ViT-B-32`` (open_clip file) or ``CLIP clip-vit-base-patch32`` (transformers folder name)."""
+    path = Path(cfg.clip_weights) if cfg.clip_weights else None
+    if path is not None and (path.is_dir() or not path.suffix):
+        return f"CLIP {path.name}"
+    return f"CLIP {cfg.clip_arch}"
+
+
+def text_encoder_name(cfg: ModelConfig) -> str:
+    """Display name of the frozen sentence encoder: ``MiniLM`` or ``CLIP <arch or folder>``."""
+    return "MiniLM" if cfg.text_encoder == "minilm" else _clip_name(cfg)
+
+
+def box_source_name(cfg: ModelConfig) -> str:
+    """How ``vlm-bbox-grconvnet`` gets its box, and which box a part target uses."""
+    parts = "parts: part box" if cfg.part_box == "part" else "parts: object box"
+    if cfg.box_source == "trained":
+        return f"trained CNN, {text_encoder_name(cfg)}; {parts}"
+    if cfg.box_source == "vlm":
+        return f"zero-shot {cfg.box_model or 'VLM'}; {parts}"
+    return f"upper bound; {parts}"
+
+
+def display_name(cfg: ModelConfig) -> str:
+    """The table row label of a model config, naming what produced the row.
+
+    Examples: ``GR-ConvNet (no language)``, ``Text (MiniLM) + GR-ConvNet``,
+    ``Reasoning Grasping (offline GRU reasoner)``, ``Reasoning Grasping (LLaVA + LoRA r64)``,
+    ``VLM box (trained CNN, MiniLM; parts: part box) → GR-ConvNet``,
+    ``VLM box (zero-shot llava-v1.6-34b; parts: object box) → GR-ConvNet``,
+    ``GT box (upper bound; parts: part box) → GR-ConvNet``; `` (with depth)`` is appended for
+    an RGB-D grasp module and `` (depth only)`` without RGB.
+    """
+    if cfg.name == "grconvnet":
+        label = "GR-ConvNet (no language)"
+    elif cfg.name == "text-grconvnet":
+        label = f"Text ({text_encoder_name(cfg)}) + GR-ConvNet"
+    elif cfg.name == "reasoning-grconvnet":
+        if cfg.backend == "llava":
+            folder = Path(cfg.llava_path).name if cfg.llava_path else ""
+            label = f"Reasoning Grasping (LLaVA{' ' + folder if folder else ''} + LoRA r{cfg.lora_rank})"
+        else:
+            label = "Reasoning Grasping (offline GRU reasoner)"
+    elif cfg.name == "vlm-bbox-grconvnet":
+        label = f"{'GT' if cfg.box_source == 'gt' else 'VLM'} box ({box_source_name(cfg)}) → GR-ConvNet"
+    else:
+        label = cfg.name
+    if cfg.use_depth:
+        label += " (with depth)" if cfg.use_rgb else " (depth only)"
+    return label
 
 
 def build_model(cfg: ModelConfig) -> GraspModel:
