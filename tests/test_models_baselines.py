@@ -36,7 +36,11 @@ def test_display_name_says_what_ran():
     assert display_name(clip) == "Text (CLIP clip-vit-base-patch32) + GR-ConvNet"
     clip_file = ModelConfig(name="text-grconvnet", text_encoder="clip", clip_weights="/m/b32.pt", clip_arch="ViT-B-32")
     assert display_name(clip_file) == "Text (CLIP ViT-B-32) + GR-ConvNet"
-    assert display_name(ModelConfig(name="reasoning-grconvnet")) == "Reasoning Grasping (offline GRU reasoner)"
+    offline = ModelConfig(name="reasoning-grconvnet")
+    offline.reasoner_image = False  # a field of the image-aware reasoner's branch; set either way here
+    assert display_name(offline) == "Reasoning Grasping (offline GRU reasoner)"
+    offline.reasoner_image = True
+    assert display_name(offline) == "Reasoning Grasping (offline GRU reasoner, image-aware)"
     llava = ModelConfig(name="reasoning-grconvnet", backend="llava", llava_path="/m/llava-v0-7b/", use_depth=True)
     assert display_name(llava) == "Reasoning Grasping (LLaVA llava-v0-7b + LoRA r64) (with depth)"
     assert display_name(ModelConfig(name="vlm-bbox-grconvnet")) == \

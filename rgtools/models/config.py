@@ -147,11 +147,10 @@ class ModelConfig:
 
     @classmethod
     def from_dict(cls, data: dict) -> ModelConfig:
+        if data.get("name") == "vlm-bbox-grconvnet" and "part_box" not in data:
+            data = {**data, "part_box": "part"}  # saved before the option: the box predictor learned part boxes
         known = {f.name for f in fields(cls)}
-        values = {k: v for k, v in data.items() if k in known}
-        if values.get("name") == "vlm-bbox-grconvnet" and "part_box" not in values:
-            values["part_box"] = "part"  # saved before the option: the box predictor was trained on part boxes
-        return cls(**values)
+        return cls(**{k: v for k, v in data.items() if k in known})
 
 
 @dataclass

@@ -282,7 +282,8 @@ def display_name(cfg: ModelConfig) -> str:
     """The table row label of a model config, naming what produced the row.
 
     Examples: ``GR-ConvNet (no language)``, ``Text (MiniLM) + GR-ConvNet``,
-    ``Reasoning Grasping (offline GRU reasoner)``, ``Reasoning Grasping (LLaVA + LoRA r64)``,
+    ``Reasoning Grasping (offline GRU reasoner)`` (``…, image-aware)`` when it attends to the image),
+    ``Reasoning Grasping (LLaVA llava-1.5-7b-hf + LoRA r64)``,
     ``VLM box (trained CNN, MiniLM; parts: part box) → GR-ConvNet``,
     ``VLM box (zero-shot llava-v1.6-34b; parts: object box) → GR-ConvNet``,
     ``GT box (upper bound; parts: part box) → GR-ConvNet``; `` (with depth)`` is appended for
@@ -296,6 +297,8 @@ def display_name(cfg: ModelConfig) -> str:
         if cfg.backend == "llava":
             folder = Path(cfg.llava_path).name if cfg.llava_path else ""
             label = f"Reasoning Grasping (LLaVA{' ' + folder if folder else ''} + LoRA r{cfg.lora_rank})"
+        elif getattr(cfg, "reasoner_image", False):  # the image-aware offline reasoner (issue 15)
+            label = "Reasoning Grasping (offline GRU reasoner, image-aware)"
         else:
             label = "Reasoning Grasping (offline GRU reasoner)"
     elif cfg.name == "vlm-bbox-grconvnet":
