@@ -25,6 +25,8 @@ def register(app: typer.Typer) -> None:
             "rgtools export --root data/synth --out shards/synth --instructions reviewed.jsonl --split test",
             "rgtools export --root data/synth --out shards/synth --scenes 0-19 --test-scenes 18,19 --rgb-format png",
             "rgtools export --root data/synth --out cornell/synth --format cornell --cornell-level part",
+            "rgtools export --root data/synth --out cornell/synth --format cornell --cornell-size 640,480 "
+            "--cornell-raw-depth",
         ),
     )(export_command)
 
@@ -43,5 +45,6 @@ def export_command(
         return
     typer.echo(f"rgtools export {config.format} → {config.out}")
     for name, counts in manifest["counts"].items():
-        line = ", ".join(f"{counts[k]} {k}" for k in ("frames", "shards", "targets", "samples") if k in counts)
+        line = ", ".join(f"{counts[k]} {k}" for k in ("frames", "shards", "targets", "samples", "images", "rects")
+                         if k in counts)
         typer.echo(f"  {name}: {line}")

@@ -14,6 +14,8 @@ The output folder::
         _parts/<shard>.json       completion record of each shard (used to resume)
 
 The manifest depends only on the inputs and the settings, not on the executor or the worker count.
+``--format cornell`` plans the same work units and hands them to :func:`rgtools.export.cornell.export_cornell`
+(which does not import this module).
 """
 
 from __future__ import annotations
@@ -30,6 +32,7 @@ import numpy as np
 from rgtools import __version__, fileio, progress
 from rgtools.constants import SCENARIOS
 from rgtools.errors import ConfigError, RgtoolsError
+from rgtools.export.cornell import CornellSettings, export_cornell, parse_size, verify_cornell
 from rgtools.export.encode import encode_json
 from rgtools.export.sample import FORMAT_VERSION, LabelledFrame, SampleSettings
 from rgtools.export.source import DatasetSource
@@ -107,6 +110,10 @@ class ExportConfig:
     format: Literal["webdataset", "cornell"] = "webdataset"
     #: Cornell export: one image per ``object`` target or per ``part`` target
     cornell_level: Literal["object", "part"] = "object"
+    #: Cornell export: window W,H cut around each target (GR-ConvNet's loader assumes 640,480)
+    cornell_size: tuple[int, int] = (640, 480)
+    #: Cornell export: also write the depth before inpainting (pcd*_d_raw.tiff, 0 = hole)
+    cornell_raw_depth: bool = False
     #: rewrite complete shards instead of skipping them
     overwrite: bool = False
 
@@ -140,6 +147,7 @@ class ExportConfig:
             raise ConfigError(f"--format: expected one of {', '.join(FORMATS)}, found {self.format!r}")
         if self.cornell_level not in ("object", "part"):
             raise ConfigError(f"--cornell-level: expected object or part, found {self.cornell_level!r}")
+        self.cornell_size = parse_size(self.cornell_size)
         for path in self.instructions:
             if not Path(path).is_file():
                 raise ConfigError(f"--instructions {path}: file not found")
@@ -151,6 +159,7 @@ class ExportConfig:
         doc["instructions"] = [str(p) for p in self.instructions]
         doc["splits"] = list(self.splits)
         doc["cameras"] = None if self.cameras is None else list(self.cameras)
+        doc["cornell_size"] = list(self.cornell_size)
         doc["rgtools_version"] = __version__
         return doc
 
@@ -293,17 +302,27 @@ def export(config: ExportConfig, source: FrameSource | None = None) -> dict[str,
     config.validate()
     # One export per folder at a time; a second one refuses instead of tripping over the first's temp files.
     with fileio.exclusive_output(config.out, "export"):
-        if config.format == "cornell":
-            from rgtools.export.cornell import export_cornell
-
-            return export_cornell(config, source)
-        return _export_webdataset(config, source)
+        return _export(config, source)
 
 
-def _export_webdataset(config: ExportConfig, source: FrameSource | None) -> dict[str, Any]:
+def _export(config: ExportConfig, source: FrameSource | None) -> dict[str, Any]:
     source, split, rule, plans = plan_export(config, source)
     catalog = source.catalog()
     dataset = source.dataset_name()
+    config.out.mkdir(parents=True, exist_ok=True)
+    # The manifest exists only while every file it lists is complete: drop it until this run ends.
+    (config.out / MANIFEST).unlink(missing_ok=True)
+    fileio.write_json(config.out / "config.json", config.to_json())
+
+    def run(fn, jobs):  # results in completion order (the callers sort them)
+        for _, result in run_jobs(fn, jobs, config.executor, config.workers, config.address, preload=EXPORT_PRELOAD):
+            yield result
+
+    if config.format == "cornell":
+        settings = CornellSettings(config.cornell_level, tuple(config.cornell_size), config.cornell_raw_depth)
+        return export_cornell(config.out, source, plans, settings, catalog, run, dataset=dataset,
+                              split={"rule": rule, **split.to_json()}, splits=config.splits,
+                              overwrite=config.overwrite)
     table = instruction_table(config, dataset, catalog)
     for name in config.splits:
         if not any(row["split"] == name for row in table):
@@ -313,16 +332,11 @@ def _export_webdataset(config: ExportConfig, source: FrameSource | None) -> dict
     settings = SampleSettings(config.rgb_format, config.jpeg_quality, config.max_grasps, dataset)
     jobs = [ShardJob(plan, config.out, source, settings, catalog, by_split[plan.split],
                      config.overwrite).with_fingerprint() for plan in plans]
-    config.out.mkdir(parents=True, exist_ok=True)
-    # The manifest exists only while every shard it lists is complete: drop it until this run ends.
-    (config.out / MANIFEST).unlink(missing_ok=True)
-    fileio.write_json(config.out / "config.json", config.to_json())
 
     records: list[dict] = []
     skipped = 0
     with progress.bar(len(jobs), "shards", unit="shard") as pbar:
-        for _, record in run_jobs(run_shard_job, jobs, config.executor, config.workers, config.address,
-                                  preload=EXPORT_PRELOAD):
+        for record in run(run_shard_job, jobs):
             skipped += bool(record.pop("skipped", False))
             records.append(record)
             pbar.update()
@@ -377,12 +391,18 @@ def read_manifest(out: str | Path) -> dict[str, Any]:
 
 
 def verify_shards(out: str | Path) -> list[str]:
-    """Names of the shards whose size or sha256 differs from the manifest (empty: all intact)."""
+    """Names of the shards whose size or sha256 differs from the manifest (empty: all intact).
+
+    For a Cornell export: the paths of its files that are missing or differ from their group records.
+    """
     from rgtools.fileio import sha256_file
 
     out = Path(out)
+    manifest = read_manifest(out)
+    if manifest.get("format") == "cornell":
+        return verify_cornell(out, manifest)
     bad = []
-    for shard in read_manifest(out)["shards"]:
+    for shard in manifest["shards"]:
         path = out / shard["name"]
         if not path.is_file() or path.stat().st_size != shard["bytes"] or sha256_file(path) != shard["sha256"]:
             bad.append(shard["name"])
