@@ -64,6 +64,7 @@ from rgtools.errors import ConfigError, DataError
 from rgtools.export.encode import encode_json, encode_png
 from rgtools.export.sample import LabelledFrame, frame_targets
 from rgtools.export.units import SPLITS, FrameId, ShardPlan
+from rgtools.export.writer import no_space_error
 
 log = logging.getLogger(__name__)
 
@@ -425,7 +426,13 @@ def run_cornell_job(job: CornellJob) -> dict[str, Any]:
         encoded, frame_rows, frame_skipped = _frame_images(job.source.load(frame_id), job.plan.split, job.settings,
                                                            job.catalog, slugs)
         for rel, data in encoded:
-            fileio.write_bytes(out_dir / rel, data)
+            try:
+                fileio.write_bytes(out_dir / rel, data)
+            except OSError as exc:
+                full = no_space_error(out_dir / rel, exc)
+                if full is None:
+                    raise
+                raise full from None
             files.append({"path": rel, "bytes": len(data), "sha256": hashlib.sha256(data).hexdigest()})
         rows.extend(frame_rows)
         skipped += frame_skipped

@@ -45,7 +45,7 @@ from rgtools.export.units import (
     paper_split,
     plan_shards,
 )
-from rgtools.export.writer import ShardJob, run_shard_job
+from rgtools.export.writer import ShardJob, no_space_error, run_shard_job
 from rgtools.ids import parse_scene_ids
 from rgtools.jobs import EXECUTORS, run_jobs
 
@@ -297,12 +297,19 @@ def export(config: ExportConfig, source: FrameSource | None = None) -> dict[str,
 
     Reruns resume: complete shards whose inputs did not change are verified by sha256 and kept.
     ``source`` replaces the default :class:`DatasetSource` of ``config.root`` (another dataset reader
-    with the same methods); it must pickle for the process and Ray executors.
+    with the same methods); it must pickle for the process and Ray executors. A full disk stops the run
+    with one line (:func:`rgtools.export.writer.no_space_error`); rerunning resumes.
     """
     config.validate()
-    # One export per folder at a time; a second one refuses instead of tripping over the first's temp files.
-    with fileio.exclusive_output(config.out, "export"):
-        return _export(config, source)
+    try:
+        # One export per folder at a time; a second one refuses instead of tripping over the first's temp files.
+        with fileio.exclusive_output(config.out, "export"):
+            return _export(config, source)
+    except OSError as exc:
+        full = no_space_error(exc.filename or config.out, exc)
+        if full is None:
+            raise
+        raise full from None
 
 
 def _export(config: ExportConfig, source: FrameSource | None) -> dict[str, Any]:
@@ -341,6 +348,7 @@ def _export(config: ExportConfig, source: FrameSource | None) -> dict[str, Any]:
             records.append(record)
             pbar.update()
     records.sort(key=lambda r: (SPLITS.index(r["split"]), r["index"]))
+    fileio.clean_orphan_temps(config.out, recursive=False)  # left by workers of a lost node still writing
     log.info("%d shards written, %d already complete", len(records) - skipped, skipped)
     names = {r["name"] for r in records}
     stale = sorted(p.name for name in config.splits for p in config.out.glob(f"{name}-*.tar") if p.name not in names)

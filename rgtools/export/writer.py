@@ -1,25 +1,33 @@
 """The shard writer: one :class:`ShardJob` → one named, complete, verified tar.
 
-A job is a pure function of its inputs: it encodes its frames in order, writes ``<name>.tmp`` beside
-the final path (the name ends in ``.tar.tmp``), fsyncs it, hashes it and renames it into place, then
-writes its completion record ``_parts/<name>.json`` (sha256, size, keys and the index rows of its
-samples). A killed run therefore leaves at most a ``*.tar.tmp`` file, never a truncated shard under its
-final name. On resume a shard is skipped when its record exists, the record's fingerprint (settings,
-frames, instructions, catalog, format version) matches the job's, and the file's sha256 matches the
-record; anything else is rewritten.
+A job is a pure function of its inputs: it encodes its frames in order, writes
+``<stem>.<attempt>.tar.tmp`` beside the final path (a name unique to this attempt, so a retried task and a
+worker of a lost node that is still writing never share a file), fsyncs it, hashes it and renames it
+into place, then writes its completion record ``_parts/<name>.json`` (sha256, size, keys and the index
+rows of its samples). A killed run therefore leaves at most ``*.tar.tmp`` files (the driver deletes them
+when the next run starts and when it ends), never a truncated shard under its final name. On resume a
+shard is skipped when its record exists, the record's fingerprint (settings, frames, instructions,
+catalog, format version) matches the job's, and the file's size and sha256 match the record; anything
+else is rewritten.
+
+A full disk (``ENOSPC``, a quota, a file-size limit) stops the job with one line naming the shard
+(:func:`no_space_error`); the partial temporary file is deleted first.
 """
 
 from __future__ import annotations
 
+import errno
 import hashlib
 import json
 import logging
 import os
+import secrets
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Protocol
 
 from rgtools import fileio
+from rgtools.errors import RgtoolsError
 from rgtools.export.encode import encode_json, write_tar
 from rgtools.export.sample import FORMAT_VERSION, LabelledFrame, SampleSettings, encode_frame
 from rgtools.export.units import FrameId, ShardPlan
@@ -29,6 +37,16 @@ log = logging.getLogger(__name__)
 
 #: Folder (inside the output folder) holding one completion record per shard.
 PARTS_DIR = "_parts"
+#: errno values meaning "the disk cannot take more": retrying the task would not help.
+NO_SPACE_ERRNOS = frozenset({errno.ENOSPC, errno.EDQUOT, errno.EFBIG})
+
+
+def no_space_error(path: str | Path, exc: OSError) -> RgtoolsError | None:
+    """The one-line error for a write that failed because the disk is full (None for other errors)."""
+    if exc.errno not in NO_SPACE_ERRNOS:
+        return None
+    return RgtoolsError(f"{path}: {os.strerror(exc.errno)} while writing; nothing partial was kept. Free some "
+                        "space and rerun the same command: complete files are verified and kept")
 
 
 class FrameLoader(Protocol):
@@ -113,7 +131,8 @@ def run_shard_job(job: ShardJob) -> dict[str, Any]:
     out_dir = Path(job.out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     final = out_dir / job.plan.name
-    tmp = out_dir / f"{job.plan.name}.tmp"
+    # <stem>.<pid>-<random>.tar.tmp: unique per attempt, and a name fileio.clean_orphan_temps knows
+    tmp = out_dir / f"{Path(job.plan.name).stem}.{os.getpid()}-{secrets.token_hex(4)}.tar.tmp"
     samples: list[dict[str, Any]] = []
     targets: list[dict[str, Any]] = []
 
@@ -137,6 +156,11 @@ def run_shard_job(job: ShardJob) -> dict[str, Any]:
         digest = sha256_file(tmp)
         size = tmp.stat().st_size
         os.replace(tmp, final)
+    except OSError as exc:
+        full = no_space_error(final, exc)
+        if full is None:
+            raise
+        raise full from None
     finally:
         if tmp.exists():
             tmp.unlink()
@@ -153,7 +177,13 @@ def run_shard_job(job: ShardJob) -> dict[str, Any]:
         "samples": samples,
         "targets": targets,
     }
-    fileio.write_json(record_path(out_dir, job.plan.name), record)
+    try:
+        fileio.write_json(record_path(out_dir, job.plan.name), record)
+    except OSError as exc:  # the shard stays without a record: a resume rewrites it
+        full = no_space_error(record_path(out_dir, job.plan.name), exc)
+        if full is None:
+            raise
+        raise full from None
     log.debug("wrote %s (%d frames, %d bytes)", final, len(samples), size)
     record["skipped"] = False
     return record
