@@ -228,17 +228,21 @@ def instruction_table(config: ExportConfig, dataset: str, catalog: dict[int, tup
 
     records = load_approved([Path(p) for p in config.instructions] or None, dataset)
     rows = []
+    unknown: dict[str, list[str]] = {}  # one warning per kind of problem, not one per instruction
     for r in records:
         if r.object_id not in catalog:
-            log.warning("instruction %s: object %d is not in the catalog; ignored", r.id, r.object_id)
+            unknown.setdefault("objects not in the catalog ({})", []).append(f"{r.id}: {r.object_id}")
             continue
         name, parts = catalog[r.object_id]
         if r.part is not None and r.part not in parts:
-            log.warning("instruction %s: object %d has no part %r; ignored", r.id, r.object_id, r.part)
+            unknown.setdefault("parts the catalog does not list ({})", []).append(f"{r.id}: {r.object_id}/{r.part}")
             continue
         rows.append({"id": r.id, "object_id": r.object_id, "part": r.part, "kind": r.kind, "style": r.style,
                      "text": r.text, "split": r.split,
                      "target_name": name if r.part is None else f"{name} {r.part}"})
+    for what, ids in unknown.items():
+        log.warning("%d instruction(s) refer to %s; ignored", len(ids), what.format(", ".join(ids[:3])
+                                                                                     + (", …" if len(ids) > 3 else "")))
     return sorted(rows, key=lambda row: row["id"])
 
 
