@@ -3,13 +3,15 @@
 The cluster is started the way a user starts one (docs/full-graspnet.md): ``ray start --head`` and a
 second node with ``ray start --address``, each in its own session (process group) with ``--block`` so
 that the test knows, and ends, exactly the processes it started, and never touches another Ray on the
-machine. ``rgtools export --executor ray --address HEAD`` then runs as a subprocess. As soon as one of
-its tasks is executing on the second node (a worker process titled ``ray::call_portably`` under that
-node's raylet), the test SIGKILLs that raylet. Ray retries the lost tasks on the head and the shards must
-equal a serial export's.
+machine. ``rgtools export --executor ray --address HEAD`` then runs as a subprocess while a task of the
+test holds the head's only CPU, so the export's tasks go to the second node. As soon as one of them is
+executing there (a worker under that node's raylet titled ``ray::<task function>``), the test SIGKILLs
+that raylet and frees the head; Ray retries the lost tasks on the head, and the shards and the manifest
+must equal a serial export's.
 
 Skipped when Ray is not installed or the cluster cannot start here. Marked ``ray_cluster`` (deselect
-with ``-m "not ray_cluster"``); about 30–60 s on 2 cores.
+with ``-m "not ray_cluster"``) and ``slow``: about 90 s on the loaded 2-core machine, most of it Ray's
+start-up and the shared ``tiny_shards`` fixture.
 """
 
 from __future__ import annotations
@@ -162,6 +164,13 @@ def _workers(node: Node) -> dict[int, str]:
     return out
 
 
+def _executing(cmd: str) -> bool:
+    """Whether a worker's title says it is executing a task (Ray titles it ``ray::<function>``)."""
+    title = cmd.split()[0] if cmd else ""
+    return title.startswith("ray::") and title not in ("ray::IDLE", "ray::DashboardAgent", "ray::RuntimeEnvAgent",
+                                                       "ray::_hold_cpu")
+
+
 def _shards(out: Path) -> dict[str, bytes]:
     return {p.name: p.read_bytes() for p in sorted(out.glob("*.tar"))}
 
@@ -221,7 +230,7 @@ def test_export_survives_losing_a_ray_node(two_node_cluster, tiny_shards, tmp_pa
             try:
                 deadline = time.monotonic() + 150
                 while driver.poll() is None and time.monotonic() < deadline:
-                    if any("ray::call_portably" in cmd for cmd in _workers(second).values()):
+                    if any(_executing(cmd) for cmd in _workers(second).values()):
                         killed_after = len(list((out / "_parts").glob("*.json")))
                         raylet.kill()  # SIGKILL: the second node is lost while it writes a shard
                         break

@@ -290,20 +290,12 @@ def _files_digest(files: list[dict[str, Any]]) -> str:
     return hashlib.sha256("".join(f"{f['path']} {f['sha256']}\n" for f in files).encode()).hexdigest()
 
 
-def _sha256(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        while block := f.read(1 << 20):
-            h.update(block)
-    return h.hexdigest()
-
-
 def damaged_files(out_dir: Path, files: list[dict[str, Any]]) -> list[str]:
     """Paths (relative to ``out_dir``) of listed files that are missing or differ in size or sha256."""
     bad = []
     for f in files:
         path = Path(out_dir) / f["path"]
-        if not path.is_file() or path.stat().st_size != f["bytes"] or _sha256(path) != f["sha256"]:
+        if not path.is_file() or path.stat().st_size != f["bytes"] or fileio.sha256_file(path) != f["sha256"]:
             bad.append(f["path"])
     return bad
 
