@@ -29,6 +29,8 @@ class CatalogObject:
     name: str
     category: str
     parts: list[str] = field(default_factory=list)
+    shape: str = ""
+    """Builder of a procedural object (``rgtools synth``'s library); "" = the category."""
 
     def target_name(self, part: str | None = None) -> str:
         """The name a model must generate for this target: ``"mug"`` or ``"mug handle"``."""
@@ -61,7 +63,8 @@ class Catalog:
             "dataset": self.dataset,
             "version": 1,
             "objects": [
-                {"id": o.id, "category": o.category, "name": o.name, "parts": list(o.parts)} for o in self
+                {"id": o.id, "category": o.category, "name": o.name, "parts": list(o.parts)}
+                | ({"shape": o.shape} if o.shape else {}) for o in self
             ],
         }
 
@@ -76,7 +79,7 @@ def read_catalog(path: str | Path) -> Catalog:
         objects = {}
         for entry in doc["objects"]:
             obj = CatalogObject(int(entry["id"]), str(entry["name"]), str(entry["category"]),
-                                [str(p) for p in entry.get("parts", [])])
+                                [str(p) for p in entry.get("parts", [])], str(entry.get("shape", "")))
             if obj.id in objects:
                 raise ValueError(f"duplicate object id {obj.id}")
             objects[obj.id] = obj

@@ -10,18 +10,70 @@ from rgtools.catalog import bundled_catalog
 from rgtools.errors import DataError
 from rgtools.grasps import FRICTION_LADDER
 from rgtools.synth import antipodal
-from rgtools.synth.objects import BUILDERS, build_object, load_user_object
+from rgtools.synth.objects import BUILDERS, build_object, load_user_object, shape_of
 from rgtools.synth.scenes import _separated, footprint, frame_poses, look_at, place_objects
 
 CATALOG = bundled_catalog("synthetic")
 
 
-def test_every_catalog_category_has_a_builder():
-    assert {o.category for o in CATALOG} == set(BUILDERS)
-    assert len(CATALOG) >= 20
+def test_every_catalog_shape_has_a_builder_and_the_library_has_the_papers_scale():
+    assert {shape_of(o) for o in CATALOG} == set(BUILDERS)  # no builder left unused
+    assert len(CATALOG) >= 64 and sum(len(o.parts) for o in CATALOG) >= 109
+    assert list(CATALOG.objects) == list(range(len(CATALOG)))
+    assert len({o.name for o in CATALOG}) == len(CATALOG)  # target names tell every object apart
+    # the first 24 ids keep their objects (tests and published figures use them)
+    assert [CATALOG[i].name for i in (0, 2, 7, 11, 16, 17)] == ["mug", "knife", "shampoo bottle", "banana",
+                                                                 "soup can", "ball"]
+    categories = {}
+    for o in CATALOG:
+        categories.setdefault(o.category, []).append(o.id)
+    assert len(categories["mug"]) == 3 and len(categories["knife"]) == 2 and len(categories["power_drill"]) == 2
 
 
-@pytest.mark.parametrize("entry", list(CATALOG), ids=lambda e: e.category)
+def _shape_descriptor(obj) -> np.ndarray:
+    """Proportions (extent / largest extent, x y z) and a 4×4×4 histogram of surface samples in the
+    bounding box: a size-free summary of a shape."""
+    lo, hi = obj.vertices.min(0), obj.vertices.max(0)
+    samples = antipodal.sample_surface(obj.vertices, obj.faces, 4000, np.random.default_rng(0))
+    cells = np.clip(((samples - lo) / (hi - lo) * 4).astype(int), 0, 3)
+    hist = np.bincount(cells @ [16, 4, 1], minlength=64) / len(samples)
+    return np.concatenate([(hi - lo) / (hi - lo).max(), hist])
+
+
+@pytest.mark.parametrize("category", ["mug", "knife", "power_drill", "screwdriver", "hammer"])
+def test_instances_of_one_category_differ_more_than_seeds_do(category):
+    """Several instances of a category are different shapes, not re-seeded sizes of one shape: each
+    instance is closer to itself under another seed than to any other instance of its category."""
+    members = [o for o in CATALOG if o.category == category]
+    assert len(members) >= 2
+    desc = {(e.id, s): _shape_descriptor(build_object(e, s)) for e in members for s in (0, 1)}
+    for e in members:
+        same = np.abs(desc[e.id, 0] - desc[e.id, 1]).sum()
+        for other in members:
+            if other.id != e.id:
+                assert np.abs(desc[e.id, 0] - desc[other.id, 1]).sum() > same, (e.name, other.name)
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+def test_every_part_exists_for_other_seeds(seed):
+    for entry in CATALOG:
+        obj = build_object(entry, seed)
+        want = set(range(1, len(entry.parts) + 1)) if entry.parts else {0}
+        assert set(np.unique(obj.face_labels).tolist()) == want, entry.name
+        assert (obj.name, obj.parts) == (entry.name, tuple(entry.parts))
+
+
+@pytest.mark.parametrize("name", ["scissors", "knife", "dish", "pliers"])
+def test_flat_objects_get_collision_free_grasps_on_every_part(name):
+    from rgtools.synth.library.check import part_grasps
+
+    entry = next(o for o in CATALOG if o.name == name)
+    result = part_grasps(build_object(entry, 0), 12, np.random.default_rng(0))
+    assert [r.part for r in result] == list(entry.parts)
+    assert all(r.graspable_points >= 1 and r.grasps >= 1 for r in result), result
+
+
+@pytest.mark.parametrize("entry", list(CATALOG), ids=lambda e: shape_of(e))
 def test_library_objects_are_watertight_part_labelled_and_graspable(entry):
     obj = build_object(entry, seed=3)
     mesh = trimesh.Trimesh(obj.vertices, obj.faces, process=False)
