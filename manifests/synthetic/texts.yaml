@@ -1,4 +1,4 @@
-# Implicit instructions for the 24 synthetic objects and their parts, written by hand from the catalog
+# Implicit instructions for the 64 synthetic objects and their 112 parts, written by hand from the catalog
 # descriptions (manifests/synthetic/catalog.json) the way the paper's GPT-4 prompt asks for them: per target,
 # 5 indirect questions about its function or design and 5 indirect instructions about actions or uses.
 # Each text points to one target among the synthetic objects and never names it (validate checks the lexicon).
@@ -98,7 +98,7 @@ targets:
       - What would you fill at the tap so I can have a sip of water?
     instructions:
       - I'm thirsty; bring me something to pour water into.
-      - Get me a handleless vessel for my apple juice.
+      - Get me a handleless vessel for my fruit juice.
       - Hand me something I can fill with cold milk.
       - Pass me the plain drinking vessel without a handle.
       - I want to share some soda; give me what I can pour it into.
@@ -154,7 +154,7 @@ targets:
       - Which utensil slices a cucumber into rounds?
       - What should I use to peel and chop a potato?
     instructions:
-      - I need to cut an apple into pieces.
+      - I need to cut a melon into pieces.
       - Bring me something sharp to chop these onions.
       - Give me the kitchen tool for slicing cheese.
       - Hand me the utensil with a single sharp edge.
@@ -945,7 +945,7 @@ targets:
     questions:
       - What can I snack on with a slice of cheese?
       - Which cardboard package holds the crunchy baked snacks?
-      - What could I put out with a warm bowl of broth for a crunchy side?
+      - What could I put out with a warm serving of broth for a crunchy side?
       - Which box contains the salty biscuits?
       - What is there to munch on that comes in a rectangular carton?
       - What goes with soup as a crunchy side?
@@ -1112,3 +1112,1537 @@ targets:
       - Bring me the device I point and click with.
       - Give me the computer gadget with a scroll wheel.
       - Hand me the device to move the pointer on my screen.
+  "24":  # squat mug
+    questions:
+      - Which short, wide vessel would hold my cappuccino?
+      - What can I warm both hands around while sipping a milky tea?
+      - Which stout ceramic vessel with a little loop is best for a big bowlful of hot soup to drink?
+      - What should I pour a frothy coffee into if I want it wide and low?
+      - Is there a low, chunky drinking vessel with a side loop here?
+    instructions:
+      - Bring me the short, wide ceramic vessel for my cappuccino.
+      - Fetch the chunky drinking vessel that looks like a little tub with a loop.
+      - Hand me the broad, low vessel I sip creamy soup from.
+      - Give me something wide to hold a frothy milk coffee.
+      - Pass me the stubby ceramic drinking vessel.
+  "24/handle":
+    questions:
+      - Where do I hook two fingers to lift the wide cappuccino vessel?
+      - Which small loop on the low, chunky drinking vessel stays cool?
+      - How should I carry the stout soup vessel without touching its hot wall?
+      - What little ring sticks out from the side of the short ceramic vessel?
+      - Which piece of the wide coffee vessel is safe to pinch when it is full?
+    instructions:
+      - Lift the short, wide coffee vessel by its little side loop.
+      - Hold the chunky cappuccino vessel where my fingers would hook through.
+      - Take the stout soup vessel by the ring on its side.
+      - Pick up the low ceramic vessel by the cool loop, not the hot wall.
+      - Grip the small ring of the wide drinking vessel.
+  "24/rim":
+    questions:
+      - Which edge of the wide cappuccino vessel touches my lips?
+      - Where is the round opening edge of the stout ceramic vessel?
+      - What part of the short, wide vessel gets foam on it first?
+      - Which circle at the top of the chunky soup vessel do I drink over?
+      - Where would lipstick end up on the low coffee vessel?
+    instructions:
+      - Grab the short, wide vessel by its upper edge.
+      - Hold the cappuccino vessel at the round edge where I sip.
+      - Pinch the top edge of the stubby ceramic vessel.
+      - Take the wide soup vessel by the circle around its opening.
+      - Grip the chunky drinking vessel along its lip edge.
+  "24/body":
+    questions:
+      - Which part of the wide cappuccino vessel holds the frothy coffee?
+      - Where do I wrap my palms to warm up on the stout soup vessel?
+      - What portion of the low ceramic vessel gets hot when it is full?
+      - Which round wall of the chunky drinking vessel carries the glaze pattern?
+      - Where is the widest part of the short ceramic vessel?
+    instructions:
+      - Grab the wide cappuccino vessel around its round wall.
+      - Hold the stubby soup vessel by its main ceramic wall.
+      - Wrap the gripper around the low drinking vessel's side.
+      - Take the chunky ceramic vessel by the part that holds the drink.
+      - Pick up the wide coffee vessel around its middle.
+  "25":  # conical mug
+    questions:
+      - Which vessel that widens toward the top would suit a layered latte?
+      - What should I pour my macchiato into so the layers show?
+      - Is there a tall drinking vessel shaped like an upside-down cone with a loop?
+      - Which flared ceramic vessel would hold a large milky coffee?
+      - What can I serve a tall café latte in here?
+    instructions:
+      - Bring me the tall flared vessel for my latte.
+      - Fetch the coffee vessel that is narrow at the bottom and wide at the top.
+      - Hand me the cone-shaped drinking vessel with a loop.
+      - Give me the flared ceramic vessel for a layered coffee.
+      - Pass me the tapered vessel I use for café lattes.
+  "25/handle":
+    questions:
+      - Where should I hold the flared latte vessel so I don't burn myself?
+      - Which loop on the tapered coffee vessel do fingers pass through?
+      - How would you lift the cone-shaped drinking vessel when it is full of hot milk?
+      - What piece sticks out from the side of the flared ceramic vessel?
+      - Which part of the latte vessel is meant for hooking a finger?
+    instructions:
+      - Lift the flared latte vessel by its side loop.
+      - Hold the tapered coffee vessel where the fingers go through.
+      - Take the cone-shaped vessel by the loop so you avoid the hot ceramic.
+      - Grip the side ring of the wide-topped drinking vessel.
+      - Pick up the café latte vessel by the loop on its side.
+  "25/rim":
+    questions:
+      - Which wide edge of the flared latte vessel do my lips touch?
+      - Where is the broad opening edge of the cone-shaped coffee vessel?
+      - What part of the tapered vessel would the milk foam spill over first?
+      - Which circle at the wide end of the latte vessel do I sip from?
+      - Where is the flared upper edge of the tall coffee vessel?
+    instructions:
+      - Grab the tapered latte vessel by its wide upper edge.
+      - Hold the cone-shaped vessel at the lip where I drink.
+      - Pinch the flared opening edge of the coffee vessel.
+      - Take the wide-topped vessel by the circle around its mouth.
+      - Grip the edge at the broad end of the latte vessel.
+  "25/body":
+    questions:
+      - Which part of the flared latte vessel holds the layered coffee?
+      - Where does the tapered vessel narrow toward its foot?
+      - What part of the cone-shaped vessel warms up when hot milk is poured in?
+      - Which sloping wall of the latte vessel shows the coffee layers?
+      - Where would I wrap my palm around the tall tapered vessel?
+    instructions:
+      - Grab the flared latte vessel around its sloping wall.
+      - Hold the tapered coffee vessel by the part that holds the drink.
+      - Take the cone-shaped vessel around its narrow lower half.
+      - Pick up the latte vessel by its tapering side.
+      - Grip the tall flared vessel around its main wall.
+  "26":  # chef knife
+    questions:
+      - What should I use to chop a big pile of onions quickly?
+      - Which heavy, wide-bladed tool would dice these potatoes?
+      - What do I need to mince garlic and herbs finely?
+      - Which big kitchen cutter can carve the roast chicken?
+      - What tool rocks back and forth on the chopping board?
+    instructions:
+      - Bring me the large wide-bladed cutter for chopping vegetables.
+      - Hand me the heavy kitchen tool for mincing herbs.
+      - Fetch what I need to slice this pumpkin into chunks.
+      - Give me the big sharp utensil for dicing onions.
+      - Pass me the tool a cook uses to chop everything on the board.
+  "26/handle":
+    questions:
+      - Where should I hold the heavy chopping tool to stay safe?
+      - Which riveted grip of the big kitchen cutter goes in my palm?
+      - How do I pass the wide-bladed chopper without cutting anyone?
+      - What part of the carving tool should my whole hand wrap around?
+      - Which end of the onion chopper is blunt and safe to hold?
+    instructions:
+      - Hold the big chopping tool by its thick riveted grip.
+      - Grab the wide-bladed cutter by the blunt end, away from the edge.
+      - Take the heavy kitchen cutter by the part my palm wraps around.
+      - Pick up the vegetable chopper by its safe grip.
+      - Pass me the carving tool grip first.
+  "26/blade":
+    questions:
+      - Which part of the big chopping tool slices the onions?
+      - What wide steel part of the kitchen cutter rocks on the board?
+      - Where is the razor-sharp edge of the heavy carving tool?
+      - Which part of the vegetable chopper should I wipe clean after cutting garlic?
+      - What part of the big cook's tool needs regular sharpening?
+    instructions:
+      - Carefully grab the wide steel part of the chopping tool near the bolster.
+      - Hold the heavy kitchen cutter by its broad cutting part.
+      - Pinch the flat of the sharp steel on the carving tool.
+      - Take the vegetable chopper by the steel, close to its heel.
+      - Grip the wide metal part that does the chopping.
+  "27":  # travel mug
+    questions:
+      - What can I take my hot coffee in on the bus without spilling it?
+      - Which insulated container keeps tea hot for hours on a road trip?
+      - What fits in the car's drink holder and keeps my drink warm?
+      - Which lidded steel vessel should I carry my coffee to work in?
+      - What can I toss in my bag full of hot tea without it leaking?
+    instructions:
+      - Bring me the insulated steel container for my commute coffee.
+      - Hand me the lidded drink carrier that fits the car holder.
+      - Fetch the vessel that keeps my tea hot all morning.
+      - Give me the spill-proof container for my coffee on the go.
+      - Pass me the tall insulated flask for the train ride.
+  "27/lid":
+    questions:
+      - Which part of the insulated coffee carrier stops spills?
+      - Where is the sip opening on the commute coffee vessel?
+      - What do I unscrew to refill the insulated drink container?
+      - Which top piece of the steel flask has the little tab?
+      - What closes the insulated vessel so it can go in a bag?
+    instructions:
+      - Grab the insulated coffee carrier by its screw-on top.
+      - Hold the steel flask at the spill-proof cover.
+      - Take the commute coffee vessel by the piece with the sip opening.
+      - Grip the closure on the insulated container.
+      - Pick up the steel flask by the part you screw off to refill.
+  "27/body":
+    questions:
+      - Which part of the insulated flask keeps the coffee hot?
+      - Where would I put a sticker on the steel commute vessel?
+      - What part of the insulated container slides into the car's holder?
+      - Which long steel sleeve holds the tea?
+      - Where do I hold the commute flask while walking?
+    instructions:
+      - Grab the insulated flask around its steel sleeve.
+      - Hold the commute coffee vessel by its long insulated side.
+      - Take the spill-proof container by the part that slides into the car holder.
+      - Grip the steel sleeve that holds the hot drink.
+      - Pick up the insulated drink carrier around its middle.
+  "28":  # wine glass
+    questions:
+      - What should I pour the red wine into for dinner?
+      - Which fragile stemmed vessel do we raise for a toast?
+      - What can I serve a chilled white at the table in?
+      - Which delicate drinking vessel has a long thin column and a round top?
+      - What do sommeliers swirl the drink in to smell it?
+    instructions:
+      - Bring me the stemmed vessel for the red wine.
+      - Hand me the delicate vessel we use for a toast.
+      - Fetch the fragile stemmed vessel for the dinner party.
+      - Give me something elegant to pour the chardonnay into.
+      - Pass me the tall stemmed drinking vessel, gently.
+  "28/bowl":
+    questions:
+      - Which part of the stemmed drinking vessel holds the wine?
+      - Where does the wine swirl when I twirl the stemmed vessel?
+      - What rounded part of the delicate vessel should I not touch so the wine stays cool?
+      - Which fragile rounded part sits on top of the thin column?
+      - Where do I pour the red into on the stemmed vessel?
+    instructions:
+      - Gently grab the stemmed vessel around its rounded top.
+      - Hold the delicate vessel by the part that holds the drink.
+      - Take the wine vessel by its round upper part, carefully.
+      - Grip the fragile round vessel on top of the slender column.
+      - Pick up the stemmed vessel around the part you drink from.
+  "28/stem":
+    questions:
+      - Where should I hold the wine vessel so my hand does not warm the wine?
+      - Which thin column connects the round top and the foot of the stemmed vessel?
+      - What slender part of the delicate vessel do I pinch between my fingers?
+      - How do you hold a wine vessel properly at a tasting?
+      - Which narrow part of the stemmed vessel is between the foot and the round top?
+    instructions:
+      - Hold the wine vessel by its slender column.
+      - Pinch the thin part between the foot and the round top.
+      - Grab the stemmed vessel at its narrow middle.
+      - Take the delicate vessel by the column so the wine stays cool.
+      - Lift the wine vessel by the thin glass rod under the round top.
+  "28/base":
+    questions:
+      - Which flat round part keeps the stemmed vessel standing?
+      - What does the wine vessel rest on at the table?
+      - Where is the foot of the delicate stemmed vessel?
+      - Which bottom disc of the stemmed vessel touches the tablecloth?
+      - What broad part at the bottom stops the tall vessel from tipping?
+    instructions:
+      - Grab the stemmed vessel by its round foot.
+      - Hold the wine vessel at the flat disc it stands on.
+      - Take the delicate vessel by its bottom.
+      - Pick up the stemmed vessel by the part that sits on the table.
+      - Grip the foot of the wine vessel.
+  "29":  # frying pan
+    questions:
+      - What should I fry two eggs in for breakfast?
+      - Which shallow cookware can sear this steak on the stove?
+      - What do I toss sautéed vegetables in over the flame?
+      - Which long-armed metal cookware makes the best pancakes?
+      - What do I heat oil in to brown the onions?
+    instructions:
+      - Bring me the shallow cookware for frying eggs.
+      - Hand me what I need to sear the chicken on the stove.
+      - Fetch the metal cookware with the long straight arm.
+      - Give me something to make pancakes in.
+      - Pass me the shallow pan-shaped cookware for the omelette.
+  "29/handle":
+    questions:
+      - Where do I hold the egg-frying cookware to toss the vegetables?
+      - Which long straight arm of the shallow cookware stays cooler?
+      - How should I lift the hot omelette cookware off the stove?
+      - What part of the searing cookware sticks out sideways?
+      - Which grip do I hold to slide the pancake onto a plate?
+    instructions:
+      - Lift the shallow cookware by its long straight arm.
+      - Hold the egg-frying cookware by the part that sticks out sideways.
+      - Take the hot searing cookware by its grip, never by the hot metal.
+      - Grab the long arm of the omelette cookware.
+      - Pick up the pancake cookware by the end I tilt it with.
+  "29/body":
+    questions:
+      - Which part of the shallow cookware gets hot on the burner?
+      - Where do the eggs sizzle in the frying cookware?
+      - What round metal part with low walls holds the oil?
+      - Which part of the omelette cookware needs scrubbing after cooking?
+      - Where do the sautéed onions go in the shallow cookware?
+    instructions:
+      - Grab the shallow cookware by its round metal cooking surface, once it has cooled.
+      - Hold the frying cookware at its low sloped wall.
+      - Take the omelette cookware by the part that sits on the burner.
+      - Grip the round cooking surface of the shallow cookware at its edge.
+      - Pick up the egg-frying cookware by the part that holds the food.
+  "30":  # teapot
+    questions:
+      - What should I steep loose green leaves in before serving?
+      - Which round ceramic vessel with a spout pours the afternoon brew?
+      - What do I need to serve tea for four people?
+      - Which vessel with a lid and a spout keeps the brew warm on the table?
+      - What do I put the tea leaves and boiling water into?
+    instructions:
+      - Bring me the round vessel with a spout for brewing leaves.
+      - Hand me what I use to pour tea for the guests.
+      - Fetch the ceramic brewer with a lid and a spout.
+      - Give me the vessel to steep the chamomile in.
+      - Pass me the pouring vessel for the afternoon brew.
+  "30/handle":
+    questions:
+      - Where should I hold the brewing vessel while pouring?
+      - Which curved loop at the back of the tea brewer do I grip?
+      - How do I lift the hot brewer full of tea safely?
+      - What part opposite the spout is meant for my hand?
+      - Which loop of the round brewer stays cool enough to hold?
+    instructions:
+      - Lift the tea brewer by the loop at its back.
+      - Hold the round brewing vessel by the curved grip opposite the spout.
+      - Take the hot brewer by the part meant for my hand.
+      - Grab the loop of the ceramic brewer to pour.
+      - Pick up the tea vessel by its back loop.
+  "30/spout":
+    questions:
+      - Where does the tea come out of the round brewer?
+      - Which slanted tube on the front of the brewing vessel pours?
+      - What part of the tea vessel might drip after pouring?
+      - Which narrow tube points forward on the ceramic brewer?
+      - Where should I aim the brewer at the teacup?
+    instructions:
+      - Grab the tea brewer by the slanted pouring tube.
+      - Hold the round brewer at the tube the tea flows out of.
+      - Take the brewing vessel by its forward-pointing tube.
+      - Pinch the pouring tube of the ceramic brewer.
+      - Pick up the tea vessel by the narrow part at the front.
+  "30/lid":
+    questions:
+      - What do I lift off the tea brewer to add more leaves?
+      - Which removable cover with a knob sits on top of the round brewer?
+      - What keeps the steam inside the brewing vessel?
+      - Where is the little knob on the ceramic brewer?
+      - Which piece do I hold down while pouring so it doesn't fall off?
+    instructions:
+      - Grab the removable cover of the tea brewer by its knob.
+      - Take the cover off the brewing vessel.
+      - Hold the round brewer at the little knob on top.
+      - Pinch the small knob of the brewer's cover.
+      - Pick up the piece that closes the round tea vessel.
+  "30/body":
+    questions:
+      - Which round belly of the tea brewer holds the hot water?
+      - Where do the leaves steep inside the ceramic brewer?
+      - What part of the brewing vessel gets too hot to touch?
+      - Which part of the tea vessel carries its painted flowers?
+      - Where would a tea cosy go on the brewer?
+    instructions:
+      - Grab the tea brewer around its round belly.
+      - Hold the brewing vessel by the part that holds the tea.
+      - Take the ceramic brewer around its middle, once it is cool.
+      - Grip the belly of the round tea vessel.
+      - Pick up the brewer by its main rounded part.
+  "31":  # pitcher
+    questions:
+      - What should I serve lemonade in for the whole table?
+      - Which tall vessel with a big loop pours water for everyone?
+      - What can I fill with iced tea for the picnic?
+      - What do I use to water the houseplants in one go?
+      - Which large pouring vessel holds a litre of juice?
+    instructions:
+      - Bring me the tall pouring vessel for the lemonade.
+      - Hand me what I fill with iced water for the table.
+      - Fetch the big vessel with the tall loop for the juice.
+      - Give me something to water the plants with.
+      - Pass me the large vessel for serving drinks to everyone.
+  "31/handle":
+    questions:
+      - Where do I grip the tall pouring vessel with my whole hand?
+      - Which tall loop on the lemonade vessel should I hold to pour?
+      - How do you carry the full iced-tea vessel without dropping it?
+      - What part of the serving vessel is shaped for a whole hand?
+      - Which side loop lets me tilt the juice vessel?
+    instructions:
+      - Lift the tall pouring vessel by its big side loop.
+      - Hold the lemonade vessel where the whole hand goes.
+      - Take the iced-water vessel by the tall loop to pour.
+      - Grab the side loop of the serving vessel.
+      - Pick up the juice vessel by the grip on its side.
+  "31/body":
+    questions:
+      - Which part of the tall pouring vessel holds the lemonade?
+      - Where do ice cubes float in the serving vessel?
+      - What part of the juice vessel fogs up with cold drinks?
+      - Which tall wall of the pouring vessel shows how full it is?
+      - Where does the water sit in the tall vessel?
+    instructions:
+      - Grab the tall pouring vessel around its wall.
+      - Hold the lemonade vessel by the part that holds the drink.
+      - Take the serving vessel around its tall middle.
+      - Grip the cold wall of the iced-tea vessel.
+      - Pick up the juice vessel around its main part.
+  "32":  # bowl
+    questions:
+      - What should I pour my cereal and milk into?
+      - Which deep round vessel holds a serving of hot soup?
+      - What can I toss the salad in?
+      - Which deep vessel is right for a portion of rice?
+      - What do I put the fruit in for the table?
+    instructions:
+      - Bring me the deep vessel for my cereal.
+      - Hand me something deep to serve the soup in.
+      - Fetch the round deep vessel for the salad.
+      - Give me a deep vessel for the rice.
+      - Pass me the deep ceramic vessel for the fruit.
+  "32/rim":
+    questions:
+      - Which round edge of the cereal vessel do I tilt to drink the milk?
+      - Where is the upper edge of the deep soup vessel?
+      - What part of the salad vessel should I hold when it is full?
+      - Which circle at the top of the deep vessel might chip?
+      - Where does the soup reach when the deep vessel is too full?
+    instructions:
+      - Grab the deep cereal vessel by its upper edge.
+      - Hold the soup vessel at the round edge of its opening.
+      - Pinch the top edge of the deep salad vessel.
+      - Take the deep vessel by the circle around its opening.
+      - Grip the edge of the deep ceramic vessel.
+  "32/body":
+    questions:
+      - Which deep part of the cereal vessel holds the milk?
+      - Where does the soup sit in the deep vessel?
+      - What rounded wall of the salad vessel gets warm with hot food?
+      - Which part of the deep vessel rests on the table?
+      - Where is the deepest point of the ceramic vessel?
+    instructions:
+      - Grab the deep cereal vessel around its rounded wall.
+      - Hold the soup vessel by the part that holds the food.
+      - Take the salad vessel by its curved side.
+      - Grip the deep ceramic vessel below its edge.
+      - Pick up the deep vessel around its sloping wall.
+  "33":  # rolling pin
+    questions:
+      - What do I roll over the dough to flatten the pie crust?
+      - Which wooden cylinder makes the pizza base thin?
+      - What should I use to roll out cookie dough evenly?
+      - Which kitchen tool has a knob at each end and flattens pastry?
+      - What can I crush crackers with for a cheesecake base?
+    instructions:
+      - Bring me the wooden cylinder for flattening dough.
+      - Hand me what I need to roll out the pie crust.
+      - Fetch the baking tool with a knob at each end.
+      - Give me the tool to make the pizza dough thin.
+      - Pass me the wooden roller for the cookie dough.
+  "33/handle":
+    questions:
+      - Where do I hold the dough flattener with both hands?
+      - Which small knobs at the ends of the wooden cylinder stay still?
+      - What do my hands grip when rolling out the pastry?
+      - Which parts of the baking tool stick out at each end?
+      - Where should I hold the dough tool to keep flour off my palms?
+    instructions:
+      - Grab the dough flattener by one of its end knobs.
+      - Hold the wooden baking tool by a knob at its end.
+      - Take the pastry tool by the small grip at one end.
+      - Pick up the dough tool by a knob, not the middle.
+      - Grip one of the end pieces of the wooden cylinder.
+  "33/roller":
+    questions:
+      - Which thick part of the dough tool touches the pastry?
+      - What rolls over the dough when I push the baking tool?
+      - Which floured wooden part gets sticky with dough?
+      - Where is the widest part of the pastry tool?
+      - Which part of the baking tool should I dust with flour first?
+    instructions:
+      - Grab the dough tool around its thick wooden middle.
+      - Hold the pastry tool by the part that rolls on the dough.
+      - Take the baking tool by its fat cylinder.
+      - Grip the floury middle of the wooden dough tool.
+      - Pick up the baking tool around its widest part.
+  "34":  # spray bottle
+    questions:
+      - What can I mist the houseplants with?
+      - Which bottle with a squeeze lever sprays cleaner on the window?
+      - What should I use to dampen the ironing?
+      - Which bottle sends out a fine mist of water?
+      - What do I squeeze to spritz the counter with cleaner?
+    instructions:
+      - Bring me the bottle that mists water on the plants.
+      - Hand me the bottle with the squeeze lever for the windows.
+      - Fetch the misting bottle for the ironing.
+      - Give me what I need to spritz the counter.
+      - Pass me the bottle with the pistol-like head.
+  "34/trigger":
+    questions:
+      - Which lever do I squeeze to make the bottle mist?
+      - Where does the fine spray come out of the misting bottle?
+      - What part on top of the plant misting bottle has the lever and the spray hole?
+      - Which head of the window cleaner bottle twists from spray to stream?
+      - What part of the misting bottle do my fingers pull?
+    instructions:
+      - Grab the misting bottle by its squeeze head.
+      - Hold the plant misting bottle at the lever on top.
+      - Take the window cleaner bottle by the part that sprays.
+      - Pinch the head of the misting bottle.
+      - Pick up the spritzing bottle by its lever head.
+  "34/body":
+    questions:
+      - Which part of the plant misting bottle holds the water?
+      - Where would the cleaner's label be on the misting bottle?
+      - What part of the spritzing bottle do I refill?
+      - Which plastic part of the misting bottle sits below the lever head?
+      - Where do I hold the misting bottle steady while spraying?
+    instructions:
+      - Grab the plant misting bottle around its plastic bottle.
+      - Hold the misting bottle by the part that holds the liquid.
+      - Take the window cleaner bottle by its lower part.
+      - Grip the refillable part of the spritzing bottle.
+      - Pick up the misting bottle around its middle, below the lever.
+  "35":  # salt shaker
+    questions:
+      - What should I sprinkle on the fries?
+      - Which little container with holes seasons the soup?
+      - What do I shake over my eggs for flavour?
+      - Which small dispenser adds saltiness to the salad?
+      - What do I need to season the tomatoes at the table?
+    instructions:
+      - Bring me the little seasoning dispenser with holes.
+      - Hand me what I sprinkle on the fries.
+      - Fetch the small container for seasoning the soup.
+      - Give me something to season my eggs.
+      - Pass me the small dispenser from the dinner table.
+  "36":  # water bottle
+    questions:
+      - What should I take to the gym so I don't get thirsty?
+      - Which round bottle with a screw top holds drinking water?
+      - What can I refill at the fountain on the walk?
+      - Which clear plastic container should go in the school bag?
+      - What do I drink from on the hike?
+    instructions:
+      - Bring me a bottle of drinking water.
+      - Hand me what I need for a drink on the run.
+      - Fetch the bottle I take to the gym.
+      - Give me something to quench my thirst on the hike.
+      - Pass me the clear bottle with water in it.
+  "36/cap":
+    questions:
+      - What do I twist off to drink from the gym bottle?
+      - Which screw top closes the hiking bottle?
+      - What part keeps the water from spilling in my bag?
+      - Which small round piece sits on the narrow neck of the clear bottle?
+      - What should I close after drinking so it doesn't leak?
+    instructions:
+      - Grab the hiking bottle by its screw top.
+      - Hold the gym bottle at the piece on its neck.
+      - Take the clear bottle by the part you twist off.
+      - Pinch the closure on top of the hiking bottle.
+      - Pick up the hiking bottle by its little top.
+  "36/body":
+    questions:
+      - Which part of the hiking bottle holds the water?
+      - Where does the label sit on the hiking bottle?
+      - What part of the clear bottle do I squeeze when it is empty?
+      - Which smooth round part of the gym bottle fits in my hand?
+      - Where can I see how much water is left?
+    instructions:
+      - Grab the hiking bottle around its round middle.
+      - Hold the gym bottle by the part that holds the water.
+      - Take the hiking bottle around its smooth side.
+      - Grip the clear bottle below the neck.
+      - Pick up the hiking bottle around its widest part.
+  "37":  # beer bottle
+    questions:
+      - What should I open for a cold drink after work?
+      - Which long-necked brown bottle goes in the fridge for the barbecue?
+      - What do I need the bottle opener for?
+      - Which brown bottle with a crown closure would pair with pizza?
+      - What can I offer a guest who wants a lager?
+    instructions:
+      - Bring me the brown long-necked bottle for the barbecue.
+      - Hand me a cold lager.
+      - Fetch the brown bottle with the metal crown.
+      - Give me something cold to drink with the pizza.
+      - Pass me the long-necked bottle from the fridge.
+  "37/cap":
+    questions:
+      - What do I pry off with the opener on the brown bottle?
+      - Which crimped metal piece seals the lager bottle?
+      - What makes a hiss when the long-necked bottle is opened?
+      - Which small metal disc sits on the neck of the brown bottle?
+      - What do people collect from opened lager bottles?
+    instructions:
+      - Grab the brown bottle by its crimped metal crown.
+      - Hold the lager bottle at the metal piece on its neck.
+      - Pinch the crown of the long-necked bottle.
+      - Take the brown bottle by the part the opener pries off.
+      - Pick up the lager bottle by its metal seal.
+  "37/body":
+    questions:
+      - Which part of the brown bottle holds the lager?
+      - Where does the label go on the long-necked bottle?
+      - What part of the brown bottle sweats when cold?
+      - Where do I hold the lager bottle to drink?
+      - Which wide lower part of the long-necked bottle fits the hand?
+    instructions:
+      - Grab the brown bottle around its wide lower part.
+      - Hold the lager bottle by the glass that holds the drink.
+      - Take the long-necked bottle by its neck and shoulders.
+      - Grip the cold brown bottle below the neck.
+      - Pick up the lager bottle around its middle.
+  "38":  # compact drill
+    questions:
+      - What can drive screws inside this cramped kitchen cabinet?
+      - Which short cordless tool fits where the big one does not?
+      - What should I use to put up a small shelf in a tight corner?
+      - Which light battery tool stands on a big block and drives screws?
+      - What do I need to drill a small pilot hole in the cupboard door?
+    instructions:
+      - Bring me the short cordless tool for the cabinet screws.
+      - Hand me the light battery-powered driver for tight spots.
+      - Fetch the small tool that drills pilot holes.
+      - Give me the stubby cordless tool to assemble the furniture.
+      - Pass me the compact battery tool standing on the bench.
+  "38/handle":
+    questions:
+      - Where do I hold the short cordless tool to pull its trigger?
+      - Which straight grip of the small battery tool goes in my palm?
+      - What part of the stubby driver do my fingers wrap around?
+      - Where is the trigger on the compact cordless tool?
+      - Which part connects the big block and the motor housing?
+    instructions:
+      - Hold the short cordless tool by its straight grip.
+      - Grab the small battery tool where my hand pulls the trigger.
+      - Take the stubby driver by the part between the block and the motor.
+      - Grip the compact cordless tool like a pistol.
+      - Pick up the small battery tool by its trigger grip.
+  "38/chuck":
+    questions:
+      - Which part of the short cordless tool clamps the bit?
+      - Where do I tighten a new drill bit on the small battery tool?
+      - What spins at the front of the stubby driver?
+      - Which cone-shaped clamp is at the tip of the compact tool?
+      - Where does the driver bit go in the short cordless tool?
+    instructions:
+      - Grab the short cordless tool by the clamp at its front.
+      - Hold the small battery tool at the part that grips the bit.
+      - Take the stubby driver by its spinning front end.
+      - Pinch the cone at the tip of the compact tool.
+      - Grip the front clamp of the cordless tool to change the bit.
+  "38/battery pack":
+    questions:
+      - What do I charge overnight for the short cordless tool?
+      - Which big block does the small cordless tool stand on?
+      - What part do I slide off the stubby driver when it runs flat?
+      - Where does the compact tool get its power?
+      - Which heavy block at the bottom makes the tool bottom-heavy?
+    instructions:
+      - Grab the short cordless tool by the block it stands on.
+      - Hold the small driver at its rechargeable base block.
+      - Take the stubby tool by the power pack at the bottom.
+      - Pick up the compact tool by the part I charge.
+      - Grip the big block under the grip of the cordless tool.
+  "38/body":
+    questions:
+      - Which short housing above the grip holds the motor?
+      - Where is the direction switch on the small cordless tool?
+      - What part of the stubby driver sits between the clamp and the grip?
+      - Which part of the compact tool hums when it runs?
+      - Where are the air vents on the short battery tool?
+    instructions:
+      - Grab the short cordless tool by its motor housing.
+      - Hold the small battery tool at the part above the grip.
+      - Take the stubby driver by its upper casing.
+      - Grip the motor casing of the compact tool.
+      - Pick up the cordless tool by the housing behind the clamp.
+  "39":  # hammer
+    questions:
+      - What do I need to drive this nail into the wall?
+      - Which tool with a heavy steel end would hang a picture frame?
+      - What should I use to knock the nail in for the shelf bracket?
+      - Which striking tool also pulls old nails out?
+      - What tool do carpenters swing at nails?
+    instructions:
+      - Bring me the tool for driving nails.
+      - Hand me the heavy steel striker to hang this picture.
+      - Fetch what I need to knock this nail in.
+      - Give me the tool I swing to fix the fence board.
+      - Pass me the nail-driving tool from the toolbox.
+  "39/handle":
+    questions:
+      - Where should I hold the nail-driving tool for a strong swing?
+      - Which long part of the striking tool goes in my fist?
+      - What part of the carpenter's tool do I grip at its end?
+      - Which long grip sticks out from the heavy steel end?
+      - How do I pass the nail tool safely to someone?
+    instructions:
+      - Grab the nail-driving tool by its long grip.
+      - Hold the striking tool near the end of its shaft-like grip.
+      - Take the carpenter's tool by the part away from the steel.
+      - Pick up the nail tool by the long piece I swing with.
+      - Grip the nail-driving tool where my fist goes.
+  "39/head":
+    questions:
+      - Which heavy steel end of the nail tool hits the nail?
+      - What part of the striking tool has a claw for pulling nails?
+      - Where is the flat striking face of the carpenter's tool?
+      - Which part of the nail tool makes it heavy?
+      - What metal block sits at the end of the striking tool?
+    instructions:
+      - Grab the nail-driving tool by its heavy steel end.
+      - Hold the striking tool at its metal block.
+      - Take the carpenter's tool by the part that strikes.
+      - Pick up the nail tool by the heavy end.
+      - Grip the steel block of the striking tool.
+  "40":  # mallet
+    questions:
+      - What can I tap the floor tiles into place with without cracking them?
+      - Which soft-faced striking tool drives tent pegs into the ground?
+      - What should I use to knock furniture joints together without dents?
+      - Which striking tool has a big round drum of rubber?
+      - What do I use to flatten a dented car panel gently?
+    instructions:
+      - Bring me the soft striking tool for the tent pegs.
+      - Hand me the tool with the big rubber drum.
+      - Fetch the non-marking striker for the tiles.
+      - Give me what I need to tap the chair joint together.
+      - Pass me the rubber-faced striking tool.
+  "40/handle":
+    questions:
+      - Where do I hold the rubber-faced striker?
+      - Which wooden part of the tent-peg tool slopes down to the table?
+      - What part of the soft striking tool do my fingers wrap around?
+      - Which long grip of the rubber striker should I swing from?
+      - Where would I hold the tile-tapping tool?
+    instructions:
+      - Grab the rubber-faced striker by its wooden grip.
+      - Hold the tent-peg tool by the long piece away from the drum.
+      - Take the soft striking tool by its sloping grip.
+      - Pick up the tile-tapping tool by the end I swing with.
+      - Grip the wooden part of the rubber striker.
+  "40/head":
+    questions:
+      - Which big round part of the soft striker hits the tent peg?
+      - What rubber drum of the tile tool strikes without marking?
+      - Where is the heavy end of the rubber-faced striker?
+      - Which part of the soft striking tool is a fat cylinder?
+      - What part of the tent-peg tool bounces off the peg?
+    instructions:
+      - Grab the soft striker by its rubber drum.
+      - Hold the tent-peg tool at its big round end.
+      - Take the tile-tapping tool by the part that strikes.
+      - Grip the fat rubber cylinder of the striker.
+      - Pick up the rubber-faced tool by its heavy end.
+  "41":  # pliers
+    questions:
+      - What can I bend this wire into a hook with?
+      - Which pivoted tool grips a tiny nut that my fingers can't turn?
+      - What should I use to snip the thin wire?
+      - Which tool with two long arms pinches small parts tightly?
+      - What do I need to pull the staple out of the board?
+    instructions:
+      - Bring me the pivoted tool for bending wire.
+      - Hand me the gripping tool with two long arms.
+      - Fetch what I need to pinch this small nut.
+      - Give me the tool that snips thin wire.
+      - Pass me the pinching tool from the drawer.
+  "41/handle":
+    questions:
+      - Which two long arms of the wire tool do I squeeze?
+      - Where do I hold the pivoted gripping tool?
+      - What part of the pinching tool has cushioned grips?
+      - Which parts do I press together to close the wire tool?
+      - Where does my palm go on the gripping tool?
+    instructions:
+      - Grab the wire-bending tool by one of its long arms.
+      - Hold the pivoted tool at its cushioned grips.
+      - Take the pinching tool by the arms I squeeze.
+      - Pick up the gripping tool by the long end, away from the tip.
+      - Grip the arm of the wire tool.
+  "41/jaws":
+    questions:
+      - Which pointed end of the wire tool pinches the nut?
+      - What part of the pivoted tool bends and cuts wire?
+      - Where does the tiny part go in the gripping tool?
+      - Which short tip of the pinching tool has teeth?
+      - What closes when I squeeze the arms of the wire tool?
+    instructions:
+      - Grab the wire tool by its pointed gripping tip.
+      - Hold the pivoted tool at the end that pinches.
+      - Take the gripping tool by the short toothed nose.
+      - Pinch the tip of the wire tool.
+      - Pick up the pinching tool by the part that closes on the wire.
+  "42":  # flashlight
+    questions:
+      - What can I use to see under the sink in the dark?
+      - Which handheld light should I grab during a power cut?
+      - What do I take camping to find the tent at night?
+      - Which battery-powered lamp can I point into the dark cupboard?
+      - What helps me look for the keys I dropped behind the sofa?
+    instructions:
+      - Bring me the handheld light for the power cut.
+      - Hand me the battery lamp so I can see under the car.
+      - Fetch something to light the path at night.
+      - Give me the portable light for the camping trip.
+      - Pass me the pocket lamp to check the fuse box.
+  "42/head":
+    questions:
+      - Which wide end of the handheld light shines?
+      - Where is the lens of the portable lamp?
+      - What part of the camping light should I point at the path?
+      - Which end of the battery lamp holds the bulb?
+      - What part of the pocket lamp gets warm after a while?
+    instructions:
+      - Grab the handheld light by its wide shining end.
+      - Hold the portable lamp at the end with the lens.
+      - Take the battery lamp by its bulb end.
+      - Grip the wide front of the camping light.
+      - Pick up the pocket lamp by the end that shines.
+  "42/body":
+    questions:
+      - Which long barrel of the handheld light holds the batteries?
+      - Where do I hold the portable lamp while walking?
+      - What part of the camping light do I unscrew to change the batteries?
+      - Which slim part of the battery lamp fits in my fist?
+      - Where is the switch on the pocket lamp?
+    instructions:
+      - Grab the handheld light by its long barrel.
+      - Hold the portable lamp where the batteries are.
+      - Take the camping light by its slim tube.
+      - Grip the battery lamp around its barrel.
+      - Pick up the pocket lamp by the part I hold while walking.
+  "43":  # glue gun
+    questions:
+      - What melts sticks of adhesive for my craft project?
+      - Which pistol-shaped tool squeezes out hot adhesive?
+      - What should I use to stick the felt onto the cardboard?
+      - Which electric tool fixes the broken toy with a blob of hot adhesive?
+      - What do I plug in to glue the decorations together?
+    instructions:
+      - Bring me the pistol-shaped tool that melts adhesive sticks.
+      - Hand me the hot adhesive tool for the craft project.
+      - Fetch what I need to fix this toy with melted adhesive.
+      - Give me the electric tool for sticking felt and foam.
+      - Pass me the tool that squeezes out hot adhesive.
+  "43/handle":
+    questions:
+      - Where do I hold the hot adhesive tool to press its trigger?
+      - Which pistol grip of the craft tool goes in my palm?
+      - What part of the melting tool does it stand on?
+      - Which grip pushes the adhesive stick forward?
+      - Where should I hold the craft tool to avoid the hot tip?
+    instructions:
+      - Hold the hot adhesive tool by its pistol grip.
+      - Grab the craft tool where my finger squeezes.
+      - Take the melting tool by the part it stands on.
+      - Grip the craft tool below its barrel.
+      - Pick up the adhesive tool by the grip, away from the tip.
+  "43/nozzle":
+    questions:
+      - Where does the melted adhesive come out of the craft tool?
+      - Which hot metal tip of the pistol-shaped tool can burn me?
+      - What part of the melting tool should I clean of strings?
+      - Which pointed end of the adhesive tool touches the project?
+      - Where is the narrowest part of the pistol-shaped tool?
+    instructions:
+      - Carefully grab the craft tool by its metal tip, once it is cold.
+      - Hold the pistol-shaped tool at the pointed front end.
+      - Take the adhesive tool by the tip the melted adhesive comes out of.
+      - Pinch the narrow metal end of the melting tool.
+      - Pick up the craft tool by its pointed front.
+  "43/body":
+    questions:
+      - Which barrel of the craft tool melts the adhesive stick?
+      - Where does the adhesive stick slide in on the pistol-shaped tool?
+      - What part of the melting tool sits between the tip and the grip?
+      - Which round housing of the craft tool gets warm?
+      - Where is the power cord attached to the adhesive tool?
+    instructions:
+      - Grab the craft tool by its round barrel.
+      - Hold the pistol-shaped tool at the part that melts the stick.
+      - Take the adhesive tool by its upper housing.
+      - Grip the barrel above the pistol grip.
+      - Pick up the melting tool by the part between tip and grip.
+  "44":  # paintbrush
+    questions:
+      - What should I dip in the paint to touch up the fence?
+      - Which tool with a flat tuft of hairs spreads varnish on the chair?
+      - What do I need to paint the window frame?
+      - Which tool do artists clean in a jar of water?
+      - What can spread the primer evenly on the wall?
+    instructions:
+      - Bring me the tool with the flat tuft of hairs for painting.
+      - Hand me what I need to varnish the chair.
+      - Fetch the tool to paint the window frame.
+      - Give me something to spread the primer.
+      - Pass me the painting tool from the jar.
+  "44/handle":
+    questions:
+      - Where do I hold the painting tool like a pencil?
+      - Which long wooden stick of the varnish tool stays clean?
+      - What part of the painting tool is away from the wet paint?
+      - Which slim part of the fence-painting tool fits my fingers?
+      - Where should I hold the artist's tool to paint steady lines?
+    instructions:
+      - Hold the painting tool by its long wooden stick.
+      - Grab the varnish tool by the clean end.
+      - Take the painting tool by the part away from the paint.
+      - Grip the slim stick of the artist's tool.
+      - Pick up the painting tool by its wooden end.
+  "44/bristles":
+    questions:
+      - Which flat tuft of the painting tool soaks up the paint?
+      - What part of the varnish tool touches the chair?
+      - Where do the hairs of the painting tool spread out?
+      - Which part of the artist's tool should I rinse in the jar?
+      - What part of the painting tool gets stiff if the paint dries?
+    instructions:
+      - Grab the painting tool by its flat tuft.
+      - Hold the varnish tool at the hairy end.
+      - Take the painting tool by the part that holds the paint.
+      - Pinch the tuft of the artist's tool.
+      - Pick up the painting tool by its flat hairy end.
+  "45":  # stubby screwdriver
+    questions:
+      - What can turn the screw behind the washing machine where there is no room?
+      - Which very short tool fits into a cramped space to undo a screw?
+      - What should I use on the screw inside this tiny drawer?
+      - Which fat little tool turns screws in tight spots?
+      - What do I need to tighten the screw under the sink?
+    instructions:
+      - Bring me the short fat tool for the screw in the tight corner.
+      - Hand me the little screw-turning tool that fits anywhere.
+      - Fetch the tool that undoes screws in cramped places.
+      - Give me the chunky short tool for the screws.
+      - Pass me the squat screw tool from the box.
+  "45/handle":
+    questions:
+      - Which fat grip of the short screw tool does my palm turn?
+      - Where do I hold the little screw-turning tool?
+      - What part of the squat tool has ridges for grip?
+      - Which chunky part of the short tool fills my hand?
+      - Where should my fingers go on the cramped-space tool?
+    instructions:
+      - Hold the short screw tool by its fat grip.
+      - Grab the little screw-turning tool by the chunky end.
+      - Take the squat tool by the part my palm twists.
+      - Grip the ridged end of the short tool.
+      - Pick up the cramped-space tool by its thick grip.
+  "45/shaft":
+    questions:
+      - Which short steel rod of the squat tool fits into the screw?
+      - Where is the metal tip of the short screw tool?
+      - What part of the little tool goes into the screw head?
+      - Which thin metal part sticks out of the fat grip?
+      - What part of the short tool might get magnetic?
+    instructions:
+      - Grab the short screw tool by its steel rod.
+      - Hold the squat tool at the thin metal part.
+      - Take the little screw-turning tool by its tip.
+      - Pinch the short metal rod of the tool.
+      - Pick up the squat tool by the part that goes into the screw.
+  "46":  # conditioner bottle
+    questions:
+      - What do I put on my hair after shampooing to make it soft?
+      - Which upside-down bottle in the shower detangles hair?
+      - What should I use so my curls are easy to comb?
+      - Which squeezable bottle that stands on its lid is for after the hair wash?
+      - What smooths frizzy hair in the shower?
+    instructions:
+      - Bring me the bottle I use after shampooing.
+      - Hand me the detangling rinse from the shower.
+      - Fetch the upside-down bottle that softens hair.
+      - Give me what I need so my hair is easy to comb.
+      - Pass me the hair softener bottle that stands on its lid.
+  "46/cap":
+    questions:
+      - Which wide flip closure does the hair softener bottle stand on?
+      - What do I flip open to squeeze out the hair softener?
+      - Where does the detangling rinse come out of the bottle?
+      - Which part at the bottom of the upside-down bottle has a hinge?
+      - What keeps the hair softener from dripping in the shower?
+    instructions:
+      - Grab the hair softener bottle by the flip closure it stands on.
+      - Hold the upside-down bottle at its hinged bottom piece.
+      - Take the detangling bottle by the closure at the bottom.
+      - Pinch the flip-open end of the hair softener bottle.
+      - Pick up the upside-down bottle by its wide flip top.
+  "46/body":
+    questions:
+      - Which soft flat part of the hair softener bottle do I squeeze?
+      - Where does the label sit on the upside-down shower bottle?
+      - What part of the detangling bottle holds the creamy rinse?
+      - Which part of the hair softener bottle narrows toward the closure?
+      - Where do I hold the upside-down bottle to squeeze?
+    instructions:
+      - Grab the hair softener bottle around its soft flat part.
+      - Hold the upside-down bottle by the part I squeeze.
+      - Take the detangling bottle by the part with the label.
+      - Grip the shower bottle above its closure.
+      - Pick up the hair softener bottle around its middle.
+  "47":  # hand cream tube
+    questions:
+      - What should I rub into my dry, chapped hands?
+      - Which small squeezable tube soothes cracked knuckles in winter?
+      - What do I put on my hands after washing up?
+      - Which little tube standing on its closure moisturises skin?
+      - What helps my hands after gardening all day?
+    instructions:
+      - Bring me the small tube for my dry hands.
+      - Hand me the moisturiser tube from the nightstand.
+      - Fetch the little tube that soothes chapped skin.
+      - Give me something to rub into my cracked knuckles.
+      - Pass me the small moisturising tube standing on its closure.
+  "47/cap":
+    questions:
+      - Which small screw closure does the moisturiser tube stand on?
+      - What do I unscrew to squeeze out the moisturiser?
+      - Where does the cream come out of the little tube?
+      - Which part at the bottom of the small tube might get lost?
+      - What keeps the moisturiser from drying out?
+    instructions:
+      - Grab the moisturiser tube by its little screw closure.
+      - Hold the small tube at the piece it stands on.
+      - Take the skin moisturiser tube by its bottom closure.
+      - Pinch the closure of the little moisturiser tube.
+      - Pick up the moisturising tube by the part I unscrew.
+  "47/body":
+    questions:
+      - Which soft part of the moisturiser tube do I squeeze?
+      - Where is the crimped end of the little tube?
+      - What part of the skin moisturiser tube gets flat when it is nearly empty?
+      - Which part of the small tube has the printed ingredients?
+      - Where do I press to get the last bit of moisturiser out?
+    instructions:
+      - Grab the moisturiser tube by its soft squeezable part.
+      - Hold the little tube at the part that holds the cream.
+      - Take the skin moisturiser tube near its crimped end.
+      - Grip the soft tube above its closure.
+      - Pick up the small tube around its squeezable middle.
+  "48":  # mouthwash bottle
+    questions:
+      - What should I swish in my mouth to freshen my breath?
+      - Which minty rinse fights plaque after brushing?
+      - What do I gargle with before a date?
+      - Which big bathroom bottle has a measuring beaker for a closure?
+      - What antiseptic liquid do dentists recommend rinsing with?
+    instructions:
+      - Bring me the minty rinse for my breath.
+      - Hand me the antiseptic liquid I gargle with.
+      - Fetch the big bathroom bottle with the measuring closure.
+      - Give me something to freshen my breath.
+      - Pass me the plaque-fighting rinse.
+  "48/cap":
+    questions:
+      - Which big screw closure of the minty rinse doubles as a measuring beaker?
+      - What do I pour a dose of the gargle into?
+      - Where is the child-proof closure on the antiseptic bottle?
+      - Which part on top of the rinse bottle do I twist off?
+      - What keeps the minty liquid from spilling?
+    instructions:
+      - Grab the minty rinse bottle by its big screw closure.
+      - Hold the gargle bottle at the measuring closure.
+      - Take the antiseptic bottle by the piece that doubles as a dosing beaker.
+      - Pinch the closure on top of the rinse bottle.
+      - Pick up the gargle bottle by the part I twist off.
+  "48/body":
+    questions:
+      - Which wide part of the rinse bottle holds the minty liquid?
+      - Where do I see how much gargle is left?
+      - What part of the antiseptic bottle has the label?
+      - Which part of the rinse bottle do I tilt to pour a dose?
+      - Where should I hold the big gargle bottle?
+    instructions:
+      - Grab the minty rinse bottle around its wide middle.
+      - Hold the gargle bottle by the part that holds the liquid.
+      - Take the antiseptic bottle by its labelled side.
+      - Grip the rinse bottle below its closure.
+      - Pick up the gargle bottle around its widest part.
+  "49":  # toothbrush
+    questions:
+      - What do I put the minty paste on to clean my teeth?
+      - Which small bristled tool should I use before bed?
+      - What scrubs plaque off my molars?
+      - Which thing should I replace every three months for dental hygiene?
+      - What do I use twice a day in front of the bathroom mirror?
+    instructions:
+      - Bring me what I clean my teeth with.
+      - Hand me the small bristled tool from the holder by the sink.
+      - Fetch something to scrub my teeth.
+      - Give me the dental cleaning tool.
+      - Pass me the tool I put the minty paste on.
+  "49/handle":
+    questions:
+      - Which long slim grip of the tooth cleaner do my fingers hold?
+      - Where do I hold the dental tool while cleaning my teeth?
+      - What part of the tooth scrubber has a rubber grip?
+      - Which part of the dental tool stays dry?
+      - Where is the end opposite the bristles on the tooth cleaner?
+    instructions:
+      - Hold the tooth cleaner by its long slim grip.
+      - Grab the dental tool at the dry end.
+      - Take the tooth scrubber by the part my fingers hold.
+      - Grip the slim stick of the dental tool.
+      - Pick up the tooth cleaner by the end away from the bristles.
+  "49/head":
+    questions:
+      - Which small end of the tooth cleaner scrubs the teeth?
+      - Where do I squeeze the paste on the dental tool?
+      - What part of the tooth scrubber wears out first?
+      - Which bristled tip should I rinse after cleaning my teeth?
+      - What part of the dental tool goes in my mouth?
+    instructions:
+      - Grab the tooth cleaner by its bristled end.
+      - Hold the dental tool at the tip that goes in the mouth.
+      - Take the tooth scrubber by its small scrubbing end.
+      - Pinch the bristled tip of the dental tool.
+      - Pick up the tooth cleaner by the part I put paste on.
+  "50":  # hairbrush
+    questions:
+      - What do I run through my tangled hair in the morning?
+      - Which bristled tool smooths hair after drying it?
+      - What should I use to detangle my daughter's long hair?
+      - Which padded grooming tool has a wide bristled end?
+      - What do I use to style my hair before going out?
+    instructions:
+      - Bring me the grooming tool to detangle my hair.
+      - Hand me the wide bristled tool for my hair.
+      - Fetch what I need to smooth my hair after the shower.
+      - Give me the paddle-shaped tool for combing through knots.
+      - Pass me the padded grooming tool from the dresser.
+  "50/handle":
+    questions:
+      - Where do I hold the hair grooming tool while detangling?
+      - Which round grip of the paddle-shaped tool fits my palm?
+      - What part of the hair tool stays out of the hair?
+      - Which long part of the grooming tool do I grab?
+      - Where should I hold the hair tool to pass it over?
+    instructions:
+      - Hold the hair grooming tool by its round grip.
+      - Grab the paddle-shaped tool by the part my palm wraps around.
+      - Take the hair tool by the long end.
+      - Grip the grooming tool away from the bristles.
+      - Pick up the hair tool by its grip.
+  "50/head":
+    questions:
+      - Which wide padded end of the grooming tool runs through the hair?
+      - Where do the loose hairs collect on the hair tool?
+      - What part of the paddle-shaped tool carries the bristles?
+      - Which part of the hair tool should I clean of hair?
+      - Where is the cushion on the grooming tool?
+    instructions:
+      - Grab the hair grooming tool by its wide padded end.
+      - Hold the paddle-shaped tool at its bristled part.
+      - Take the hair tool by the part that touches the hair.
+      - Grip the padded end of the grooming tool.
+      - Pick up the hair tool by its broad bristled end.
+  "51":  # sponge
+    questions:
+      - What should I use with washing-up liquid to wash the plates?
+      - Which absorbent foam block wipes up spilled juice?
+      - What has a rough green layer for scrubbing the pot?
+      - Which soft squeezable thing cleans the kitchen counter?
+      - What do I scrub the burnt frying residue off with?
+    instructions:
+      - Bring me the foam block for washing up.
+      - Hand me something absorbent to wipe up the spill.
+      - Fetch the soft scrubbing block from the sink.
+      - Give me what I need to clean the counter.
+      - Pass me the squishy block with the rough layer.
+  "52":  # teddy bear
+    questions:
+      - What soft toy does my son hug at bedtime?
+      - Which stuffed animal with round ears sits on the pillow?
+      - What plush toy would comfort a crying toddler?
+      - Which cuddly toy should I pack for the sleepover?
+      - What soft companion do children cuddle when they are scared?
+    instructions:
+      - Bring me the cuddly stuffed toy for bedtime.
+      - Hand me the soft plush animal with round ears.
+      - Fetch the toy my daughter hugs at night.
+      - Give me something soft to comfort the baby.
+      - Pass me the stuffed animal from the bed.
+  "52/head":
+    questions:
+      - Which round part of the plush toy has the ears and the snout?
+      - Where are the button eyes on the cuddly toy?
+      - What part of the stuffed animal do children kiss goodnight?
+      - Which part of the soft toy has a little nose?
+      - Where are the round ears on the plush animal?
+    instructions:
+      - Grab the plush toy by its round part with the ears.
+      - Hold the cuddly animal at the part with the snout.
+      - Take the stuffed toy by the part with the face.
+      - Pick up the soft toy by the part on top with ears.
+      - Grip the stuffed animal's face.
+  "52/body":
+    questions:
+      - Which plump part of the plush toy do children squeeze?
+      - Where are the arms and legs attached on the cuddly toy?
+      - What part of the stuffed animal holds most of the stuffing?
+      - Which round tummy of the soft toy sits on the pillow?
+      - Where would a bow tie go on the stuffed animal?
+    instructions:
+      - Grab the plush toy around its plump tummy.
+      - Hold the cuddly animal by its torso.
+      - Take the stuffed toy by the part with the arms and legs.
+      - Pick up the soft toy around its middle.
+      - Grip the round torso of the stuffed animal.
+  "53":  # toy car
+    questions:
+      - What can my son push around the floor making vroom noises?
+      - Which little model vehicle rolls across the carpet?
+      - What toy with four wheels belongs in the play garage?
+      - Which small plastic vehicle would a child race on the track?
+      - What do kids roll down the ramp?
+    instructions:
+      - Bring me the little model vehicle for the play garage.
+      - Hand me the plastic vehicle my son races.
+      - Fetch the toy that rolls on four wheels.
+      - Give me the little vehicle for the race track.
+      - Pass me the rolling plastic toy from the floor.
+  "53/wheels":
+    questions:
+      - Which round parts let the little model vehicle roll?
+      - What spins under the toy racer when it is pushed?
+      - Where are the axles of the plastic racer?
+      - Which round black parts of the model vehicle touch the floor?
+      - What part of the toy racer might get hair tangled around it?
+    instructions:
+      - Grab the model vehicle by one of its round rolling parts.
+      - Hold the toy racer at the parts that spin.
+      - Take the plastic vehicle by the round parts under it.
+      - Pinch the rolling parts of the little racer.
+      - Pick up the toy racer by the round parts at its side.
+  "53/body":
+    questions:
+      - Which painted part of the model vehicle has the little cabin?
+      - Where would a tiny driver sit in the toy racer?
+      - What part of the plastic vehicle carries the racing stripes?
+      - Which part of the toy racer sits above the axles?
+      - Where are the windows of the little model vehicle?
+    instructions:
+      - Grab the model vehicle by its painted shell.
+      - Hold the toy racer at the cabin on top.
+      - Take the plastic vehicle by the part above the axles.
+      - Grip the shell of the little racer.
+      - Pick up the toy racer by its roof and sides.
+  "54":  # rubber duck
+    questions:
+      - What yellow toy floats in the bathtub?
+      - Which squeaky bath toy has a little flat beak?
+      - What should I give the toddler to play with in the bath?
+      - Which small floating bird toy goes in the tub?
+      - What squeaks when a child squeezes it at bath time?
+    instructions:
+      - Bring me the yellow floating bath toy.
+      - Hand me the squeaky bird for the bathtub.
+      - Fetch the toy that floats at bath time.
+      - Give me the little yellow bird toy.
+      - Pass me the floating squeaky toy.
+  "54/head":
+    questions:
+      - Which round part of the bath toy has the flat beak?
+      - Where are the eyes of the floating yellow toy?
+      - What part of the squeaky bird sticks up above the water?
+      - Which part of the bath bird do children kiss?
+      - Where is the beak on the yellow floating toy?
+    instructions:
+      - Grab the bath toy by its round part with the beak.
+      - Hold the squeaky bird at the part with the eyes.
+      - Take the floating toy by the part that sticks up.
+      - Pinch the beaked part of the yellow bird.
+      - Pick up the bath bird by its upper round part.
+  "54/body":
+    questions:
+      - Which part of the bath toy floats on the water?
+      - Where is the little tail of the yellow floating toy?
+      - What part of the squeaky bird do children squeeze?
+      - Which wide part of the bath bird sits in the water?
+      - Where is the squeaker of the floating toy?
+    instructions:
+      - Grab the bath toy around its floating part.
+      - Hold the squeaky bird by the part with the tail.
+      - Take the yellow floating toy around its wide bottom.
+      - Grip the part of the bath bird I squeeze.
+      - Pick up the floating toy around its plump bottom.
+  "55":  # toy robot
+    questions:
+      - Which boxy figure with an antenna can my son pose?
+      - What mechanical toy man stands on the shelf?
+      - Which little plastic android should go in the toy box?
+      - What toy has a square face and an antenna?
+      - Which figure walks stiffly in science-fiction games?
+    instructions:
+      - Bring me the boxy toy figure with the antenna.
+      - Hand me the little mechanical man.
+      - Fetch the square-faced figure from the shelf.
+      - Give me the plastic android for the game.
+      - Pass me the boxy toy with the antenna.
+  "55/head":
+    questions:
+      - Which square part of the mechanical figure has the antenna?
+      - Where are the light-up eyes of the boxy toy?
+      - What part of the plastic android sits on its shoulders?
+      - Which cube on top of the toy figure might turn around?
+      - Where is the antenna of the mechanical toy?
+    instructions:
+      - Grab the mechanical figure by its square part with the antenna.
+      - Hold the boxy toy at the cube on its shoulders.
+      - Take the plastic android by the part with the eyes.
+      - Pinch the square face of the toy figure.
+      - Pick up the mechanical toy by its upper cube.
+  "55/body":
+    questions:
+      - Which boxy torso of the mechanical figure holds the batteries?
+      - Where are the arms attached on the plastic android?
+      - What part of the toy figure stands on two legs?
+      - Which chest of the mechanical toy has the control panel?
+      - Where is the widest part of the boxy figure?
+    instructions:
+      - Grab the mechanical figure around its boxy torso.
+      - Hold the plastic android by its chest.
+      - Take the toy figure by the part with the arms and legs.
+      - Grip the torso of the boxy toy.
+      - Pick up the mechanical toy around its middle.
+  "56":  # stapler
+    questions:
+      - What can I fasten these printed pages together with?
+      - Which desk tool drives a metal clip through a stack of paper?
+      - What should I use to attach the receipt to the form?
+      - Which office gadget do I press down to bind a report?
+      - What do I need to pin the flyer sheets together?
+    instructions:
+      - Bring me the desk tool that fastens papers together.
+      - Hand me what I press to bind these pages.
+      - Fetch the office gadget that punches metal clips through paper.
+      - Give me the tool to attach the receipt to the invoice.
+      - Pass me the paper-fastening tool from the desk.
+  "56/top":
+    questions:
+      - Which upper lever of the paper fastener do I press down?
+      - Where are the metal clips loaded in the desk fastener?
+      - What part of the paper-binding tool does my palm push?
+      - Which hinged piece of the desk gadget swings open for refills?
+      - What part of the paper fastener pushes the clip through?
+    instructions:
+      - Grab the paper fastener by its upper lever.
+      - Hold the desk gadget at the part I press down.
+      - Take the paper-binding tool by the hinged lever above the plate.
+      - Grip the piece of the fastener that holds the clips.
+      - Pick up the desk fastener by its pressing lever.
+  "56/base":
+    questions:
+      - Which flat plate of the paper fastener does the paper rest on?
+      - What part of the desk gadget bends the clip's legs?
+      - Where is the anvil of the paper-binding tool?
+      - Which bottom plate of the fastener touches the desk?
+      - What part keeps the paper fastener steady on the table?
+    instructions:
+      - Grab the paper fastener by its flat bottom plate.
+      - Hold the desk gadget at the plate the paper lies on.
+      - Take the paper-binding tool by the part that rests on the desk.
+      - Pinch the front of the flat plate of the fastener.
+      - Pick up the desk fastener by its bottom.
+  "57":  # alarm clock
+    questions:
+      - What will wake me up at six tomorrow morning?
+      - Which round bedside device rings loudly at the set time?
+      - What do I set before going to sleep so I'm not late?
+      - Which twin-belled gadget ticks on the nightstand?
+      - What tells the time and rings to get me out of bed?
+    instructions:
+      - Bring me the device that wakes me up in the morning.
+      - Hand me the round ringing timepiece from the nightstand.
+      - Fetch what I set before going to sleep.
+      - Give me the ticking timepiece with two domes on top.
+      - Pass me the bedside timepiece that rings.
+  "57/bells":
+    questions:
+      - Which metal domes on the bedside timepiece ring?
+      - What part of the wake-up device makes the loud noise?
+      - Where does the little striker hit on the ringing timepiece?
+      - Which two shiny domes sit on top of the round timepiece?
+      - What part should I muffle so the ringing is quieter?
+    instructions:
+      - Grab the ringing timepiece by one of its metal domes.
+      - Hold the wake-up device at the domes on top.
+      - Take the bedside timepiece by the part that rings.
+      - Pinch a shiny dome of the round timepiece.
+      - Pick up the wake-up device by its ringing domes.
+  "57/body":
+    questions:
+      - Which round face of the wake-up device shows the time?
+      - Where are the hands of the bedside timepiece?
+      - What part of the ringing device stands on little feet?
+      - Which part holds the ticking mechanism?
+      - Where do I read the hour on the round timepiece?
+    instructions:
+      - Grab the wake-up device around its round face.
+      - Hold the bedside timepiece by the part that shows the time.
+      - Take the ringing device by its round case.
+      - Grip the case that stands on little feet.
+      - Pick up the round timepiece by its face, not the domes.
+  "58":  # game controller
+    questions:
+      - What do I hold in both hands to play the video game?
+      - Which handheld device has thumbsticks and buttons?
+      - What should I pass my friend so she can play too?
+      - Which gadget do I need to steer the car in the console game?
+      - What vibrates in my hands when the game character gets hit?
+    instructions:
+      - Bring me the handheld device for the video game.
+      - Hand me the thing with the thumbsticks.
+      - Fetch the two-handed gadget for the console.
+      - Give me what I need to play the racing game.
+      - Pass me the device with the buttons for player two.
+  "59":  # apple
+    questions:
+      - Which crisp red fruit should I pack in the lunchbox?
+      - What fruit keeps the doctor away if eaten every day?
+      - What can I slice for a pie with cinnamon?
+      - Which shiny round fruit crunches when bitten?
+      - What should I press for fresh cider?
+    instructions:
+      - Bring me the crisp shiny fruit for my lunch.
+      - Hand me a round crunchy fruit.
+      - Fetch the fruit I bake into a pie with cinnamon.
+      - Give me something crunchy and sweet to eat.
+      - Pass me the red fruit from the fruit basket.
+  "59/stem":
+    questions:
+      - Which short woody stalk sticks out of the crisp fruit?
+      - What do I twist until it snaps to find the initial of my crush?
+      - Where did the crunchy fruit hang from the tree?
+      - Which little brown twig is on top of the red fruit?
+      - What part of the crisp fruit should I not eat?
+    instructions:
+      - Grab the crisp fruit by its little woody stalk.
+      - Pinch the twig on top of the red fruit.
+      - Hold the crunchy fruit by the stalk it hung from.
+      - Take the shiny fruit by its short brown stalk.
+      - Pick up the crisp fruit by the twig on top.
+  "59/body":
+    questions:
+      - Which part of the crisp fruit do I bite into?
+      - Where is the shiny skin of the red fruit?
+      - What part of the crunchy fruit do I slice for the pie?
+      - Which round part of the fruit holds the juicy white flesh?
+      - Where would I polish the red fruit on my shirt?
+    instructions:
+      - Grab the crisp fruit around its round flesh.
+      - Hold the red fruit by its shiny skin.
+      - Take the crunchy fruit around its middle.
+      - Grip the juicy round part of the fruit.
+      - Pick up the shiny fruit by the part I bite.
+  "60":  # carrot
+    questions:
+      - Which root vegetable should I give the rabbit?
+      - What root can I grate into the salad?
+      - Which crunchy vegetable snack is good for the eyes?
+      - What vegetable goes in the stew with the potatoes?
+      - What do children use as a snowman's nose?
+    instructions:
+      - Bring me the long tapering vegetable.
+      - Hand me the root for the rabbit.
+      - Fetch the root vegetable for the soup.
+      - Give me a crunchy vegetable snack.
+      - Pass me the vegetable for the snowman's nose.
+  "60/leaves":
+    questions:
+      - Which leafy green tuft sits on the root vegetable?
+      - What part of the root vegetable do I cut off and compost?
+      - Where would the rabbit nibble first on the root vegetable?
+      - Which feathery green part was above the soil?
+      - What green part of the root vegetable can go into pesto?
+    instructions:
+      - Grab the root vegetable by its leafy green tuft.
+      - Hold the snowman-nose vegetable at its green top.
+      - Take the root vegetable by the feathery part that grew above ground.
+      - Pull the root vegetable by its green sprigs.
+      - Pick up the root vegetable by its frondy end.
+  "60/root":
+    questions:
+      - Which long tapering part of the vegetable do I eat?
+      - What part of the rabbit's favourite vegetable do I peel?
+      - Where does the crunchy vegetable taper to a point?
+      - Which part grew under the soil?
+      - What part of the crunchy vegetable do I grate into the salad?
+    instructions:
+      - Grab the crunchy vegetable by its long tapering part.
+      - Hold the snowman-nose vegetable by the part I eat.
+      - Take the crunchy vegetable by the part that grew underground.
+      - Grip the thick crunchy part below the green tuft.
+      - Pick up the rabbit's vegetable by its crunchy tapering part.
+  "61":  # mustard bottle
+    questions:
+      - What tangy yellow sauce should I squirt on my hot dog?
+      - Which squeezable yellow bottle goes with burgers at the barbecue?
+      - What should I add to the ham sandwich for some tang?
+      - Which condiment bottle is bright yellow with a pointed tip?
+      - What do I need for the honey dressing besides honey?
+    instructions:
+      - Bring me the tangy yellow sauce for the hot dogs.
+      - Hand me the yellow condiment bottle.
+      - Fetch the squeezable sauce for the burgers.
+      - Give me something tangy for the sandwich.
+      - Pass me the bright yellow squeeze bottle from the fridge.
+  "61/cap":
+    questions:
+      - Which pointed tip of the yellow condiment bottle squirts the sauce?
+      - What do I open before squeezing the tangy sauce?
+      - Where does the hot-dog sauce come out?
+      - Which part of the yellow bottle gets crusty with dried sauce?
+      - What part on top of the condiment bottle do I twist to open?
+    instructions:
+      - Grab the yellow condiment bottle by its pointed tip.
+      - Hold the tangy sauce bottle at the part I twist open.
+      - Take the hot-dog sauce by the dispensing tip.
+      - Pinch the pointed closure of the yellow bottle.
+      - Pick up the condiment bottle by the part on top.
+  "61/body":
+    questions:
+      - Which yellow part of the condiment bottle do I squeeze?
+      - Where does the label sit on the tangy sauce bottle?
+      - What part of the yellow bottle holds the sauce?
+      - Which soft part of the hot-dog sauce bottle dents when squeezed?
+      - Where do I hold the yellow bottle to squirt the sauce?
+    instructions:
+      - Grab the yellow condiment bottle around its squeezable part.
+      - Hold the tangy sauce bottle by the part that holds the sauce.
+      - Take the hot-dog sauce bottle by its labelled side.
+      - Grip the yellow bottle below its tip.
+      - Pick up the condiment bottle around its middle.
+  "62":  # chips can
+    questions:
+      - Which tall tube of stacked crisps should we open for the party?
+      - What salty snack comes in a cardboard cylinder?
+      - What should I bring for the road trip to munch on?
+      - Which snack tube has a plastic lid that seals it again?
+      - Where are the stacked potato snacks?
+    instructions:
+      - Bring me the tall tube of stacked potato snacks.
+      - Hand me the salty snack in the cardboard cylinder.
+      - Fetch something to munch on during the film.
+      - Give me the snack tube with the plastic lid.
+      - Pass me the cylinder of crunchy potato slices.
+  "63":  # lemon
+    questions:
+      - What can I squeeze over the grilled fish?
+      - Which sour yellow fruit goes into lemonade?
+      - What should I slice for my tea?
+      - Which citrus fruit is oval and bright yellow?
+      - What can I zest for the cake?
+    instructions:
+      - Bring me the sour yellow fruit.
+      - Hand me the citrus fruit to squeeze over the fish.
+      - Fetch something sour to slice for the tea.
+      - Give me the oval yellow citrus.
+      - Pass me the fruit I need for the lemonade.

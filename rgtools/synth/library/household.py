@@ -80,9 +80,10 @@ def _mouthwash_bottle(rng, tag):
 
 def _toothbrush(rng, tag):
     lh = rng.uniform(0.13, 0.145)
-    handle = tag(rounded_box(lh, 0.016, 0.014, 0.005, center=(-lh / 2, 0, 0.007)), "handle")
-    head = rounded_box(0.028, 0.013, 0.011, 0.004, center=(0.012, 0, 0.0055))
-    head += box(0.024, 0.011, 0.013, center=(0.013, 0, 0.016))  # the bristles, up
+    # a chunky rubber grip, 17 mm thick lying on the table: thick enough to pinch from above
+    handle = tag(rounded_box(lh, 0.018, 0.017, 0.004, center=(-lh / 2, 0, 0.0085)), "handle")
+    head = rounded_box(0.028, 0.013, 0.012, 0.004, center=(0.012, 0, 0.006))
+    head += box(0.024, 0.011, 0.013, center=(0.013, 0, 0.0175))  # the bristles, up
     return handle + tag(head, "head")
 
 

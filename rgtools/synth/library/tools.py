@@ -19,17 +19,17 @@ from rgtools.synth.library.primitives import (
 
 def _scissors(rng, tag):
     lb = rng.uniform(0.07, 0.1)
-    # thick moulded finger loops (14 mm) that carry the closed blades at their top: lying on the table, a
+    # thick moulded finger loops (16.5 mm) that carry the closed blades at their top: lying on the table, a
     # gripper can close across a loop or pinch the blades' tip without its fingers reaching into the table
     ring = CrossSection.circle(0.0185, SEGMENTS) - CrossSection.circle(0.0125, SEGMENTS)
     handle = Manifold()
     for side in (-1.0, 1.0):
-        handle += Manifold.extrude(ring, 0.014).translate((-0.056, side * 0.02, 0))
-        handle += box(0.03, 0.008, 0.014, center=(-0.03, side * 0.01, 0.007))
-    handle += cyl(0.014, 0.007).translate((-0.014, 0, 0))  # the pivot
+        handle += Manifold.extrude(ring, 0.0165).translate((-0.056, side * 0.02, 0))
+        handle += box(0.03, 0.008, 0.0165, center=(-0.03, side * 0.01, 0.00825))
+    handle += cyl(0.0165, 0.007).translate((-0.014, 0, 0))  # the pivot
     handle = tag(handle, "handle")
-    blades = extrude([(-0.02, -0.001), (lb, -0.002), (lb, 0.003), (-0.02, 0.013)], 0.0025, 0.009)
-    blades += extrude([(-0.02, 0.001), (lb, 0.002), (lb, -0.003), (-0.02, -0.013)], 0.0025, 0.0115)
+    blades = extrude([(-0.02, -0.002), (lb, -0.003), (lb, 0.004), (-0.02, 0.013)], 0.0025, 0.0115)
+    blades += extrude([(-0.02, 0.002), (lb, 0.003), (lb, -0.004), (-0.02, -0.013)], 0.0025, 0.014)
     return handle + tag(blades, "blade")
 
 
