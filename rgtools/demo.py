@@ -41,6 +41,12 @@ log = logging.getLogger(__name__)
 DEFAULT_MODELS = ("grconvnet", "text-grconvnet", "reasoning-grconvnet")
 
 
+def _demo_object_ids() -> tuple[int, ...]:
+    from rgtools.synth.objects import DEMO_OBJECT_IDS
+
+    return DEMO_OBJECT_IDS
+
+
 @dataclass
 class DemoConfig:
     """Settings of ``rgtools demo``; the defaults run on 2 CPU cores in about the time the README states."""
@@ -59,6 +65,9 @@ class DemoConfig:
     """Synthetic grasp points per object (None: ``rgtools synth``'s default)."""
     seed: int = 0
     """Seed of the synthetic data and of training."""
+    object_ids: tuple[int, ...] | None = field(default_factory=lambda: _demo_object_ids())
+    """Library objects to synthesise (default: :data:`rgtools.synth.objects.DEMO_OBJECT_IDS`, 24 of the 64,
+    which keeps the demo within its time; None = the whole library)."""
     instructions: list[Path] = field(default_factory=list)
     """Reviewed instruction files to merge (default: the files bundled for the root's dataset)."""
     models: tuple[str, ...] = DEFAULT_MODELS
@@ -156,7 +165,7 @@ def run_demo(cfg: DemoConfig) -> DemoResult:
 
                 sizes = {k: v for k, v in (("scenes", cfg.scenes), ("frames", cfg.frames),
                                            ("grasp_points", cfg.grasp_points)) if v is not None}
-                synthesize(SynthConfig(out=root, seed=cfg.seed, workers=workers, **sizes))
+                synthesize(SynthConfig(out=root, seed=cfg.seed, workers=workers, object_ids=cfg.object_ids, **sizes))
             else:
                 log.info("   reusing %s", root)
     else:

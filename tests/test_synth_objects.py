@@ -308,3 +308,55 @@ def test_degraded_depth_keeps_holes_and_scale():
     valid = out > 0
     assert 0.9 < valid[5:].mean() < 1.0
     assert np.abs(out[valid].astype(int) - depth[valid]).max() <= 5
+
+
+# --------------------------------------------------------------------------------------------------
+# appearance
+
+
+def test_parts_share_colour_schemes_and_patterns_vary_within_a_part():
+    from rgtools.synth.appearance import shade_albedo
+    from rgtools.synth.objects import surface_of
+
+    shared, multi = 0, 0
+    for entry in CATALOG:
+        obj = build_object(entry, 0)
+        surface = surface_of(obj, 0)
+        assert surface.materials.shape[0] == len(entry.parts) + 1
+        np.testing.assert_array_equal(surface_of(obj, 0).materials, surface.materials)  # seeded
+        for k in set(obj.face_labels.tolist()):
+            points = antipodal.sample_surface(obj.vertices, obj.faces[obj.face_labels == k], 300,
+                                              np.random.default_rng(k))
+            albedo = shade_albedo(points, np.repeat(surface.materials[k][None], len(points), 0))
+            assert albedo.std(axis=0).max() > 0.01, (entry.name, k)  # never one flat colour
+        if len(entry.parts) >= 2:
+            multi += 1
+            base = surface.materials[1:, 0:3]
+            shared += len(np.unique(base, axis=0)) < len(base)
+    assert shared / multi > 0.3  # part boundaries often have no colour edge
+
+
+def test_textures_change_only_the_rgb():
+    from rgtools.synth.appearance import random_lighting, random_table
+    from rgtools.synth.objects import surface_of
+    from rgtools.synth.render import SceneRenderer
+
+    objects = [build_object(CATALOG[i], 0) for i in (0, 7)]
+    poses = [np.eye(4), np.eye(4)]
+    poses[1][0, 3] = 0.12
+    meshes = [(o.vertices.astype(np.float64) @ P[:3, :3].T + P[:3, 3], o.faces) for o, P in zip(objects, poses, strict=True)]
+    K = np.array([[300.0, 0, 80], [0, 300.0, 60], [0, 0, 1]])
+    cam = np.linalg.inv(look_at(np.array([0.05, -0.35, 0.4]), np.array([0.05, 0.0, 0.05])))
+    args = (meshes, np.array([0, 7]), [o.face_colors for o in objects], np.array([150, 120, 90], np.uint8))
+    flat = SceneRenderer(*args, nthreads=1).render(K, cam, 160, 120)
+    looks = dict(surfaces=[surface_of(o, 0) for o in objects], table_texture=random_table(np.random.default_rng(1)),
+                 lighting=random_lighting(np.random.default_rng(2)))
+    textured = SceneRenderer(*args, nthreads=1, **looks).render(K, cam, 160, 120)
+    again = SceneRenderer(*args, nthreads=1, **looks).render(K, cam, 160, 120)
+    np.testing.assert_array_equal(textured.depth_mm, flat.depth_mm)
+    np.testing.assert_array_equal(textured.label, flat.label)
+    np.testing.assert_array_equal(textured.rgb, again.rgb)
+    assert (textured.label == 1).sum() > 200 and (textured.label == 8).sum() > 200
+    table = (textured.label == 0) & (textured.depth_mm > 0)
+    assert textured.rgb[table].std(axis=0).max() > 3.0  # the table is textured, not one colour
+    assert not np.array_equal(textured.rgb, flat.rgb)

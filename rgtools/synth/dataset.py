@@ -38,11 +38,13 @@ from rgtools.grasps.columns import DEPTHS, NUM_ANGLES, NUM_VIEWS
 from rgtools.grasps.rotations import template_rotations
 from rgtools.jobs import map_jobs
 from rgtools.synth import antipodal, remesh, scenes
+from rgtools.synth.appearance import random_lighting, random_table
 from rgtools.synth.objects import (
     LYING_CATEGORIES,
     SynthObject,
     build_object,
     load_user_object,
+    surface_of,
     user_object_colors,
 )
 from rgtools.synth.render import SceneRenderer, degrade_depth
@@ -55,6 +57,8 @@ LYING_PROBABILITY = 0.35
 RECT_FRIC_COEF_THRESH = 1.0
 #: Seed streams: every generator is ``default_rng([seed, STREAM, id, ...])``.
 _LABEL_STREAM, _SCENE_STREAM, _CAMERA_STREAM, _CLOUD_STREAM, _TABLE_STREAM, _DEPTH_STREAM = 2, 3, 4, 5, 6, 7
+#: Object appearance uses stream 8 (rgtools.synth.objects.APPEARANCE_STREAM); scene lighting this one.
+_LIGHT_STREAM = 9
 
 
 @dataclass(frozen=True)
@@ -92,6 +96,9 @@ class SynthConfig:
     """A model whose subdivision would need more faces stops the run (naming the mesh)."""
     sdf: bool = True
     """Write ``models/%03d/textured.sdf`` (dex-net's SDF, needed by graspnetAPI's evaluator; 0.04-12 MB each)."""
+    textures: bool = True
+    """Procedural appearance (per-instance colour schemes and patterns, a textured table, per-scene
+    lighting; :mod:`rgtools.synth.appearance`). Off: one flat colour per part, a plain table, fixed light."""
     workers: int = 1
     """Processes (1 = run in this process); output is identical for any value."""
     overwrite: bool = False
@@ -313,8 +320,13 @@ def _scene_task(cfg: SynthConfig, root: Path, scene_id: int) -> tuple[int, float
 
     meshes = [(o.vertices.astype(np.float64) @ P[:3, :3].T + P[:3, 3], o.faces)
               for o, P in zip(objects, layout.poses, strict=True)]
+    looks = {}
+    if cfg.textures:
+        looks = {"surfaces": [surface_of(o, cfg.seed) for o in objects],
+                 "table_texture": random_table(np.random.default_rng([cfg.seed, _TABLE_STREAM, scene_id])),
+                 "lighting": random_lighting(np.random.default_rng([cfg.seed, _LIGHT_STREAM, scene_id]))}
     renderer = SceneRenderer(meshes, layout.obj_ids, [o.face_colors for o in objects], table_color,
-                             nthreads=_nthreads(cfg))
+                             nthreads=_nthreads(cfg), **looks)
     render_seconds: list[float] = []
     trajectories = {}
     for c, camera in enumerate(graspnet.CAMERAS):

@@ -44,7 +44,8 @@ class SynthObject:
     face_labels : (F,) uint8
         Ground-truth part index per face, 0 = unlabelled (all 0 for part-less objects).
     face_colors : (F, 3) uint8
-        Albedo per face (RGB), one colour per part.
+        Base colour per face (RGB, one per part; parts may share one), as written in the model files. The
+        rendered appearance is procedural: :func:`surface_of`.
     """
 
     obj_id: int
@@ -71,6 +72,13 @@ LYING_CATEGORIES = frozenset({"cup", "shampoo_bottle", "soap_bottle", "cleanser_
                               "power_drill", "cracker_box", "soup_can", "travel_mug", "spray_bottle",
                               "water_bottle", "beer_bottle", "conditioner_bottle", "cream_tube",
                               "mouthwash_bottle", "mustard_bottle", "chips_can", "salt_shaker"})
+
+#: The demo's default subset of the library (``rgtools demo``): 24 of the 64 objects, 49 parts, chosen to
+#: keep the demo's synth and export time where it was with the first 24-object library while including
+#: look-alike instances (two mugs, two knives, two drills, shampoo vs conditioner). ``rgtools synth`` makes
+#: the whole library unless told otherwise.
+DEMO_OBJECT_IDS: tuple[int, ...] = (0, 1, 2, 3, 4, 5, 7, 10, 11, 12, 13, 14, 15, 16, 17, 19, 24, 26, 30, 38, 39,
+                                    46, 52, 59)
 
 #: Builder of every shape (catalog ``shape``, default the category); see :mod:`rgtools.synth.library`.
 BUILDERS: dict[str, Callable] = SHAPES
@@ -134,9 +142,27 @@ def build_object(entry: CatalogObject, seed: int) -> SynthObject:
     rng = np.random.default_rng([seed, 1, entry.id])
     tag = Parts(tuple(entry.parts))
     vertices, faces, labels = _finish(builder(rng, tag), tag)
-    colors = _part_colors(rng, len(entry.parts))
-    return SynthObject(entry.id, entry.name, entry.category, tuple(entry.parts), vertices, faces, labels,
-                       colors[labels])
+    obj = SynthObject(entry.id, entry.name, entry.category, tuple(entry.parts), vertices, faces, labels,
+                      np.zeros((len(faces), 3), np.uint8))
+    _, base = _appearance(obj, seed)
+    return SynthObject(obj.obj_id, obj.name, obj.category, obj.parts, vertices, faces, labels, base)
+
+
+#: Seed stream of object appearance: ``default_rng([seed, APPEARANCE_STREAM, obj_id])``.
+APPEARANCE_STREAM = 8
+
+
+def _appearance(obj: SynthObject, seed: int):
+    from rgtools.synth.appearance import object_surface
+
+    return object_surface(obj.vertices, obj.faces, obj.face_labels, obj.parts, obj.category,
+                          np.random.default_rng([seed, APPEARANCE_STREAM, obj.obj_id]))
+
+
+def surface_of(obj: SynthObject, seed: int):
+    """The procedural appearance (:class:`rgtools.synth.appearance.Surface`) of an object instance: its
+    seeded colour scheme and per-part patterns, the same in every scene."""
+    return _appearance(obj, seed)[0]
 
 
 def build_library(catalog: Catalog, seed: int) -> list[SynthObject]:

@@ -6,8 +6,10 @@ built once per scene and reused for every frame of every camera. A frame is one 
 
 - **depth**: z-depth in uint16 millimetres, 0 where a ray hits nothing;
 - **label**: obj_id + 1 of the object hit, 0 for the table and background;
-- **rgb**: per-face albedo with Lambertian shading (a key light from above plus a camera headlight and
-  ambient light), table in a flat colour, background black.
+- **rgb**: albedo with Lambertian shading (a key light plus a camera headlight and ambient light), the
+  background black. The albedo is either flat per face, or procedural (:mod:`rgtools.synth.appearance`:
+  per-instance colour schemes and patterns evaluated at the hit point in the object's model frame, a
+  textured table, per-scene lighting).
 
 Optional sensor-like degradation (:func:`degrade_depth`): depth-proportional noise and holes at depth
 edges, off by default.
@@ -21,14 +23,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from rgtools.constants import DEPTH_SCALE
+from rgtools.synth.appearance import Lighting, Surface, TableTexture, shade_albedo
 
 log = logging.getLogger(__name__)
 
 #: Half size of the table quad (m); it fills the view of every trajectory.
 TABLE_HALF = 1.5
-#: Direction towards the key light, table frame.
-KEY_LIGHT = np.array([0.35, -0.45, 0.82]) / np.linalg.norm([0.35, -0.45, 0.82])
-AMBIENT, KEY, HEADLIGHT = 0.28, 0.5, 0.3
 
 
 @dataclass(frozen=True)
@@ -66,10 +66,18 @@ class SceneRenderer:
     table_color : (3,) uint8
     nthreads : int
         Ray-casting threads (0 = all cores).
+    surfaces : list of Surface, optional
+        Procedural appearance of each mesh (replaces ``face_colors`` for the RGB).
+    table_texture : TableTexture, optional
+        Texture of the table (replaces ``table_color``).
+    lighting : Lighting, optional
+        Default: :meth:`Lighting.default`.
     """
 
     def __init__(self, meshes: list[tuple[np.ndarray, np.ndarray]], obj_ids: np.ndarray,
-                 face_colors: list[np.ndarray], table_color: np.ndarray, nthreads: int = 0):
+                 face_colors: list[np.ndarray], table_color: np.ndarray, nthreads: int = 0,
+                 surfaces: list[Surface] | None = None, table_texture: TableTexture | None = None,
+                 lighting: Lighting | None = None):
         import open3d as o3d
 
         self._o3d = o3d
@@ -95,7 +103,18 @@ class SceneRenderer:
         self._table = np.asarray(table_color, dtype=np.float32) / 255.0
         self._vertices = (np.concatenate([np.asarray(v, dtype=np.float64) for v, _ in meshes])
                           if meshes else np.zeros((0, 3)))
-        self._key = KEY_LIGHT.astype(np.float32)
+        self._light = lighting or Lighting.default()
+        self._key = np.asarray(self._light.key_direction, dtype=np.float32)
+        self._tint = np.asarray(self._light.tint, dtype=np.float32)
+        self._table_texture = table_texture
+        self._surfaces = None
+        if surfaces is not None:
+            mat_offset = np.cumsum([0] + [len(sf.materials) for sf in surfaces[:-1]])
+            self._corners = np.concatenate([sf.corners for sf in surfaces]).astype(np.float32)
+            self._face_material = np.concatenate([sf.face_material + o for sf, o in zip(surfaces, mat_offset,
+                                                                                         strict=True)])
+            self._materials = np.concatenate([sf.materials for sf in surfaces]).astype(np.float32)
+            self._surfaces = surfaces
 
     def _object_window(self, K: np.ndarray, cam_from_table: np.ndarray, width: int, height: int):
         """Pixel rectangle (rows, cols slices) that contains every projected object vertex."""
@@ -144,13 +163,23 @@ class SceneRenderer:
         table = (t_table > 0) & (np.abs(eye[0] + t_table * direction(0)) < TABLE_HALF)
         table &= np.abs(eye[1] + t_table * direction(1)) < TABLE_HALF
         inv_len = 1.0 / np.sqrt(a * a + (b * b + 1.0))
-        shade = np.where(table, AMBIENT + KEY * max(float(self._key[2]), 0.0) + HEADLIGHT * np.abs(dz) * inv_len,
+        light = self._light
+        ambient, key, headlight = np.float32(light.ambient), np.float32(light.key), np.float32(light.headlight)
+        shade = np.where(table, ambient + key * max(float(self._key[2]), 0.0) + headlight * np.abs(dz) * inv_len,
                          np.float32(0.0))
         depth = np.where(table, t_table, np.float32(0.0))
-        # table colour through a lookup table over quantised shading (cheaper than float RGB per pixel)
-        levels = np.clip(shade * 200.0 + 0.5, 0, 255).astype(np.uint8)
-        lut = np.clip(np.arange(256, dtype=np.float32)[:, None] / 200.0 * self._table * 255.0 + 0.5, 0, 255)
-        rgb = lut.astype(np.uint8)[levels]
+        if self._table_texture is None:
+            # table colour through a lookup table over quantised shading (cheaper than float RGB per pixel)
+            levels = np.clip(shade * 200.0 + 0.5, 0, 255).astype(np.uint8)
+            color = self._table * self._tint
+            lut = np.clip(np.arange(256, dtype=np.float32)[:, None] / 200.0 * color * 255.0 + 0.5, 0, 255)
+            rgb = lut.astype(np.uint8)[levels]
+        else:
+            rgb = np.zeros((height, width, 3), dtype=np.uint8)
+            x = eye[0] + t_table[table] * direction(0)[table]
+            y = eye[1] + t_table[table] * direction(1)[table]
+            albedo = self._table_texture.sample(x, y) * self._tint
+            rgb[table] = np.clip(albedo * (shade[table][:, None] * 255.0) + 0.5, 0, 255).astype(np.uint8)
         label = np.zeros((height, width), dtype=np.uint8)
 
         # objects: cast only the rays of the window that holds them
@@ -169,10 +198,17 @@ class SceneRenderer:
             normals = hits["primitive_normals"].numpy()[obj]
             facing = -np.einsum("nk,nk->n", normals, rays[..., 3:][obj]) * inv_len[rows, cols][obj]
             normals *= np.where(facing < 0, -1.0, 1.0).astype(np.float32)[:, None]  # towards the camera
-            obj_shade = AMBIENT + KEY * np.clip(normals @ self._key, 0, None) + HEADLIGHT * np.abs(facing)
+            obj_shade = ambient + key * np.clip(normals @ self._key, 0, None) + headlight * np.abs(facing)
             depth[rows, cols][obj] = t_obj[obj]
             label[rows, cols][obj] = self._label_of[gid]
-            obj_rgb = np.clip(self._palette[face] * (obj_shade[:, None] * 255.0) + 0.5, 0, 255)
+            if self._surfaces is None:
+                albedo = self._palette[face] * self._tint
+            else:  # the hit point in the model frame from its barycentric coordinates
+                uv = hits["primitive_uvs"].numpy()[obj]
+                tri = self._corners[face]
+                q = tri[:, 0] + uv[:, :1] * (tri[:, 1] - tri[:, 0]) + uv[:, 1:] * (tri[:, 2] - tri[:, 0])
+                albedo = shade_albedo(q, self._materials[self._face_material[face]]) * self._tint
+            obj_rgb = np.clip(albedo * (obj_shade[:, None] * 255.0) + 0.5, 0, 255)
             rgb[rows, cols][obj] = obj_rgb.astype(np.uint8)
         depth_mm = np.clip(np.round(depth * DEPTH_SCALE), 0, 65535).astype(np.uint16)
         return RenderedFrame(rgb, depth_mm, label)
