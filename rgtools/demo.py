@@ -66,8 +66,8 @@ class DemoConfig:
     seed: int = 0
     """Seed of the synthetic data and of training."""
     object_ids: tuple[int, ...] | None = field(default_factory=lambda: _demo_object_ids())
-    """Library objects to synthesise (default: :data:`rgtools.synth.objects.DEMO_OBJECT_IDS`, 24 of the 64,
-    which keeps the demo within its time; None = the whole library)."""
+    """Library objects to synthesise (default: rgtools.synth.objects.DEMO_OBJECT_IDS, 24 of the 64 objects,
+    which keeps the demo within its time; 0-63 = the whole library)."""
     instructions: list[Path] = field(default_factory=list)
     """Reviewed instruction files to merge (default: the files bundled for the root's dataset)."""
     models: tuple[str, ...] = DEFAULT_MODELS

@@ -74,7 +74,7 @@ class SynthConfig:
     seed: int = 0
     """Seed of every random draw (object sizes and colours, grasp points, layouts, cameras)."""
     objects: str | None = None
-    """Glob of the user's meshes (metres, watertight); None = the built-in 24-category library."""
+    """Glob of the user's meshes (metres, watertight); None = the built-in 64-object library."""
     object_ids: tuple[int, ...] | None = None
     """Only these ids of the built-in library (ids and names are kept); None = all."""
     cameras: tuple[str, ...] = ("kinect", "realsense")
