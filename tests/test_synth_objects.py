@@ -250,6 +250,18 @@ def test_placed_footprints_never_overlap():
     np.testing.assert_allclose(layout.poses[:, 2, 3], 0.0)
 
 
+def test_scenes_use_every_library_object_before_repeating_one():
+    from rgtools.synth.scenes import scene_objects
+
+    ids = [o.id for o in CATALOG]
+    chosen = [scene_objects(ids, s, 4, 10, 0, 10) for s in range(15)]
+    assert all(4 <= len(c) <= 10 and len(set(c.tolist())) == len(c) for c in chosen)
+    flat = np.concatenate(chosen)
+    assert set(flat[:len(ids)].tolist()) == set(ids)  # the first pass covers the whole library
+    np.testing.assert_array_equal(scene_objects(ids, 7, 4, 10, 0, 10), chosen[7])  # any scene on its own
+    assert len(scene_objects([3, 5], 0, 4, 10, 0, 10)) == 2
+
+
 def test_frame_poses_compose_like_graspnet():
     rng = np.random.default_rng(0)
     cams = np.stack([look_at(rng.uniform(-0.3, 0.3, 3) + [0, 0, 0.5], [0, 0, 0]) for _ in range(4)])

@@ -58,7 +58,7 @@ RECT_FRIC_COEF_THRESH = 1.0
 #: Seed streams: every generator is ``default_rng([seed, STREAM, id, ...])``.
 _LABEL_STREAM, _SCENE_STREAM, _CAMERA_STREAM, _CLOUD_STREAM, _TABLE_STREAM, _DEPTH_STREAM = 2, 3, 4, 5, 6, 7
 #: Object appearance uses stream 8 (rgtools.synth.objects.APPEARANCE_STREAM); scene lighting this one.
-_LIGHT_STREAM = 9
+_LIGHT_STREAM, _CHOICE_STREAM = 9, 10
 
 
 @dataclass(frozen=True)
@@ -288,10 +288,10 @@ def scene_collisions(objects: list[SynthObject], poses: np.ndarray, labels: list
     return out
 
 
-def _choose_objects(cfg: SynthConfig, ids: list[int], rng: np.random.Generator) -> np.ndarray:
-    low, high = min(cfg.min_objects, len(ids)), min(cfg.max_objects, len(ids))
-    count = int(rng.integers(low, high + 1))
-    return rng.choice(np.asarray(ids, dtype=np.int64), size=count, replace=False)
+def _choose_objects(cfg: SynthConfig, ids: list[int], scene_id: int, rng: np.random.Generator) -> np.ndarray:
+    """The scene's objects (every library object is used before any repeats), in a random placing order."""
+    chosen = scenes.scene_objects(ids, scene_id, cfg.min_objects, cfg.max_objects, cfg.seed, _CHOICE_STREAM)
+    return rng.permutation(chosen)
 
 
 def _scene_task(cfg: SynthConfig, root: Path, scene_id: int) -> tuple[int, float, list[float]]:
@@ -299,7 +299,7 @@ def _scene_task(cfg: SynthConfig, root: Path, scene_id: int) -> tuple[int, float
     start = time.perf_counter()
     catalog = cfg.catalog()
     rng = np.random.default_rng([cfg.seed, _SCENE_STREAM, scene_id])
-    chosen = _choose_objects(cfg, sorted(catalog.objects), rng)
+    chosen = _choose_objects(cfg, sorted(catalog.objects), scene_id, rng)
     candidates = {i: _load_object(cfg, catalog, i, root) for i in chosen.tolist()}
     rests = {}  # elongated objects lie on their side with probability LYING_PROBABILITY
     for i, o in candidates.items():

@@ -194,3 +194,25 @@ def frame_poses(table_from_cams: np.ndarray, table_from_objs: np.ndarray) -> tup
     cams_from_table = np.linalg.inv(table_from_cams)
     object_poses = cams_from_table[:, None] @ table_from_objs[None]
     return A.copy(), camera_poses, object_poses
+
+
+def scene_objects(ids: list[int], scene_id: int, low: int, high: int, seed: int, stream: int) -> np.ndarray:
+    """The objects of scene ``scene_id``: the next ``count`` objects of one seeded cycle through ``ids``.
+
+    Each scene's count (``low``..``high``) comes from its own generator ``default_rng([seed, stream,
+    scene + 1])``, and the scenes take consecutive windows of a seeded permutation of ``ids``, repeated:
+    every object appears before any appears twice (with random draws a 64-object library left about a
+    sixth of its objects out of 15 scenes). Depends only on the arguments, so scenes can be made in any
+    order or process.
+
+    Returns
+    -------
+    obj_ids : (count,) int64, distinct (count ≤ len(ids))
+    """
+    ids = np.asarray(sorted(ids), dtype=np.int64)
+    low, high = min(low, len(ids)), min(high, len(ids))
+    counts = [int(np.random.default_rng([seed, stream, s + 1]).integers(low, high + 1))
+              for s in range(scene_id + 1)]
+    order = np.random.default_rng([seed, stream, 0]).permutation(ids)
+    start = sum(counts[:-1])
+    return order[(start + np.arange(counts[-1])) % len(ids)]
