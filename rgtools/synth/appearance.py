@@ -81,9 +81,10 @@ def random_lighting(rng: np.random.Generator) -> Lighting:
 
 
 def _hash(ix: np.ndarray, iy: np.ndarray, iz: np.ndarray) -> np.ndarray:
-    """Integer lattice coordinates → uniform values in [0, 1) (float32)."""
-    h = (ix.astype(np.int64) * 73856093) ^ (iy.astype(np.int64) * 19349663) ^ (iz.astype(np.int64) * 83492791)
-    h = (h & 0xFFFFFFFF).astype(np.uint32)
+    """Integer lattice coordinates → uniform values in [0, 1) (float32). uint32 arithmetic (wraps)."""
+    u = np.uint32
+    h = (ix.astype(np.int32).view(u) * u(73856093)) ^ (iy.astype(np.int32).view(u) * u(19349663))
+    h ^= iz.astype(np.int32).view(u) * u(83492791)
     h ^= h >> np.uint32(13)
     h *= np.uint32(1274126177)
     h ^= h >> np.uint32(16)
@@ -96,7 +97,7 @@ def value_noise(p: np.ndarray) -> np.ndarray:
     i = np.floor(p)
     f = p - i
     f = f * f * (3.0 - 2.0 * f)
-    i = i.astype(np.int64)
+    i = i.astype(np.int32)
     out = np.zeros(len(p), dtype=np.float32)
     for dx in (0, 1):
         wx = f[:, 0] if dx else 1.0 - f[:, 0]
@@ -234,17 +235,22 @@ def shade_albedo(points: np.ndarray, materials: np.ndarray) -> np.ndarray:
 @dataclass(frozen=True)
 class TableTexture:
     """A square texture tiled over the table plane: ``image`` (T, T, 3) float32 in [0, 1] covering
-    ``size`` metres."""
+    ``size`` metres (T a power of two)."""
 
     image: np.ndarray
     size: float
 
-    def sample(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
-        """Colours (N, 3) at table-frame points (x, y) (nearest texel, tiled)."""
+    def index(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """Flat texel index (row-major, tiled) of table-frame points (x, y), any shape, int32."""
         n = self.image.shape[0]
-        u = np.floor((np.asarray(x) / self.size + 0.5) * n).astype(np.int64) % n
-        v = np.floor((np.asarray(y) / self.size + 0.5) * n).astype(np.int64) % n
-        return self.image[v, u]
+        scale = np.float32(n / self.size)
+        u = np.floor(x * scale + np.float32(n / 2)).astype(np.int32) & (n - 1)
+        v = np.floor(y * scale + np.float32(n / 2)).astype(np.int32) & (n - 1)
+        return v * n + u
+
+    def sample(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """Colours (..., 3) at table-frame points (x, y) (nearest texel, tiled)."""
+        return self.image.reshape(-1, 3)[self.index(np.asarray(x), np.asarray(y))]
 
 
 def random_table(rng: np.random.Generator, texels: int = 512, size: float = 1.2) -> TableTexture:

@@ -107,6 +107,9 @@ class SceneRenderer:
         self._key = np.asarray(self._light.key_direction, dtype=np.float32)
         self._tint = np.asarray(self._light.tint, dtype=np.float32)
         self._table_texture = table_texture
+        if table_texture is not None:
+            texels = np.clip(table_texture.image.reshape(-1, 3) * self._tint * 255.0 + 0.5, 0, 255)
+            self._table_texels = texels.astype(np.uint16)
         self._surfaces = None
         if surfaces is not None:
             mat_offset = np.cumsum([0] + [len(sf.materials) for sf in surfaces[:-1]])
@@ -174,12 +177,12 @@ class SceneRenderer:
             color = self._table * self._tint
             lut = np.clip(np.arange(256, dtype=np.float32)[:, None] / 200.0 * color * 255.0 + 0.5, 0, 255)
             rgb = lut.astype(np.uint8)[levels]
-        else:
-            rgb = np.zeros((height, width, 3), dtype=np.uint8)
-            x = eye[0] + t_table[table] * direction(0)[table]
-            y = eye[1] + t_table[table] * direction(1)[table]
-            albedo = self._table_texture.sample(x, y) * self._tint
-            rgb[table] = np.clip(albedo * (shade[table][:, None] * 255.0) + 0.5, 0, 255).astype(np.uint8)
+        else:  # texel (uint8, tint folded in) × shading level, in uint16 over the whole image
+            x = eye[0] + t_table * direction(0)
+            y = eye[1] + t_table * direction(1)
+            texel = np.take(self._table_texels, self._table_texture.index(x, y), axis=0)  # (H, W, 3) uint16
+            level = np.clip(shade * np.float32(256.0), 0, 400).astype(np.uint16)  # 0 off the table
+            rgb = np.minimum((texel * level[..., None]) >> 8, 255).astype(np.uint8)
         label = np.zeros((height, width), dtype=np.uint8)
 
         # objects: cast only the rays of the window that holds them
