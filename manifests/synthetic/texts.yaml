@@ -2,7 +2,10 @@
 # descriptions (manifests/synthetic/catalog.json) the way the paper's GPT-4 prompt asks for them: per target,
 # 5 indirect questions about its function or design and 5 indirect instructions about actions or uses.
 # Each text points to one target among the synthetic objects and never names it (validate checks the lexicon).
-# Part-level texts name neither the object nor the part. Assembled into instructions.jsonl with:
+# Part-level texts name neither the object nor the part. Objects 0-23 have 8 + 8 texts per target; objects
+# 24-63 (added with the 64-object library) have 5 + 5, drafted by an LLM session from the catalog descriptions
+# and reviewed with `rgtools instructions validate --strict` and `rgtools instructions merge`.
+# Assembled into instructions.jsonl with:
 #   rgtools instructions assemble manifests/synthetic/texts.yaml -o manifests/synthetic/instructions.jsonl
 dataset: synthetic
 reviewer: rgtools-team
