@@ -91,21 +91,46 @@ def _hash(ix: np.ndarray, iy: np.ndarray, iz: np.ndarray) -> np.ndarray:
     return (h & np.uint32(0xFFFF)).astype(np.float32) / np.float32(65536.0)
 
 
+#: Lattice period of :func:`value_noise` (cells per axis).
+_LATTICE = 64
+
+
+def _lattice() -> np.ndarray:
+    """Fixed random lattice values, (L+1)³ flattened, with the first plane repeated at L on each axis (so a
+    cell's 8 corners are base index + constant strides, no wrap per corner)."""
+    if _LATTICE_CACHE:
+        return _LATTICE_CACHE[0]
+    n = _LATTICE
+    i = np.arange(n + 1) % n
+    ix, iy, iz = np.meshgrid(i, i, i, indexing="ij")
+    table = _hash(ix.ravel(), iy.ravel(), iz.ravel()).astype(np.float32)
+    _LATTICE_CACHE.append(table)
+    return table
+
+
+_LATTICE_CACHE: list[np.ndarray] = []
+
+
 def value_noise(p: np.ndarray) -> np.ndarray:
-    """Smooth value noise of points ``p`` (N, 3) in lattice units: (N,) float32 in [0, 1)."""
+    """Smooth value noise of points ``p`` (N, 3) in lattice units: (N,) float32 in [0, 1), periodic every
+    64 units."""
     p = np.asarray(p, dtype=np.float32)
     i = np.floor(p)
     f = p - i
     f = f * f * (3.0 - 2.0 * f)
-    i = i.astype(np.int32)
+    i = i.astype(np.int32) & (_LATTICE - 1)
+    n1 = _LATTICE + 1
+    base = (i[:, 0] * n1 + i[:, 1]) * n1 + i[:, 2]
+    table = _lattice()
+    fx, fy, fz = f[:, 0], f[:, 1], f[:, 2]
     out = np.zeros(len(p), dtype=np.float32)
     for dx in (0, 1):
-        wx = f[:, 0] if dx else 1.0 - f[:, 0]
+        wx = fx if dx else 1.0 - fx
         for dy in (0, 1):
-            wy = f[:, 1] if dy else 1.0 - f[:, 1]
-            for dz in (0, 1):
-                wz = f[:, 2] if dz else 1.0 - f[:, 2]
-                out += wx * wy * wz * _hash(i[:, 0] + dx, i[:, 1] + dy, i[:, 2] + dz)
+            wxy = wx * (fy if dy else 1.0 - fy)
+            row = base + (dx * n1 + dy) * n1
+            c0, c1 = np.take(table, row), np.take(table, row + 1)
+            out += wxy * (c0 + fz * (c1 - c0))
     return out
 
 
