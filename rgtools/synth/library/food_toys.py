@@ -135,9 +135,10 @@ def _toy_robot(rng, tag):
 
 def _stapler(rng, tag):
     length = rng.uniform(0.135, 0.15)
-    base = tag(rounded_box(length, 0.036, 0.014, 0.004, center=(0, 0, 0.007)), "base")
-    top = rounded_box(length - 0.035, 0.03, 0.017, 0.006, center=(-0.0175, 0, 0.0305))
-    top += box(0.022, 0.03, 0.03, center=(-length / 2 + 0.012, 0, 0.022))  # the hinge block
+    # the base sticks out 4.5 cm in front of the arm and is 17 mm thick: room to pinch it from above
+    base = tag(rounded_box(length, 0.036, 0.017, 0.004, center=(0, 0, 0.0085)), "base")
+    top = rounded_box(length - 0.045, 0.03, 0.017, 0.006, center=(-0.0225, 0, 0.0335))
+    top += box(0.022, 0.03, 0.03, center=(-length / 2 + 0.012, 0, 0.025))  # the hinge block
     return base + tag(top, "top")
 
 
