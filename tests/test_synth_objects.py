@@ -10,18 +10,70 @@ from rgtools.catalog import bundled_catalog
 from rgtools.errors import DataError
 from rgtools.grasps import FRICTION_LADDER
 from rgtools.synth import antipodal
-from rgtools.synth.objects import BUILDERS, build_object, load_user_object
+from rgtools.synth.objects import BUILDERS, build_object, load_user_object, shape_of
 from rgtools.synth.scenes import _separated, footprint, frame_poses, look_at, place_objects
 
 CATALOG = bundled_catalog("synthetic")
 
 
-def test_every_catalog_category_has_a_builder():
-    assert {o.category for o in CATALOG} == set(BUILDERS)
-    assert len(CATALOG) >= 20
+def test_every_catalog_shape_has_a_builder_and_the_library_has_the_papers_scale():
+    assert {shape_of(o) for o in CATALOG} == set(BUILDERS)  # no builder left unused
+    assert len(CATALOG) >= 64 and sum(len(o.parts) for o in CATALOG) >= 109
+    assert list(CATALOG.objects) == list(range(len(CATALOG)))
+    assert len({o.name for o in CATALOG}) == len(CATALOG)  # target names tell every object apart
+    # the first 24 ids keep their objects (tests and published figures use them)
+    assert [CATALOG[i].name for i in (0, 2, 7, 11, 16, 17)] == ["mug", "knife", "shampoo bottle", "banana",
+                                                                 "soup can", "ball"]
+    categories = {}
+    for o in CATALOG:
+        categories.setdefault(o.category, []).append(o.id)
+    assert len(categories["mug"]) == 3 and len(categories["knife"]) == 2 and len(categories["power_drill"]) == 2
 
 
-@pytest.mark.parametrize("entry", list(CATALOG), ids=lambda e: e.category)
+def _shape_descriptor(obj) -> np.ndarray:
+    """Proportions (extent / largest extent, x y z) and a 4×4×4 histogram of surface samples in the
+    bounding box: a size-free summary of a shape."""
+    lo, hi = obj.vertices.min(0), obj.vertices.max(0)
+    samples = antipodal.sample_surface(obj.vertices, obj.faces, 4000, np.random.default_rng(0))
+    cells = np.clip(((samples - lo) / (hi - lo) * 4).astype(int), 0, 3)
+    hist = np.bincount(cells @ [16, 4, 1], minlength=64) / len(samples)
+    return np.concatenate([(hi - lo) / (hi - lo).max(), hist])
+
+
+@pytest.mark.parametrize("category", ["mug", "knife", "power_drill", "screwdriver", "hammer"])
+def test_instances_of_one_category_differ_more_than_seeds_do(category):
+    """Several instances of a category are different shapes, not re-seeded sizes of one shape: each
+    instance is closer to itself under another seed than to any other instance of its category."""
+    members = [o for o in CATALOG if o.category == category]
+    assert len(members) >= 2
+    desc = {(e.id, s): _shape_descriptor(build_object(e, s)) for e in members for s in (0, 1)}
+    for e in members:
+        same = np.abs(desc[e.id, 0] - desc[e.id, 1]).sum()
+        for other in members:
+            if other.id != e.id:
+                assert np.abs(desc[e.id, 0] - desc[other.id, 1]).sum() > same, (e.name, other.name)
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+def test_every_part_exists_for_other_seeds(seed):
+    for entry in CATALOG:
+        obj = build_object(entry, seed)
+        want = set(range(1, len(entry.parts) + 1)) if entry.parts else {0}
+        assert set(np.unique(obj.face_labels).tolist()) == want, entry.name
+        assert (obj.name, obj.parts) == (entry.name, tuple(entry.parts))
+
+
+@pytest.mark.parametrize("name", ["scissors", "knife", "dish", "pliers"])
+def test_flat_objects_get_collision_free_grasps_on_every_part(name):
+    from rgtools.synth.library.check import part_grasps
+
+    entry = next(o for o in CATALOG if o.name == name)
+    result = part_grasps(build_object(entry, 0), 12, np.random.default_rng(0))
+    assert [r.part for r in result] == list(entry.parts)
+    assert all(r.graspable_points >= 1 and r.grasps >= 1 for r in result), result
+
+
+@pytest.mark.parametrize("entry", list(CATALOG), ids=lambda e: shape_of(e))
 def test_library_objects_are_watertight_part_labelled_and_graspable(entry):
     obj = build_object(entry, seed=3)
     mesh = trimesh.Trimesh(obj.vertices, obj.faces, process=False)
@@ -198,6 +250,18 @@ def test_placed_footprints_never_overlap():
     np.testing.assert_allclose(layout.poses[:, 2, 3], 0.0)
 
 
+def test_scenes_use_every_library_object_before_repeating_one():
+    from rgtools.synth.scenes import scene_objects
+
+    ids = [o.id for o in CATALOG]
+    chosen = [scene_objects(ids, s, 4, 10, 0, 10) for s in range(15)]
+    assert all(4 <= len(c) <= 10 and len(set(c.tolist())) == len(c) for c in chosen)
+    flat = np.concatenate(chosen)
+    assert set(flat[:len(ids)].tolist()) == set(ids)  # the first pass covers the whole library
+    np.testing.assert_array_equal(scene_objects(ids, 7, 4, 10, 0, 10), chosen[7])  # any scene on its own
+    assert len(scene_objects([3, 5], 0, 4, 10, 0, 10)) == 2
+
+
 def test_frame_poses_compose_like_graspnet():
     rng = np.random.default_rng(0)
     cams = np.stack([look_at(rng.uniform(-0.3, 0.3, 3) + [0, 0, 0.5], [0, 0, 0]) for _ in range(4)])
@@ -256,3 +320,55 @@ def test_degraded_depth_keeps_holes_and_scale():
     valid = out > 0
     assert 0.9 < valid[5:].mean() < 1.0
     assert np.abs(out[valid].astype(int) - depth[valid]).max() <= 5
+
+
+# --------------------------------------------------------------------------------------------------
+# appearance
+
+
+def test_parts_share_colour_schemes_and_patterns_vary_within_a_part():
+    from rgtools.synth.appearance import shade_albedo
+    from rgtools.synth.objects import surface_of
+
+    shared, multi = 0, 0
+    for entry in CATALOG:
+        obj = build_object(entry, 0)
+        surface = surface_of(obj, 0)
+        assert surface.materials.shape[0] == len(entry.parts) + 1
+        np.testing.assert_array_equal(surface_of(obj, 0).materials, surface.materials)  # seeded
+        for k in set(obj.face_labels.tolist()):
+            points = antipodal.sample_surface(obj.vertices, obj.faces[obj.face_labels == k], 300,
+                                              np.random.default_rng(k))
+            albedo = shade_albedo(points, np.repeat(surface.materials[k][None], len(points), 0))
+            assert albedo.std(axis=0).max() > 0.01, (entry.name, k)  # never one flat colour
+        if len(entry.parts) >= 2:
+            multi += 1
+            base = surface.materials[1:, 0:3]
+            shared += len(np.unique(base, axis=0)) < len(base)
+    assert shared / multi > 0.3  # part boundaries often have no colour edge
+
+
+def test_textures_change_only_the_rgb():
+    from rgtools.synth.appearance import random_lighting, random_table
+    from rgtools.synth.objects import surface_of
+    from rgtools.synth.render import SceneRenderer
+
+    objects = [build_object(CATALOG[i], 0) for i in (0, 7)]
+    poses = [np.eye(4), np.eye(4)]
+    poses[1][0, 3] = 0.12
+    meshes = [(o.vertices.astype(np.float64) @ P[:3, :3].T + P[:3, 3], o.faces) for o, P in zip(objects, poses, strict=True)]
+    K = np.array([[300.0, 0, 80], [0, 300.0, 60], [0, 0, 1]])
+    cam = np.linalg.inv(look_at(np.array([0.05, -0.35, 0.4]), np.array([0.05, 0.0, 0.05])))
+    args = (meshes, np.array([0, 7]), [o.face_colors for o in objects], np.array([150, 120, 90], np.uint8))
+    flat = SceneRenderer(*args, nthreads=1).render(K, cam, 160, 120)
+    looks = dict(surfaces=[surface_of(o, 0) for o in objects], table_texture=random_table(np.random.default_rng(1)),
+                 lighting=random_lighting(np.random.default_rng(2)))
+    textured = SceneRenderer(*args, nthreads=1, **looks).render(K, cam, 160, 120)
+    again = SceneRenderer(*args, nthreads=1, **looks).render(K, cam, 160, 120)
+    np.testing.assert_array_equal(textured.depth_mm, flat.depth_mm)
+    np.testing.assert_array_equal(textured.label, flat.label)
+    np.testing.assert_array_equal(textured.rgb, again.rgb)
+    assert (textured.label == 1).sum() > 200 and (textured.label == 8).sum() > 200
+    table = (textured.label == 0) & (textured.depth_mm > 0)
+    assert textured.rgb[table].std(axis=0).max() > 3.0  # the table is textured, not one colour
+    assert not np.array_equal(textured.rgb, flat.rgb)

@@ -38,11 +38,13 @@ from rgtools.grasps.columns import DEPTHS, NUM_ANGLES, NUM_VIEWS
 from rgtools.grasps.rotations import template_rotations
 from rgtools.jobs import map_jobs
 from rgtools.synth import antipodal, remesh, scenes
+from rgtools.synth.appearance import random_lighting, random_table
 from rgtools.synth.objects import (
     LYING_CATEGORIES,
     SynthObject,
     build_object,
     load_user_object,
+    surface_of,
     user_object_colors,
 )
 from rgtools.synth.render import SceneRenderer, degrade_depth
@@ -55,6 +57,8 @@ LYING_PROBABILITY = 0.35
 RECT_FRIC_COEF_THRESH = 1.0
 #: Seed streams: every generator is ``default_rng([seed, STREAM, id, ...])``.
 _LABEL_STREAM, _SCENE_STREAM, _CAMERA_STREAM, _CLOUD_STREAM, _TABLE_STREAM, _DEPTH_STREAM = 2, 3, 4, 5, 6, 7
+#: Object appearance uses stream 8 (rgtools.synth.objects.APPEARANCE_STREAM); scene lighting this one.
+_LIGHT_STREAM, _CHOICE_STREAM = 9, 10
 
 
 @dataclass(frozen=True)
@@ -70,7 +74,7 @@ class SynthConfig:
     seed: int = 0
     """Seed of every random draw (object sizes and colours, grasp points, layouts, cameras)."""
     objects: str | None = None
-    """Glob of the user's meshes (metres, watertight); None = the built-in 24-category library."""
+    """Glob of the user's meshes (metres, watertight); None = the built-in 64-object library."""
     object_ids: tuple[int, ...] | None = None
     """Only these ids of the built-in library (ids and names are kept); None = all."""
     cameras: tuple[str, ...] = ("kinect", "realsense")
@@ -92,6 +96,9 @@ class SynthConfig:
     """A model whose subdivision would need more faces stops the run (naming the mesh)."""
     sdf: bool = True
     """Write ``models/%03d/textured.sdf`` (dex-net's SDF, needed by graspnetAPI's evaluator; 0.4-12.5 MB each)."""
+    textures: bool = True
+    """Procedural appearance (per-instance colour schemes and patterns, a textured table, per-scene
+    lighting; :mod:`rgtools.synth.appearance`). Off: one flat colour per part, a plain table, fixed light."""
     workers: int = 1
     """Processes (1 = run in this process); output is identical for any value."""
     overwrite: bool = False
@@ -281,10 +288,10 @@ def scene_collisions(objects: list[SynthObject], poses: np.ndarray, labels: list
     return out
 
 
-def _choose_objects(cfg: SynthConfig, ids: list[int], rng: np.random.Generator) -> np.ndarray:
-    low, high = min(cfg.min_objects, len(ids)), min(cfg.max_objects, len(ids))
-    count = int(rng.integers(low, high + 1))
-    return rng.choice(np.asarray(ids, dtype=np.int64), size=count, replace=False)
+def _choose_objects(cfg: SynthConfig, ids: list[int], scene_id: int, rng: np.random.Generator) -> np.ndarray:
+    """The scene's objects (every library object is used before any repeats), in a random placing order."""
+    chosen = scenes.scene_objects(ids, scene_id, cfg.min_objects, cfg.max_objects, cfg.seed, _CHOICE_STREAM)
+    return rng.permutation(chosen)
 
 
 def _scene_task(cfg: SynthConfig, root: Path, scene_id: int) -> tuple[int, float, list[float]]:
@@ -292,7 +299,7 @@ def _scene_task(cfg: SynthConfig, root: Path, scene_id: int) -> tuple[int, float
     start = time.perf_counter()
     catalog = cfg.catalog()
     rng = np.random.default_rng([cfg.seed, _SCENE_STREAM, scene_id])
-    chosen = _choose_objects(cfg, sorted(catalog.objects), rng)
+    chosen = _choose_objects(cfg, sorted(catalog.objects), scene_id, rng)
     candidates = {i: _load_object(cfg, catalog, i, root) for i in chosen.tolist()}
     rests = {}  # elongated objects lie on their side with probability LYING_PROBABILITY
     for i, o in candidates.items():
@@ -313,8 +320,13 @@ def _scene_task(cfg: SynthConfig, root: Path, scene_id: int) -> tuple[int, float
 
     meshes = [(o.vertices.astype(np.float64) @ P[:3, :3].T + P[:3, 3], o.faces)
               for o, P in zip(objects, layout.poses, strict=True)]
+    looks = {}
+    if cfg.textures:
+        looks = {"surfaces": [surface_of(o, cfg.seed) for o in objects],
+                 "table_texture": random_table(np.random.default_rng([cfg.seed, _TABLE_STREAM, scene_id])),
+                 "lighting": random_lighting(np.random.default_rng([cfg.seed, _LIGHT_STREAM, scene_id]))}
     renderer = SceneRenderer(meshes, layout.obj_ids, [o.face_colors for o in objects], table_color,
-                             nthreads=_nthreads(cfg))
+                             nthreads=_nthreads(cfg), **looks)
     render_seconds: list[float] = []
     trajectories = {}
     for c, camera in enumerate(graspnet.CAMERAS):
