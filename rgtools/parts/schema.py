@@ -181,11 +181,25 @@ def check_part_name(name: str) -> str:
 
 
 def parse_obj_ids(text: str | None) -> list[int] | None:
-    """``"0,3,5-7"`` → ``[0, 3, 5, 6, 7]``; None or ``""`` → None (all objects). See :mod:`rgtools.ids`."""
-    from rgtools.ids import parse_ids
-
-    ids = parse_ids(text, "--objects") if text is not None and str(text).strip() else None
-    return None if ids is None else [check_obj_id(i) for i in ids]
+    """``"0,3,5-7"`` → ``[0, 3, 5, 6, 7]``; None or ``""`` → None (all objects)."""
+    if text is None or not str(text).strip():
+        return None
+    ids: list[int] = []
+    for chunk in str(text).split(","):
+        chunk = chunk.strip()
+        if not chunk:
+            continue
+        try:
+            if "-" in chunk:
+                lo, hi = (int(x) for x in chunk.split("-", 1))
+                if hi < lo:
+                    raise ValueError
+                ids.extend(range(lo, hi + 1))
+            else:
+                ids.append(int(chunk))
+        except ValueError:
+            raise ConfigError(f"--objects: expected ids like '0,3,5-7', found {text!r}") from None
+    return sorted({check_obj_id(i) for i in ids})
 
 
 def point_labels_from_faces(face_labels: np.ndarray, point_faces: np.ndarray) -> np.ndarray:
