@@ -74,7 +74,9 @@ from rgtools.parts.source import (
     sample_mesh_points,
 )
 from rgtools.parts.storage import (
+    JOURNAL,
     append_event,
+    clean_temp_files,
     is_usable,
     list_annotated,
     load_object_parts,
@@ -82,12 +84,13 @@ from rgtools.parts.storage import (
     read_events,
     read_manifest,
     read_status,
+    recover,
     save_object_parts,
 )
 
 __all__ = [
     "DEFAULT_NUM_POINTS", "EVENTS", "MANIFEST", "MANIFEST_SCHEMA", "MAX_PARTS", "SCHEMA_VERSION", "STATUSES",
-    "TRANSITIONS", "ExportConfig", "ImportConfig", "ObjectParts", "StatusConfig", "add_part", "append_event",
+    "TRANSITIONS", "JOURNAL", "clean_temp_files", "recover", "ExportConfig", "ImportConfig", "ObjectParts", "StatusConfig", "add_part", "append_event",
     "catalog_parts", "check_obj_id", "check_part_name", "export_ply", "face_labels_from_points",
     "import_ground_truth", "is_usable", "list_annotated", "list_models", "load_object_parts", "load_or_new",
     "model_path", "new_object_parts", "now_iso", "object_stats", "parse_obj_ids", "point_labels_from_faces",

@@ -72,6 +72,7 @@ def import_ground_truth(
             remap[k] = names.index(name) + 1
         obj.parts = names
         obj.face_labels = remap[gt_labels.astype(np.int64)]
+        obj.face_fill = None  # the ground truth labels every face: unsampled faces keep it
         obj.point_labels = point_labels_from_faces(obj.face_labels, obj.point_faces)
         obj.status = "auto"
         obj.manifest["annotator"] = "ground-truth import"

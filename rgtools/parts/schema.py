@@ -62,6 +62,8 @@ MANIFEST_SCHEMA: dict[str, Any] = {
         },
         "sampling": {"type": "object"},
         "points_sha256": {"type": "string"},
+        "labels_sha256": {"type": "string"},
+        "seq": {"type": "integer", "minimum": 1},
         "counts": {
             "type": "object",
             "required": ["points", "unlabelled", "per_part"],
@@ -97,6 +99,9 @@ class ObjectParts:
         The rest of ``manifest.json`` (kept up to date by :func:`save_object_parts`).
     normals : (N, 3) float32 or None
         Unit normal per point when known.
+    face_fill : (F,) int64 or None
+        Not stored: for each face, the sampled face whose label it takes (itself when it has samples); set
+        from the mesh by :func:`rgtools.parts.source.face_fill_map`. See :func:`face_labels_from_points`.
     """
 
     obj_id: int
@@ -108,6 +113,7 @@ class ObjectParts:
     status: str = "todo"
     manifest: dict[str, Any] = field(default_factory=dict)
     normals: np.ndarray | None = None
+    face_fill: np.ndarray | None = field(default=None, repr=False)
 
     @property
     def num_points(self) -> int:
@@ -212,11 +218,19 @@ def face_labels_from_points(
     point_faces: np.ndarray,
     num_faces: int,
     previous: np.ndarray | None = None,
+    fill: np.ndarray | None = None,
 ) -> np.ndarray:
-    """Face labels (F,) int16 by majority vote of the points on each face.
+    """Face labels (F,) int16 from point labels: the rule that keeps faces consistent with the points.
 
-    Ties go to the lower label, unlabelled points (0) vote too, so a face whose points were erased goes
-    back to 0. Faces without any sample keep their ``previous`` label (0 when None).
+    - A face with samples takes the **majority** label of its points; ties go to the lower label, and
+      unlabelled points (0) vote too, so a face whose points were erased goes back to 0 and a face whose
+      points disagree takes the label most of its area carries.
+    - A face without samples (small faces: a 20k-point sample misses many faces of a dense scan) takes the
+      label of the sampled face given by ``fill`` (F,) (the nearest sampled face by centroid,
+      :func:`rgtools.parts.source.face_fill_map`); without ``fill`` it keeps its ``previous`` label (0 when
+      None).
+
+    So with every point labelled, no face is left unlabelled.
     """
     labels = np.asarray(point_labels, dtype=np.int64)
     faces = np.asarray(point_faces, dtype=np.int64)
@@ -227,14 +241,16 @@ def face_labels_from_points(
     votes = np.bincount(faces * k + labels, minlength=num_faces * k).reshape(num_faces, k)
     has = votes.any(axis=1)
     out[has] = votes[has].argmax(axis=1).astype(np.int16)
+    if fill is not None:
+        out = out[np.asarray(fill, dtype=np.int64)]
     return out
 
 
 def sync_face_labels(obj: ObjectParts) -> None:
-    """Recompute ``obj.face_labels`` from its point labels (meshes only)."""
+    """Recompute ``obj.face_labels`` from its point labels (meshes only; see :func:`face_labels_from_points`)."""
     if obj.is_mesh:
         obj.face_labels = face_labels_from_points(obj.point_labels, obj.point_faces, len(obj.face_labels),
-                                                  previous=obj.face_labels)
+                                                  previous=obj.face_labels, fill=obj.face_fill)
 
 
 def set_status(obj: ObjectParts, status: str, *, user: str | None = None, comment: str | None = None) -> None:

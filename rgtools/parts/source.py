@@ -117,10 +117,11 @@ def new_object_parts(
     path = model_path(root, obj_id)
     name, cat_parts = catalog_parts(root, obj_id)
     names = [check_part_name(p) for p in (parts if parts is not None else cat_parts)]
-    face_labels = point_faces = normals = None
+    face_labels = point_faces = normals = face_fill = None
     if isinstance(model, trimesh.Trimesh) and len(model.faces) > 0:
         points, point_faces, normals = sample_mesh_points(model, num_points, seed)
         face_labels = np.zeros(len(model.faces), dtype=np.int16)
+        face_fill = face_fill_map(model, point_faces)
         source = {"kind": "mesh", "num_faces": int(len(model.faces)), "num_vertices": int(len(model.vertices))}
         sampling = {"method": "trimesh.sample.sample_surface", "num_points": int(num_points), "seed": int(seed)}
     else:
@@ -143,6 +144,7 @@ def new_object_parts(
         face_labels=face_labels,
         status="todo",
         normals=normals,
+        face_fill=face_fill,
     )
     t = now_iso()
     obj.manifest = {
@@ -160,3 +162,18 @@ def new_object_parts(
     return obj
 
 
+
+
+def face_fill_map(mesh, point_faces: np.ndarray) -> np.ndarray:
+    """(F,) int64: for each face of ``mesh``, the sampled face (one holding an annotation point) nearest to it
+    by centroid, itself when it holds points. Faces without samples take that face's label."""
+    from scipy.spatial import cKDTree
+
+    centres = np.asarray(mesh.triangles_center, dtype=np.float64)
+    sampled = np.unique(np.asarray(point_faces, dtype=np.int64))
+    if sampled.size == 0:
+        return np.arange(len(centres), dtype=np.int64)
+    _, nearest = cKDTree(centres[sampled]).query(centres, workers=-1)
+    fill = sampled[nearest].astype(np.int64)
+    fill[sampled] = sampled
+    return fill
