@@ -1,37 +1,35 @@
 """The viser web app: ``rgtools annotate --root DATA`` serves it on http://127.0.0.1:8080.
 
-Layout. Each browser gets its own scene and panels (viser ``client.scene`` / ``client.gui``); the labels
-live in one :class:`~annotator.session.AnnotationSession` per browser. An object is editable by one
-browser at a time (:class:`EditLocks`); a second browser on the same object opens it read-only until the
-first one leaves it. In reviewer mode (``--review``) every object is read-only and the review panel
-approves or rejects.
+Modules: this one is the server (connections, opening objects, locks, the worker per browser);
+:mod:`~rgtools.annotator.layout` builds each browser's panel and hotkeys with typed handles;
+:mod:`~rgtools.annotator.handlers` is what every control does; :mod:`~rgtools.annotator.render` draws;
+:mod:`~rgtools.annotator.panel` updates the panel's text; :mod:`~rgtools.annotator.client_js` adds what viser
+has no API for (hover, keyboard focus, brush cursor, the ``?`` overlay).
 
-Rendering. One point cloud per part plus one for unlabelled points, so hiding, isolating and recolouring
-a part are cheap; the live selection is a small overlay cloud; a transparent proxy (the mesh itself, or
-a sphere around a point cloud) receives brush and lasso drags. All picking happens on the server in NumPy
-(:mod:`rgtools.annotator.selection`) from the browser's camera.
-
-Gestures: Shift+drag rectangle (Ctrl+Shift+drag subtracts), Alt+drag brush, Ctrl+Alt+drag lasso, click =
-click tool (segment / region / seed), Ctrl+click removes the segment. Keys: 1–9 active part, Enter commit,
-Escape clear, Ctrl+Z undo, Ctrl+Shift+Z redo, Ctrl+S save, V visible-only, L lock, H hide part, I isolate,
-X erase selection.
+Each browser gets its own scene and panel (viser ``client.scene`` / ``client.gui``); its labels live in
+one :class:`~rgtools.annotator.session.AnnotationSession`. An object is edited by one browser at a time:
+within this server by :class:`~rgtools.annotator.locks.EditLocks`, across servers on the same workspace by
+a lock file with heartbeat (:class:`~rgtools.annotator.locks.FileLocks`); others open it read-only, with
+the editing controls hidden. In reviewer mode (``--review``) every object is read-only; A / R approve or
+reject. A reload (or a restart) reopens the object the user had open last.
 """
 
 from __future__ import annotations
 
-import functools
+import getpass
 import logging
 import threading
 import time
 import warnings
-from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
-import numpy as np
-from rgtools.annotator import selection as sel
-from rgtools.annotator.session import AnnotationSession
+from rgtools.annotator import client_js, layout, panel, render
+from rgtools.annotator import handlers as H
+from rgtools.annotator import navigation as nav
+from rgtools.annotator.locks import HEARTBEAT_S, EditLocks, FileLocks
+from rgtools.annotator.session import AnnotationSession, ReadOnlyError
+from rgtools.annotator.state import ClientState, Mode
 
 from rgtools import parts as P
 from rgtools._optional import require
@@ -40,21 +38,15 @@ from rgtools.workspace import Workspace
 
 log = logging.getLogger(__name__)
 
-#: Part colours (RGB 0–255), part k uses PALETTE[(k - 1) % len].
-PALETTE = [(250, 82, 82), (34, 139, 230), (64, 192, 87), (250, 176, 5), (121, 80, 242), (21, 170, 191),
-           (230, 73, 128), (253, 126, 20), (130, 201, 30), (190, 75, 219), (18, 184, 134), (76, 110, 245)]
-UNLABELLED = (170, 170, 170)
-SELECTED = (255, 240, 0)
-SEED = (20, 20, 20)
-GLYPHS = {"todo": "○", "in_progress": "◐", "submitted": "●", "approved": "✓", "rejected": "✗", "auto": "⚙"}
 LOCAL_HOSTS = ("127.0.0.1", "localhost", "::1")
-CLICK_TOOLS = ("segment", "region", "seed", "point")
 
-HELP = """**Gestures** — drag: orbit · Shift+drag: rectangle · Ctrl+Shift+drag: rectangle (subtract) ·
-Alt+drag on the object: brush · Ctrl+Alt+drag: lasso · click: click tool · Ctrl+click: remove segment
 
-**Keys** — 1–9 part · Enter commit · Esc clear · X erase · Ctrl+Z / Ctrl+Shift+Z undo / redo ·
-Ctrl+S save · V visible-only · L lock · H hide part · I isolate · Ctrl+K all commands"""
+def default_user() -> str:
+    """The login name (recorded as annotator / reviewer when ``--user`` is not given)."""
+    try:
+        return getpass.getuser() or "unknown"
+    except (KeyError, OSError):  # no passwd entry (containers)
+        return "unknown"
 
 
 def _has_camera(client) -> bool:
@@ -74,10 +66,6 @@ def host_warning(host: str) -> str | None:
             "and change the labels; use --host 127.0.0.1 (the default) or an SSH tunnel")
 
 
-def part_color(k: int) -> tuple[int, int, int]:
-    return UNLABELLED if k == 0 else PALETTE[(k - 1) % len(PALETTE)]
-
-
 @dataclass
 class AnnotateConfig:
     """Options of ``rgtools annotate``."""
@@ -93,7 +81,7 @@ class AnnotateConfig:
     port: int = 8080
     """Port (the next free one is used when busy; 0 picks any free port)."""
     user: str | None = None
-    """Annotator name written to manifests and event logs."""
+    """Annotator name written to manifests and event logs (default: the login name)."""
     reviewer: bool = False
     """Reviewer mode: objects open read-only; approve / reject with a comment."""
     num_points: int = P.DEFAULT_NUM_POINTS
@@ -108,84 +96,38 @@ class AnnotateConfig:
             raise ConfigError(f"--num-points: expected 100..5000000, found {self.num_points}")
         if self.objects is not None:
             self.objects = [P.check_obj_id(i) for i in self.objects]
-        if self.user is not None and (len(self.user) > 64 or not self.user.isprintable()):
-            raise ConfigError(f"--user: expected up to 64 printable characters, found {self.user!r}")
-
-
-class EditLocks:
-    """Which browser (client id) may edit which object; everyone else opens it read-only."""
-
-    def __init__(self) -> None:
-        self._holders: dict[int, int] = {}
-        self._lock = threading.Lock()
-
-    def acquire(self, obj_id: int, client_id: int) -> bool:
-        with self._lock:
-            holder = self._holders.setdefault(obj_id, client_id)
-            return holder == client_id
-
-    def release(self, obj_id: int, client_id: int) -> None:
-        with self._lock:
-            if self._holders.get(obj_id) == client_id:
-                del self._holders[obj_id]
-
-    def release_all(self, client_id: int) -> None:
-        with self._lock:
-            for obj_id in [o for o, c in self._holders.items() if c == client_id]:
-                del self._holders[obj_id]
-
-    def holder(self, obj_id: int) -> int | None:
-        return self._holders.get(obj_id)
-
-
-@dataclass
-class ClientState:
-    """Viser handles and tool state of one browser tab."""
-
-    client: Any
-    session: AnnotationSession | None = None
-    clouds: dict[int, Any] = field(default_factory=dict)
-    overlay: Any = None
-    proxy: Any = None
-    gizmo: Any = None
-    gui: dict[str, Any] = field(default_factory=dict)
-    part_buttons: list[Any] = field(default_factory=list)
-    mode: str = "add"
-    click_tool: str = "segment"
-    brush_radius_px: float = 20.0
-    region_angle_deg: float = 20.0
-    stroke: list[tuple[float, float]] = field(default_factory=list)
-    lasso_world: list[tuple[float, float, float]] = field(default_factory=list)
-    last_rect: tuple[sel.Camera, tuple[float, float], tuple[float, float]] | None = None
-    stroke_log: list[tuple[sel.Camera, tuple]] = field(default_factory=list)
-    last_lasso: tuple[sel.Camera, list] | None = None
-    seeds_cloud: Any = None
-    plane_sign: float = 1.0
-    plane_scope: np.ndarray | None = None
-    suppress_dropdown: bool = False
-    framed: bool = False
-    shading: np.ndarray | None = None
-    lock: threading.RLock = field(default_factory=threading.RLock)
-    worker: ThreadPoolExecutor = field(default_factory=lambda: ThreadPoolExecutor(max_workers=1))
+        if self.user is None:
+            self.user = default_user()
+        if not self.user.strip() or len(self.user) > 64 or not self.user.isprintable():
+            raise ConfigError(f"--user: expected 1-64 printable characters, found {self.user!r}")
 
 
 class AnnotatorApp:
     """The annotator server. ``AnnotatorApp(cfg).start()`` returns at once; :meth:`serve_forever` blocks."""
 
-    def __init__(self, cfg: AnnotateConfig):
+    def __init__(self, cfg: AnnotateConfig, *, stale_s: float | None = None):
         cfg.validate()
         self.cfg = cfg
         self.root = Path(cfg.root)
         self.ws = Workspace.for_root(self.root, cfg.workspace)
-        ids = cfg.objects if cfg.objects is not None else P.list_models(self.root)
-        if not ids:
+        models = P.list_models(self.root)
+        if not models:
             raise ConfigError(f"--root: no models under {self.root / 'models'}")
+        ids = cfg.objects if cfg.objects is not None else models
+        missing = sorted(set(ids) - set(models))
+        if missing:
+            raise ConfigError(f"--objects: {', '.join(f'{i:03d}' for i in missing)} not under {self.root / 'models'} "
+                              f"(the root has {len(models)} models, {models[0]:03d}..{models[-1]:03d})")
         self.obj_ids: list[int] = sorted(set(ids))
-        self.locks = EditLocks()
+        files = FileLocks(self.ws, owner=cfg.user) if stale_s is None else FileLocks(self.ws, cfg.user, stale_s)
+        self.locks = EditLocks(files)
         self.states: dict[int, ClientState] = {}
         self.server = None
-        self._names = {i: (P.catalog_parts(self.root, i)[0] or f"object {i}") for i in self.obj_ids}
+        self.names = {i: (P.catalog_parts(self.root, i)[0] or f"object {i}") for i in self.obj_ids}
+        self.last = nav.LastObject(self.ws.path / "annotator_last.json")
         self._status_cache: dict[int, tuple[int, tuple[str, float]]] = {}
+        self._stop = threading.Event()
+        self._heartbeat: threading.Thread | None = None
 
     # ------------------------------------------------------------------ server
 
@@ -195,6 +137,7 @@ class AnnotatorApp:
         warning = host_warning(self.cfg.host)
         if warning:
             log.warning("%s", warning)
+        self._startup_cleanup()
         self.server = viser.ViserServer(host=self.cfg.host, port=self.cfg.port, label="rgtools annotate",
                                         verbose=False)
         self.server.scene.set_up_direction("+z")
@@ -204,17 +147,29 @@ class AnnotatorApp:
         self.server.initial_camera.position = (0.0, -0.3, 0.2)  # object models are ~0.1 m, at the origin
         self.server.initial_camera.look_at = (0.0, 0.0, 0.04)
         self.server.initial_camera.up = (0.0, 0.0, 1.0)
-        # self.server.initial_camera.near = 0.005
         self.server.gui.configure_theme(control_width="large", dark_mode=False, show_share_button=False)
         self.server.on_client_connect(self._on_connect)
         self.server.on_client_disconnect(self._on_disconnect)
-        self.server.scene.on_rect_select(modifier="shift")(self._rect_handler("mode"))
-        self.server.scene.on_rect_select(modifier="cmd/ctrl+shift")(self._rect_handler("subtract"))
-        self.server.scene.on_click()(self._click_handler(None))
-        self.server.scene.on_click(modifier="cmd/ctrl")(self._click_handler("subtract"))
-        log.info("annotator on http://%s:%d (%d objects, workspace %s)", self.cfg.host, self.port,
-                 len(self.obj_ids), self.ws.path)
+        self.server.scene.on_rect_select(modifier="shift")(self._gesture(H.on_rect, None))
+        self.server.scene.on_rect_select(modifier="cmd/ctrl+shift")(self._gesture(H.on_rect, "subtract"))
+        self.server.scene.on_click()(self._gesture(H.on_click, None))
+        self.server.scene.on_click(modifier="cmd/ctrl")(self._gesture(H.on_click, "subtract"))
+        self._stop.clear()
+        self._heartbeat = threading.Thread(target=self._beat, name="annotator-heartbeat", daemon=True)
+        self._heartbeat.start()
+        log.info("annotator on http://%s:%d (%d objects, workspace %s, %s %s)", self.cfg.host, self.port,
+                 len(self.obj_ids), self.ws.path, "reviewer" if self.cfg.reviewer else "annotator", self.cfg.user)
         return self.server
+
+    def _startup_cleanup(self) -> None:
+        """Finish killed commits and delete orphan temp files, in folders no live process holds."""
+        free = [i for i in P.list_annotated(self.ws) if self.locks.files.holder(i) is None]
+        for obj_id in free:
+            try:
+                P.recover(self.ws, obj_id)
+            except RgtoolsError as exc:
+                log.error("%s", exc)
+        P.clean_temp_files(self.ws, [i for i in self.obj_ids if self.locks.files.holder(i) is None])
 
     @property
     def port(self) -> int:
@@ -232,33 +187,60 @@ class AnnotatorApp:
             self.stop()
 
     def stop(self) -> None:
+        self._stop.set()
         if self.server is not None:
             self.server.stop()
             self.server = None
+        for state in list(self.states.values()):
+            if state.session is not None and state.session.dirty and not state.session.read_only:
+                try:
+                    state.session.save("close")
+                except RgtoolsError as exc:
+                    log.error("%s", exc)
+        self.locks.files.release_all()
+
+    def _beat(self) -> None:
+        while not self._stop.wait(HEARTBEAT_S):
+            lost = self.locks.files.heartbeat()
+            for client_id in self.locks.lost(lost):
+                state = self.states.get(client_id)
+                if state is not None:
+                    self.enqueue(state, self._lock_lost)
+
+    def _lock_lost(self, state: ClientState) -> None:
+        if state.session is None or state.session.read_only:
+            return
+        state.session.read_only = True
+        state.read_only_reason = "the edit lock was taken over by another server"
+        self.notify(state, "Read-only", f"object {state.session.obj.obj_id:03d}: {state.read_only_reason}",
+                    color="red")
+        self.apply_access(state)
 
     # ------------------------------------------------------------------ plumbing
 
-    def _guard(self, state: ClientState, func, *args, **kwargs):
-        """Run a handler under the client lock; user errors become a notification."""
+    def _guard(self, state: ClientState, func, *args):
+        """Run a handler under the client lock; user errors become a notification and a console line."""
         with state.lock:
             try:
-                return func(state, *args, **kwargs)
+                return func(state, *args)
             except RgtoolsError as exc:
-                self._notify(state, "Not done", str(exc), color="red")
+                log.error("%s", exc)
+                self.notify(state, "Not done", str(exc), color="red")
             except Exception as exc:  # a bug must not kill the server thread; keep the traceback in the log
                 log.exception("annotator handler failed")
-                self._notify(state, "Error", f"{type(exc).__name__}: {exc}", color="red")
+                self.notify(state, "Error", f"{type(exc).__name__}: {exc}", color="red")
         return None
 
-    def _notify(self, state: ClientState, title: str, body: str, color: str | None = None) -> None:
+    def notify(self, state: ClientState, title: str, body: str, color: str | None = None) -> None:
         with warnings.catch_warnings():  # viser warns when the tab closed meanwhile; nothing to tell then
             warnings.simplefilter("ignore", UserWarning)
             try:
-                state.client.add_notification(title, body, auto_close_seconds=4.0, color=color)
+                state.client.add_notification(title, body, auto_close_seconds=4.0 if color is None else 8.0,
+                                              color=color)
             except Exception:  # client gone
                 log.debug("notification to a closed client dropped")
 
-    def _bind(self, state: ClientState, func):
+    def bind(self, state: ClientState, func):
         """A viser callback that runs ``func(state, event)`` guarded, in arrival order.
 
         viser calls ``async`` callbacks in message order on its event loop; this one only queues the work
@@ -267,15 +249,35 @@ class AnnotatorApp:
         """
 
         async def callback(event) -> None:
-            self._enqueue(state, func, event)
+            self.enqueue(state, func, event)
 
         return callback
 
-    def _enqueue(self, state: ClientState, func, *args) -> None:
+    def enqueue(self, state: ClientState, func, *args) -> None:
         try:
             state.worker.submit(self._guard, state, func, *args)
         except RuntimeError:  # the client disconnected and its worker was shut down
             log.debug("event after disconnect dropped")
+
+    def _gesture(self, handler, mode: Mode | None):
+        async def callback(event) -> None:
+            state = self.states.get(event.client_id)
+            if state is not None:
+                self.enqueue(state, lambda st, e: handler(self, st, e, mode), event)
+
+        return callback
+
+    def hover(self, state: ClientState, text: str) -> None:
+        """A pointer position from the page; only the latest one is handled (the worker may lag behind)."""
+        state.hover_text = str(text)[:64]
+        if not state.hover_queued:
+            state.hover_queued = True
+            self.enqueue(state, lambda st: H.on_hover(self, st))
+
+    def on_part_button(self, state: ClientState, event, k: int) -> None:
+        H.set_part(self, state, k)
+
+    # ------------------------------------------------------------------ connections
 
     def _on_connect(self, client) -> None:
         state = ClientState(client)
@@ -284,14 +286,28 @@ class AnnotatorApp:
         def frame_once(st: ClientState) -> None:
             if not st.framed and st.session is not None:
                 st.framed = True
-                self._frame_camera(st)
+                render.frame_camera(st)
 
         async def first_camera(camera) -> None:  # the browser sends its own initial view first; frame after it
             if not state.framed:
-                self._enqueue(state, frame_once)
+                self.enqueue(state, frame_once)
 
         client.camera.on_update(first_camera)
-        self._enqueue(state, lambda st: (self._build_gui(st), self._open_object(st, self.obj_ids[0])))
+
+        def setup(st: ClientState) -> None:
+            st.ui = layout.build(self, st)
+            panel.refresh_object_list(self, st)
+            self.open_object(st, self.first_object())
+
+        self.enqueue(state, setup)
+
+    def first_object(self) -> int:
+        """The object this user had open last, else the first one needing work (reviewers: submitted)."""
+        last = self.last.get(self.cfg.user)
+        if last in self.obj_ids:
+            return last
+        wanted = nav.NEEDS_REVIEW if self.cfg.reviewer else nav.NEEDS_WORK
+        return next((i for i in self.obj_ids if self.status_of(i)[0] in wanted), self.obj_ids[0])
 
     def _on_disconnect(self, client) -> None:
         state = self.states.pop(client.client_id, None)
@@ -305,191 +321,44 @@ class AnnotatorApp:
                 self._release(st.session.obj.obj_id, client.client_id)
             self.locks.release_all(client.client_id)
 
-        self._enqueue(state, close)  # after the events already queued
+        self.enqueue(state, close)  # after the events already queued
         state.worker.shutdown(wait=False)
 
-    def _rect_handler(self, mode: str):
-        async def callback(event) -> None:
-            state = self.states.get(event.client_id)
-            if state is not None:
-                self._enqueue(state, self._on_rect, event, mode)
+    # ------------------------------------------------------------------ objects
 
-        return callback
-
-    def _click_handler(self, mode: str | None):
-        async def callback(event) -> None:
-            state = self.states.get(event.client_id)
-            if state is not None:
-                self._enqueue(state, self._on_click, event, mode)
-
-        return callback
-
-    # ------------------------------------------------------------------ GUI
-
-    def _object_label(self, obj_id: int) -> str:
-        mpath = self.ws.parts(obj_id) / P.MANIFEST
-        stamp = mpath.stat().st_mtime_ns if mpath.is_file() else 0
+    def status_of(self, obj_id: int) -> tuple[str, float]:
+        """``(status, labelled fraction)`` from the manifest (cached by mtime); ``("corrupt", 0)`` if unreadable."""
+        folder = self.ws.parts(obj_id)
+        stamps = [(folder / name).stat().st_mtime_ns if (folder / name).is_file() else 0
+                  for name in (P.MANIFEST, P.JOURNAL)]
+        stamp = hash(tuple(stamps))
         cached = self._status_cache.get(obj_id)
-        if cached is not None and cached[0] == stamp:  # the list is rebuilt after every commit
-            status, fraction = cached[1]
-        else:
-            status, fraction = P.read_status(self.ws, obj_id)
-            self._status_cache[obj_id] = (stamp, (status, fraction))
-        pct = int(round(100 * fraction))
-        return f"{obj_id:03d} {self._names[obj_id]}  {GLYPHS[status]} {status} {pct}%"
+        if cached is not None and cached[0] == stamp:
+            return cached[1]
+        try:
+            value = P.read_status(self.ws, obj_id)
+        except RgtoolsError as exc:  # still listed; opening it shows the error
+            log.warning("%s", exc)
+            value = ("corrupt", 0.0)
+        self._status_cache[obj_id] = (stamp, value)
+        return value
 
-    def _object_options(self) -> tuple[list[str], dict[str, int]]:
-        labels = {}
-        for obj_id in self.obj_ids:
-            try:
-                labels[self._object_label(obj_id)] = obj_id
-            except RgtoolsError as exc:  # a corrupt manifest: still listed, opening it shows the error
-                log.warning("%s", exc)
-                labels[f"{obj_id:03d} {self._names[obj_id]}  ! corrupt"] = obj_id
-        return list(labels), labels
-
-    def _build_gui(self, state: ClientState) -> None:
-        gui = state.client.gui
-        g = state.gui
-        mode_text = "reviewer (read-only)" if self.cfg.reviewer else f"annotator {self.cfg.user or ''}".strip()
-        with gui.add_folder("Object", expand_by_default=True):
-            options, mapping = self._object_options()
-            g["object_map"] = mapping
-            g["object"] = gui.add_dropdown("Object", options, initial_value=options[0])
-            g["object"].on_update(self._bind(state, lambda s, e: self._open_from_dropdown(s)))
-            g["status"] = gui.add_markdown(f"*{mode_text}*")
-            g["progress"] = gui.add_progress_bar(0.0, color="green")
-            with gui.add_folder("Review", expand_by_default=False):
-                g["comment"] = gui.add_text("Comment", "", multiline=True)
-                if self.cfg.reviewer:
-                    gui.add_button("Approve", color="green").on_click(
-                        self._bind(state, lambda s, e: self._review(s, "approved")))
-                    gui.add_button("Reject", color="red").on_click(
-                        self._bind(state, lambda s, e: self._review(s, "rejected")))
-                else:
-                    gui.add_button("Submit for review").on_click(self._bind(state, lambda s, e: self._submit(s)))
-        with gui.add_folder("Parts", expand_by_default=True):
-            g["parts_folder"] = gui.add_folder("Active part", expand_by_default=True)
-            g["part_name"] = gui.add_text("Part name", "")
-            gui.add_button_group("Part", ["Add", "Rename", "Remove"]).on_click(
-                self._bind(state, lambda s, e: self._edit_part(s, e.target.value)))
-            gui.add_button_group("Show", ["Hide part", "Isolate", "Show all"]).on_click(
-                self._bind(state, lambda s, e: self._visibility(s, e.target.value)))
-        with gui.add_folder("Select", expand_by_default=True):
-            g["mode"] = gui.add_button_group("Mode", ["add", "subtract"])
-            g["mode"].on_click(self._bind(state, lambda s, e: self._set_mode(s, e.target.value)))
-            g["click_tool"] = gui.add_dropdown("Click tool", list(CLICK_TOOLS), initial_value="segment")
-            g["click_tool"].on_update(self._bind(state, lambda s, e: setattr(s, "click_tool", e.target.value)))
-            g["visible_only"] = gui.add_checkbox("Visible only (V)", True)
-            g["visible_only"].on_update(self._bind(state, lambda s, e: self._set_flag(s, "visible_only", e.target.value)))
-            g["lock"] = gui.add_checkbox("Lock labelled (L)", False)
-            g["lock"].on_update(self._bind(state, lambda s, e: self._set_flag(s, "lock_labelled", e.target.value)))
-            g["brush"] = gui.add_slider("Brush radius px", 2, 100, 1, state.brush_radius_px)
-            g["brush"].on_update(self._bind(state, lambda s, e: setattr(s, "brush_radius_px", float(e.target.value))))
-            g["selected"] = gui.add_markdown("0 selected")
-            gui.add_button("Commit to part (Enter)", color="blue").on_click(self._bind(state, lambda s, e: self._commit(s)))
-            gui.add_button_group("Edit", ["Undo", "Redo", "Erase", "Clear", "Save"]).on_click(
-                self._bind(state, lambda s, e: self._edit_action(s, e.target.value)))
-        with gui.add_folder("Assists", expand_by_default=False):
-            gui.add_button_group("Segments", ["components", "supervoxels"]).on_click(
-                self._bind(state, lambda s, e: self._segments(s, e.target.value)))
-            g["angle"] = gui.add_slider("Region angle °", 1, 60, 1, state.region_angle_deg)
-            g["angle"].on_update(self._bind(state, lambda s, e: setattr(s, "region_angle_deg", float(e.target.value))))
-            gui.add_button("Propagate seeds").on_click(self._bind(state, lambda s, e: self._assist(s, "propagate")))
-            gui.add_button_group("Clean up", ["Smooth", "Fill unlabelled"]).on_click(
-                self._bind(state, lambda s, e: self._assist(s, e.target.value)))
-            gui.add_button("Import ground truth").on_click(self._bind(state, lambda s, e: self._assist(s, "gt")))
-            with gui.add_folder("Plane cut", expand_by_default=False):
-                gui.add_button_group("Plane", ["Place", "Flip", "Select side", "Done"]).on_click(
-                    self._bind(state, lambda s, e: self._plane(s, e.target.value)))
-        with gui.add_folder("View", expand_by_default=False):
-            g["point_size"] = gui.add_slider("Point size ×", 0.2, 4.0, 0.1, 1.0)
-            g["point_size"].on_update(self._bind(state, lambda s, e: self._draw_object(s)))
-            gui.add_button_group("Camera", ["Front", "Top", "Side"]).on_click(
-                self._bind(state, lambda s, e: self._canonical_view(s, e.target.value)))
-            gui.add_markdown(HELP)
-        self._build_commands(state)
-
-    def _build_commands(self, state: ClientState) -> None:
-        gui = state.client.gui
-
-        def command(label: str, hotkey: str, modifier: str | None, func) -> None:
-            gui.add_command(label, hotkey=hotkey, modifier=modifier).on_trigger(self._bind(state, lambda s, e: func(s)))
-
-        for k in range(1, 10):
-            command(f"Part {k}", str(k), None, functools.partial(self._set_part, k=k))
-        command("Commit selection", "enter", None, self._commit)
-        command("Clear selection", "escape", None, lambda s: self._edit_action(s, "Clear"))
-        command("Erase selection", "X", None, lambda s: self._edit_action(s, "Erase"))
-        command("Undo", "Z", "cmd/ctrl", lambda s: self._edit_action(s, "Undo"))
-        command("Redo", "Z", "cmd/ctrl+shift", lambda s: self._edit_action(s, "Redo"))
-        command("Save", "S", "cmd/ctrl", lambda s: self._edit_action(s, "Save"))
-        command("Toggle visible-only", "V", None,
-                lambda s: setattr(s.gui["visible_only"], "value", not s.gui["visible_only"].value))
-        command("Toggle lock", "L", None, lambda s: setattr(s.gui["lock"], "value", not s.gui["lock"].value))
-        command("Hide active part", "H", None, lambda s: self._visibility(s, "Hide part"))
-        command("Isolate active part", "I", None, lambda s: self._visibility(s, "Isolate"))
-
-    def _rebuild_part_buttons(self, state: ClientState) -> None:
-        for button in state.part_buttons:
-            button.remove()
-        state.part_buttons = []
-        s = state.session
-        counts = s.obj.counts()["per_part"]
-        with state.gui["parts_folder"]:
-            for k, name in enumerate(s.obj.parts, start=1):
-                marker = "▶ " if k == s.active_part else ""
-                hidden = " (hidden)" if k in s.hidden else ""
-                button = state.client.gui.add_button(f"{marker}{k} {name} · {counts.get(name, 0)}{hidden}",
-                                                     color=part_color(k))
-                button.on_click(self._bind(state, functools.partial(lambda st, e, k: self._set_part(st, k), k=k)))
-                state.part_buttons.append(button)
-        state.gui["part_name"].value = s.obj.parts[s.active_part - 1] if s.obj.parts else ""
-
-    def _refresh_status(self, state: ClientState) -> None:
-        s = state.session
-        obj = s.obj
-        c = obj.counts()
-        access = "read-only" if s.read_only else "editing"
-        holder = self.locks.holder(obj.obj_id)
-        if s.read_only and not self.cfg.reviewer and holder is not None and holder != state.client.client_id:
-            access = "read-only: another browser is editing this object"
-        review = obj.manifest.get("review") or {}
-        lines = [f"**{obj.obj_id:03d} {self._names.get(obj.obj_id, '')}** · {GLYPHS[obj.status]} {obj.status} · {access}",
-                 f"{c['points']:,} points · {c['unlabelled']:,} unlabelled · undo {len(s.undo_stack)} / redo {len(s.redo_stack)}"]
-        if review:
-            lines.append(f"review: {review.get('decision', '')} by {review.get('reviewer') or '?'}: {review.get('comment') or ''}")
-        state.gui["status"].content = "  \n".join(lines)
-        state.gui["progress"].value = 100.0 * obj.labelled_fraction()
-        state.gui["selected"].content = f"{int(s.selection.sum()):,} selected · mode {state.mode}"
-        self._rebuild_part_buttons(state)
-
-    def _refresh_object_list(self) -> None:
-        options, mapping = self._object_options()
+    def refresh_object_lists(self) -> None:
         for state in list(self.states.values()):
             with state.lock:
-                current = state.session.obj.obj_id if state.session is not None else None
-                dd = state.gui["object"]
-                state.gui["object_map"] = mapping
-                value = next((k for k, v in mapping.items() if v == current), options[0])
-                state.suppress_dropdown = True
-                dd.options = options
-                dd.value = value
-                state.suppress_dropdown = False
+                panel.refresh_object_list(self, state)
 
-    # ------------------------------------------------------------------ opening
-
-    def _open_from_dropdown(self, state: ClientState) -> None:
+    def open_from_dropdown(self, state: ClientState) -> None:
         if state.suppress_dropdown:
             return
-        label = state.gui["object"].value
-        obj_id = state.gui["object_map"].get(label)
+        label = state.ui.object.value
+        obj_id = state.ui.object_map.get(label)
         if obj_id is None:  # not one of the labels we offered
             raise ConfigError(f"object: unknown choice {label!r}")
         if state.session is None or state.session.obj.obj_id != obj_id:
-            self._open_object(state, obj_id)
+            self.open_object(state, obj_id)
 
-    def _open_object(self, state: ClientState, obj_id: int, reload: bool = False) -> None:
+    def open_object(self, state: ClientState, obj_id: int, reload: bool = False) -> None:
         obj_id = P.check_obj_id(obj_id)
         if obj_id not in self.obj_ids:
             raise ConfigError(f"object {obj_id} is not offered by this server")
@@ -499,37 +368,65 @@ class AnnotatorApp:
             return
         started = time.perf_counter()
         held_before = self.locks.holder(obj_id) == cid
-        read_only = self.cfg.reviewer or not self.locks.acquire(obj_id, cid)
+        reason = None
+        if self.cfg.reviewer:
+            read_only = True
+        else:
+            ok, reason = self.locks.acquire(obj_id, cid)
+            read_only = not ok
         try:
             s = AnnotationSession.open(self.root, self.ws, obj_id, user=self.cfg.user, read_only=read_only,
                                        num_points=self.cfg.num_points)
         except Exception:  # e.g. a corrupt manifest: keep the current object (and its lock) open
-            if not held_before:
+            if not held_before and not read_only:
                 self.locks.release(obj_id, cid)
+            if state.ui is not None and old is None:
+                state.ui.status.content = f"**object {obj_id:03d} could not be opened** (see the notification)"
             raise
         if old is not None:
             if old.dirty and not old.read_only:
                 old.save("close")
             if old.obj.obj_id != obj_id:
                 self._release(old.obj.obj_id, cid)
+        s.before_save = lambda: self._check_lock(obj_id, cid)
         state.session = s
-        s.point_size = default_point_size(s.obj.points)
-        state.shading = lambert(s.normals())
+        state.read_only_reason = reason if read_only else None
+        state.opened_at = time.monotonic()
+        s.point_size = render.default_point_size(s.obj.points)
+        state.shading = render.lambert(s.normals())
         state.stroke.clear()
         state.lasso_world.clear()
+        state.last_hover = None
+        state.gizmo = None
+        state.client.scene.remove_by_name("/plane")
         if not state.framed and _has_camera(state.client):  # the first camera message came while loading
             state.framed = True
         with state.client.atomic():
-            self._draw_object(state)
+            self.draw_object(state)
+            render.draw_hover(state, None)
             if state.framed:
-                self._frame_camera(state)
-            self._refresh_status(state)
+                render.frame_camera(state)
+            if state.ui is not None:
+                review = s.obj.manifest.get("review") or {}
+                state.ui.comment.value = review.get("comment") or ""  # this object's comment, not the last one's
+            self.rebuild_part_commands(state)
+            self.apply_access(state)
+            panel.refresh_status(self, state)
+            panel.refresh_object_list(self, state)
         log.info("object %03d: %d points drawn in %.2f s (%s)", obj_id, s.num_points, time.perf_counter() - started,
                  "read-only" if read_only else "editing")
         if not (self.ws.parts(obj_id) / P.MANIFEST).is_file() and not read_only:
             s.save("create")  # after drawing (first view is faster); the points are fixed from now on
+        self.last.set(self.cfg.user, obj_id)
+        if reason and not read_only:
+            self.notify(state, "Lock taken over", reason, color="orange")
         if read_only and not self.cfg.reviewer:
-            self._notify(state, "Read-only", f"object {obj_id} is being edited in another browser")
+            self.notify(state, "Read-only", f"object {obj_id:03d} is being edited by {reason}")
+
+    def _check_lock(self, obj_id: int, client_id: int) -> None:
+        if not self.locks.still_held(obj_id, client_id):
+            raise ReadOnlyError(f"object {obj_id:03d}: this server no longer holds its edit lock; "
+                                "the change was not saved (reopen the object)")
 
     def _release(self, obj_id: int, client_id: int) -> None:
         """Give up the edit lock; the next browser viewing the object read-only reloads it editable."""
@@ -543,400 +440,40 @@ class AnnotatorApp:
                     and other.session.obj.obj_id == obj_id and other.session.read_only):
 
                 def reopen(st: ClientState) -> None:
-                    self._open_object(st, obj_id, reload=True)
+                    self.open_object(st, obj_id, reload=True)
                     if not st.session.read_only:
-                        self._notify(st, "Editable", f"object {obj_id:03d} was released; you can edit it now")
+                        self.notify(st, "Editable", f"object {obj_id:03d} was released; you can edit it now")
 
-                self._enqueue(other, reopen)
+                self.enqueue(other, reopen)
                 break
 
-    # ------------------------------------------------------------------ drawing
+    # ------------------------------------------------------------------ drawing helpers
 
-    def _size(self, state: ClientState) -> float:
-        return float(state.session.point_size * state.gui["point_size"].value)
+    def draw_object(self, state: ClientState) -> None:
+        render.draw_object(state, lambda f: self.bind(state, f),
+                           lambda st, e: H.on_brush(self, st, e), lambda st, e: H.on_lasso(self, st, e))
 
-    def _draw_object(self, state: ClientState) -> None:
-        for handle in state.clouds.values():
-            handle.remove()
-        state.clouds = {}
-        for handle in (state.proxy,):
-            if handle is not None:
-                handle.remove()
-        s = state.session
-        labels = s.obj.point_labels
-        for k in range(len(s.obj.parts) + 1):
-            self._draw_part(state, k, labels)
-        state.proxy = self._add_proxy(state)
-        self._draw_selection(state)
+    def apply_access(self, state: ClientState) -> None:
+        """Hide the editing controls while the object is read-only (reviewer mode, or locked elsewhere)."""
+        editable = state.session is not None and not state.session.read_only
+        for folder in state.ui.edit_folders if state.ui is not None else []:
+            folder.visible = editable
+        self.update_cursor(state)
 
-    def _draw_part(self, state: ClientState, k: int, labels: np.ndarray) -> None:
-        s = state.session
-        old = state.clouds.pop(k, None)
-        if old is not None:
-            old.remove()
-        members = labels == k
-        if not members.any():
+    def update_cursor(self, state: ClientState) -> None:
+        if state.ui is not None:
+            editable = state.session is not None and not state.session.read_only
+            state.ui.cursor.content = client_js.config_html(state.brush_radius_px, state.mode, state.click_tool,
+                                                            editable)
+
+    def rebuild_part_commands(self, state: ClientState) -> None:
+        if state.ui is None:
             return
-        colors = shade(part_color(k), state.shading[members]) if state.shading is not None else part_color(k)
-        state.clouds[k] = state.client.scene.add_point_cloud(
-            f"/object/part_{k}", s.obj.points[members], colors, point_size=self._size(state),
-            point_shape="circle", precision="float32", visible=k not in s.hidden)
-
-    def _redraw_labels(self, state: ClientState, before: np.ndarray) -> None:
-        """Resend only the clouds of parts whose membership changed."""
-        labels = state.session.obj.point_labels
-        changed = before != labels
-        touched = set(np.unique(before[changed]).tolist()) | set(np.unique(labels[changed]).tolist())
-        with state.client.atomic():
-            for k in sorted(touched):
-                self._draw_part(state, int(k), labels)
-            self._draw_selection(state)
-            self._refresh_status(state)
-
-    def _draw_selection(self, state: ClientState) -> None:
-        s = state.session
-        idx = np.flatnonzero(s.selection)
-        if state.overlay is not None:
-            state.overlay.remove()
-            state.overlay = None
-        if idx.size:
-            state.overlay = state.client.scene.add_point_cloud(
-                "/selection", s.obj.points[idx], SELECTED, point_size=self._size(state) * 1.4, point_shape="circle",
-                precision="float32")
-        seeds, state.seeds_cloud = state.seeds_cloud, None
-        if seeds is not None:
-            seeds.remove()
-        if s.seeds:
-            ids = np.fromiter(s.seeds.keys(), dtype=np.int64)
-            colors = np.array([part_color(s.seeds[i]) for i in ids], dtype=np.uint8)
-            state.seeds_cloud = state.client.scene.add_point_cloud(
-                "/seeds", s.obj.points[ids], colors, point_size=self._size(state) * 4, point_shape="diamond",
-                precision="float32")
-        if "selected" in state.gui:
-            state.gui["selected"].content = f"{idx.size:,} selected · mode {state.mode}"
-
-    def _add_proxy(self, state: ClientState):
-        """Transparent mesh that receives brush (Alt) and lasso (Ctrl+Alt) drags."""
-        s = state.session
-        mesh = s.mesh()
-        if mesh is not None:
-            vertices, faces = np.asarray(mesh.vertices, np.float32), np.asarray(mesh.faces, np.int32)
-        else:
-            import trimesh
-
-            lo, hi = s.obj.points.min(axis=0), s.obj.points.max(axis=0)
-            sphere = trimesh.creation.icosphere(subdivisions=2, radius=float(np.linalg.norm(hi - lo)) * 0.55)
-            vertices = (sphere.vertices + (lo + hi) / 2).astype(np.float32)
-            faces = sphere.faces.astype(np.int32)
-        proxy = state.client.scene.add_mesh_simple("/proxy", vertices, faces, opacity=0.0, side="double",
-                                                   color=(255, 255, 255))
-        proxy.on_drag("left", modifier="alt")(self._bind(state, lambda st, e: self._on_brush(st, e)))
-        proxy.on_drag("left", modifier="cmd/ctrl+alt")(self._bind(state, lambda st, e: self._on_lasso(st, e)))
-        return proxy
-
-    def _frame_camera(self, state: ClientState, view: str = "Front") -> None:
-        pts = state.session.obj.points
-        lo, hi = pts.min(axis=0), pts.max(axis=0)
-        centre = (lo + hi) / 2
-        radius = float(np.linalg.norm(hi - lo)) / 2 or 0.1
-        direction = {"Front": (0.0, -1.0, 0.45), "Top": (0.0, -0.01, 1.0), "Side": (1.0, 0.0, 0.3)}[view]
-        d = np.asarray(direction) / np.linalg.norm(direction)
-        cam = state.client.camera
-        cam.up_direction = (0.0, 0.0, 1.0)
-        cam.position = tuple(centre + d * radius * 2.6)  # position first: it drags look_at along
-        cam.look_at = tuple(centre)
-
-    def _canonical_view(self, state: ClientState, view: str) -> None:
-        self._frame_camera(state, view)
-
-    # ------------------------------------------------------------------ handlers
-
-    def _camera(self, state: ClientState) -> sel.Camera:
-        return sel.Camera.from_viser(state.client.camera)
-
-    def _mode(self, state: ClientState, mode: str | None) -> str:
-        return state.mode if mode in (None, "mode") else mode
-
-    def _on_rect(self, state: ClientState, event, mode: str) -> None:
-        s = state.session
-        if s is None:
-            return
-        camera = self._camera(state)
-        state.last_rect = (camera, tuple(event.screen_min), tuple(event.screen_max))
-        s.select_rect(camera, event.screen_min, event.screen_max, self._mode(state, mode))
-        self._draw_selection(state)
-
-    def _on_click(self, state: ClientState, event, mode: str | None) -> None:
-        s = state.session
-        if s is None:
-            return
-        camera = self._camera(state)
-        index = s.pick(camera, event.screen_pos)
-        if index is None:
-            return
-        m = self._mode(state, mode)
-        tool = state.click_tool
-        if tool == "segment":
-            s.select_segment(index, m)
-        elif tool == "region":
-            s.grow_region(index, state.region_angle_deg, m)
-        elif tool == "seed":
-            s.add_seed(index)
-        else:
-            s.select_brush(camera, [event.screen_pos], state.brush_radius_px, m)
-        self._draw_selection(state)
-
-    def _on_brush(self, state: ClientState, event) -> None:
-        s = state.session
-        if s is None:
-            return
-        pos = tuple(event.end_screen_pos)
-        if event.phase == "start":
-            state.stroke = [tuple(event.start_screen_pos), pos]
-        elif event.phase == "update":
-            state.stroke.append(pos)
-        else:
-            state.stroke.append(pos)
-        segment = state.stroke[-2:]
-        camera = self._camera(state)
-        if event.phase == "start":
-            state.stroke_log = []
-        state.stroke_log.append((camera, tuple(segment)))  # what each brush step selected with (tests)
-        s.select_brush(camera, segment, state.brush_radius_px, state.mode)
-        self._draw_selection(state)
-        if event.phase == "end":
-            state.stroke = []
-
-    def _on_lasso(self, state: ClientState, event) -> None:
-        s = state.session
-        if s is None:
-            return
-        if event.phase == "start":
-            state.stroke = [tuple(event.start_screen_pos)]
-            state.lasso_world = [tuple(event.start_position)]
-        state.stroke.append(tuple(event.end_screen_pos))
-        state.lasso_world.append(tuple(event.end_position))
-        scene = state.client.scene
-        if len(state.lasso_world) >= 2:
-            w = np.asarray(state.lasso_world, dtype=np.float32)
-            segs = np.stack([w[:-1], w[1:]], axis=1)
-            scene.add_line_segments("/lasso", segs, SELECTED, thickness=2.0, thickness_units="screen")
-        if event.phase == "end":
-            camera = self._camera(state)
-            state.last_lasso = (camera, list(state.stroke))  # what the lasso selected with (tests)
-            s.select_lasso(camera, state.stroke, state.mode)
-            scene.remove_by_name("/lasso")
-            state.stroke, state.lasso_world = [], []
-            self._draw_selection(state)
-
-    def _set_mode(self, state: ClientState, mode: str) -> None:
-        state.mode = "subtract" if mode == "subtract" else "add"
-        self._draw_selection(state)
-
-    def _set_flag(self, state: ClientState, name: str, value: bool) -> None:
-        if state.session is not None:
-            setattr(state.session, name, bool(value))
-
-    def _set_part(self, state: ClientState, k: int) -> None:
-        s = state.session
-        if s is None:
-            return
-        if not 1 <= k <= len(s.obj.parts):
-            raise ConfigError(f"part {k}: this object has {len(s.obj.parts)} parts")
-        s.active_part = k
-        self._refresh_status(state)
-
-    def _commit(self, state: ClientState) -> None:
-        s = state.session
-        before = s.obj.point_labels.copy()
-        n = s.commit()
-        self._redraw_labels(state, before)
-        self._notify(state, "Committed", f"{n:,} points → {s.obj.parts[s.active_part - 1]}")
-        self._refresh_object_list()
-
-    def _edit_action(self, state: ClientState, action: str) -> None:
-        s = state.session
-        if s is None:
-            return
-        before = s.obj.point_labels.copy()
-        parts_before = list(s.obj.parts)
-        if action == "Undo":
-            s.undo()
-        elif action == "Redo":
-            s.redo()
-        elif action == "Erase":
-            s.erase()
-        elif action == "Clear":
-            s.clear_selection()
-            s.seeds.clear()
-        elif action == "Save":
-            s.save("save")
-            self._notify(state, "Saved", f"object {s.obj.obj_id:03d} → {self.ws.parts(s.obj.obj_id)}")
-        if s.obj.parts != parts_before:
-            with state.client.atomic():
-                self._draw_object(state)
-                self._refresh_status(state)
-        else:
-            self._redraw_labels(state, before)
-        if action in ("Undo", "Redo", "Erase", "Save"):
-            self._refresh_object_list()
-
-    def _edit_part(self, state: ClientState, action: str) -> None:
-        s = state.session
-        name = state.gui["part_name"].value
-        if action == "Add":
-            s.active_part = s.add_part(name)
-        elif action == "Rename":
-            s.rename_part(s.active_part, name)
-        elif action == "Remove":
-            s.remove_part(s.active_part)
-        with state.client.atomic():
-            self._draw_object(state)
-            self._refresh_status(state)
-
-    def _visibility(self, state: ClientState, action: str) -> None:
-        s = state.session
-        if action == "Hide part":
-            s.hide(s.active_part, s.active_part not in s.hidden)
-        elif action == "Isolate":
-            s.isolate(s.active_part)
-        else:
-            s.isolate(None)
-        with state.client.atomic():
-            for k, handle in state.clouds.items():
-                handle.visible = k not in s.hidden
-            self._refresh_status(state)
-
-    def _segments(self, state: ClientState, method: str) -> None:
-        s = state.session
-        seg = s.compute_segments(method)
-        state.click_tool = "segment"
-        state.gui["click_tool"].value = "segment"
-        self._notify(state, "Segments", f"{len(np.unique(seg))} {method}; click selects one")
-
-    def _assist(self, state: ClientState, name: str) -> None:
-        s = state.session
-        before = s.obj.point_labels.copy()
-        parts_before = list(s.obj.parts)
-        if name == "propagate":
-            n = s.propagate()
-        elif name == "Smooth":
-            n = s.smooth()
-        elif name == "Fill unlabelled":
-            n = s.fill_unlabelled()
-        else:
-            n = s.import_ground_truth()
-        if s.obj.parts != parts_before:
-            self._draw_object(state)
-            self._refresh_status(state)
-        else:
-            self._redraw_labels(state, before)
-        title = {"propagate": "Propagate seeds", "gt": "Ground truth"}.get(name, name)
-        self._notify(state, title, f"{n:,} points changed (Ctrl+Z undoes)")
-        self._refresh_object_list()
-
-    def _plane(self, state: ClientState, action: str) -> None:
-        s = state.session
-        scene = state.client.scene
-        pts = s.obj.points
-        centre = (pts.min(axis=0) + pts.max(axis=0)) / 2
-        size = float(np.linalg.norm(pts.max(axis=0) - pts.min(axis=0)))
-        if action == "Place" or (state.gizmo is None and action != "Done"):
-            state.gizmo = scene.add_transform_controls("/plane", scale=size * 0.4, position=tuple(centre),
-                                                       disable_sliders=True)
-            half = size * 0.6
-            quad = np.array([[-half, -half, 0], [half, -half, 0], [half, half, 0], [-half, half, 0]], np.float32)
-            scene.add_mesh_simple("/plane/quad", quad, np.array([[0, 1, 2], [0, 2, 3]], np.int32),
-                                  color=(80, 160, 255), opacity=0.35, side="double")
-            state.gizmo.on_update(self._bind(state, lambda st, e: self._plane_preview(st) if e.phase == "end" else None))
-            state.plane_sign = 1.0
-            state.plane_scope = s.selection.copy() if s.selection.any() else None  # cut within this
-            self._plane_preview(state)
-            return
-        if action == "Done":
-            for name in ("/plane", "/plane_piece"):
-                scene.remove_by_name(name)
-            state.gizmo = None
-            return
-        if action == "Flip":
-            state.plane_sign = -state.plane_sign
-            self._plane_preview(state)
-            return
-        origin, normal = self._plane_pose(state)
-        s.plane_select(origin, normal, state.plane_scope, "replace" if state.mode == "add" else "subtract")
-        self._draw_selection(state)
-
-    def _plane_pose(self, state: ClientState) -> tuple[np.ndarray, np.ndarray]:
-        rotation = sel.quat_to_matrix(np.asarray(state.gizmo.wxyz))
-        return np.asarray(state.gizmo.position, dtype=np.float64), rotation[:, 2] * state.plane_sign
-
-    def _plane_preview(self, state: ClientState) -> None:
-        if state.gizmo is None:
-            return
-        origin, normal = self._plane_pose(state)
-        piece = state.session.cut_preview(origin, normal)
-        scene = state.client.scene
-        if piece is None or len(piece[1]) == 0:
-            scene.remove_by_name("/plane_piece")
-            return
-        scene.add_mesh_simple("/plane_piece", piece[0], piece[1], color=SELECTED, opacity=0.5, side="double")
-
-    def _submit(self, state: ClientState) -> None:
-        s = state.session
-        unlabelled = s.submit()
-        if unlabelled == 0:
-            self._after_status(state, "Submitted")
-            return
-        modal = state.client.gui.add_modal("Submit with unlabelled points?")
-        with modal:
-            state.client.gui.add_markdown(f"{unlabelled:,} of {s.num_points:,} points have no part.")
-
-            def submit_anyway(st: ClientState, event) -> None:
-                modal.close()
-                st.session.submit(force=True)
-                self._after_status(st, "Submitted")
-
-            state.client.gui.add_button("Submit anyway", color="orange").on_click(self._bind(state, submit_anyway))
-            state.client.gui.add_button("Keep labelling").on_click(lambda event: modal.close())
-
-    def _review(self, state: ClientState, decision: str) -> None:
-        s = state.session
-        s.review(decision, comment=state.gui["comment"].value or None, reviewer=self.cfg.user)
-        self._after_status(state, decision.capitalize())
-
-    def _after_status(self, state: ClientState, title: str) -> None:
-        self._refresh_status(state)
-        self._refresh_object_list()
-        self._notify(state, title, f"object {state.session.obj.obj_id:03d}: {state.session.obj.status}")
-
-
-LIGHT = np.array([0.5, -0.7, 0.5]) / np.linalg.norm([0.5, -0.7, 0.5])
-
-
-def lambert(normals: np.ndarray) -> np.ndarray:
-    """(N,) float32 brightness in [0.35, 1] from a fixed light (two-sided, so unoriented normals work)."""
-    return (0.35 + 0.65 * np.abs(np.asarray(normals, dtype=np.float32) @ LIGHT.astype(np.float32))).astype(np.float32)
-
-
-def shade(color: tuple[int, int, int], brightness: np.ndarray) -> np.ndarray:
-    """(N, 3) uint8 colours: ``color`` scaled by ``brightness``."""
-    return np.clip(np.outer(brightness, np.asarray(color, dtype=np.float32)), 0, 255).astype(np.uint8)
-
-
-def default_point_size(points: np.ndarray, sample: int = 20_000) -> float:
-    """A rendered point size (metres) that closes the gaps between neighbouring points: 3 × the median
-    nearest-neighbour distance, estimated on a random subset (on a surface the distance scales with
-    1 / sqrt(density), so a subset's distance is rescaled by sqrt(m / N))."""
-    from scipy.spatial import cKDTree
-
-    pts = np.asarray(points, dtype=np.float64)
-    n = len(pts)
-    if n < 2:
-        return 0.002
-    m = min(n, sample)
-    subset = pts if m == n else pts[np.random.default_rng(0).choice(n, size=m, replace=False)]
-    dist, _ = cKDTree(subset).query(subset[: min(m, 2000)], k=2)
-    return float(max(np.median(dist[:, 1]) * np.sqrt(m / n) * 3.0, 1e-5))
+        for c in state.ui.part_commands:
+            c.remove()
+        state.ui.part_commands = layout.part_commands(self, state)
+        n = len(state.session.obj.parts) if state.session is not None else 9
+        state.ui.help.content = client_js.help_html(layout.help_rows(self.cfg.reviewer, n))
 
 
 def serve(cfg: AnnotateConfig) -> None:

@@ -28,7 +28,7 @@ HOVER_MS = 90
 _SCRIPT = r"""
 (function () {
   if (window.__rgtools) return; window.__rgtools = true;
-  const HOVER_LABEL = "%(label)s", HOVER_MS = %(hover_ms)d;
+  const HOVER_LABEL = "__LABEL__", HOVER_MS = __HOVER_MS__;
   const textLike = (el) => el && (el.tagName === "TEXTAREA" || el.isContentEditable ||
       (el.tagName === "INPUT" && ["text", "search", "number", "password", "email", ""].includes(el.type) &&
        el.getAttribute("role") !== "combobox" && !el.readOnly));
@@ -124,7 +124,7 @@ _SCRIPT = r"""
 
 def script_html() -> str:
     """The ``add_html`` content that installs the page helpers (idempotent per page)."""
-    code = _SCRIPT % {"label": HOVER_LABEL, "hover_ms": HOVER_MS}
+    code = _SCRIPT.replace("__LABEL__", HOVER_LABEL).replace("__HOVER_MS__", str(int(HOVER_MS)))
     return f'<img src="data:," alt="" style="display:none" onerror="{html.escape(code, quote=True)}">'
 
 

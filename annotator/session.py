@@ -23,6 +23,7 @@ from __future__ import annotations
 import logging
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -50,6 +51,18 @@ class Edit:
     parts_after: list[str] | None = None
     info: dict[str, Any] = field(default_factory=dict)
 
+    def label(self, parts: list[str]) -> str:
+        """A name for the undo history: ``"commit 1,204 → handle"``, ``"propagate seeds (3,100)"``."""
+        n = f"{int(self.indices.size):,}"
+        part = self.info.get("part")
+        name = parts[part - 1] if isinstance(part, int) and 1 <= part <= len(parts) else None
+        titles = {"commit": f"commit {n} → {name}" if name else f"commit {n}", "erase": f"erase {n}",
+                  "propagate": f"propagate seeds ({n})", "smooth": f"smooth ({n})", "fill": f"fill unlabelled ({n})",
+                  "import_gt": f"import ground truth ({n})", "add_part": f"add part {self.info.get('name')!r}",
+                  "rename_part": f"rename part → {self.info.get('name')!r}",
+                  "remove_part": f"remove part {self.info.get('index')}", "fill_rest": f"label the rest ({n}) → {name}"}
+        return titles.get(self.op, f"{self.op} ({n})")
+
 
 class ReadOnlyError(ConfigError):
     """The session is read-only (reviewer mode or another editor holds the object)."""
@@ -76,10 +89,14 @@ class AnnotationSession:
         self.redo_stack: list[Edit] = []
         self.seeds: dict[int, int] = {}  # point index -> part for seed propagation
         self.segments: np.ndarray | None = None  # over-segmentation id per point
+        self.segments_method: str | None = None  # "components", "supervoxels" or "proposals"
+        self.segments_note: str | None = None  # why this over-segmentation (e.g. a one-piece mesh)
         self.point_size: float | None = None  # rendered size, metres (for the z-buffer)
         self.dirty = False
+        self.before_save: Callable[[], None] | None = None  # the app checks its edit lock here
         self._mesh = None
         self._knn_normals: np.ndarray | None = None
+        self._nbrs: np.ndarray | None = None
         self._columns: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         self._lock = threading.RLock()
         self._opened = time.monotonic()
@@ -91,8 +108,16 @@ class AnnotationSession:
              read_only: bool = False, num_points: int = P.DEFAULT_NUM_POINTS, autosave: bool = True,
              ) -> AnnotationSession:
         """Load the stored annotation of ``obj_id`` or start a fresh one (sampling the model)."""
-        obj = P.load_or_new(root, ws, P.check_obj_id(obj_id), num_points=num_points, annotator=user)
-        return cls(root, ws, obj, user=user, read_only=read_only, autosave=autosave)
+        obj_id = P.check_obj_id(obj_id)
+        if not read_only:
+            P.recover(ws, obj_id)  # finish a commit that was killed after its commit point
+        obj = P.load_or_new(root, ws, obj_id, num_points=num_points, annotator=user)
+        session = cls(root, ws, obj, user=user, read_only=read_only, autosave=autosave)
+        if obj.is_mesh and obj.face_fill is None:
+            mesh = session.mesh()
+            if mesh is not None and len(mesh.faces) == len(obj.face_labels):
+                obj.face_fill = P.face_fill_map(mesh, obj.point_faces)
+        return session
 
     @property
     def num_points(self) -> int:
@@ -117,11 +142,21 @@ class AnnotationSession:
             self._knn_normals = assists.estimate_normals(self.obj.points)
         return self._knn_normals
 
+    def neighbours(self, k: int = 8) -> np.ndarray:
+        """(N, k) int64 nearest neighbours of every point (cached; used to outline selections)."""
+        if self._nbrs is None or self._nbrs.shape[1] != k:
+            self._nbrs = assists.knn(self.obj.points, k)[1]
+        return self._nbrs
+
     def project(self, camera: sel.Camera) -> tuple[np.ndarray, np.ndarray]:
         """``(uv (N, 2), depth (N,))`` of the annotation points in ``camera`` (see :func:`selection.project`)."""
         if self._columns is None:  # contiguous x / y / z columns project about twice as fast
             self._columns = tuple(np.ascontiguousarray(self.obj.points[:, j], dtype=np.float32) for j in range(3))
         return sel.project_columns(self._columns, camera)
+
+    def history(self) -> list[str]:
+        """Names of the undoable edits, oldest first (the redo stack is not included)."""
+        return [edit.label(self.obj.parts) for edit in self.undo_stack]
 
     def _check_writable(self) -> None:
         if self.read_only:
@@ -131,6 +166,8 @@ class AnnotationSession:
         """Write labels and manifest atomically and log ``op`` (autosave calls this after every edit)."""
         with self._lock:
             self._check_writable()
+            if self.before_save is not None:
+                self.before_save()
             spent = time.monotonic() - self._opened
             self._opened = time.monotonic()
             self.obj.manifest["time_spent_s"] = round(float(self.obj.manifest.get("time_spent_s", 0.0)) + spent, 1)
@@ -191,10 +228,30 @@ class AnnotationSession:
         uv, depth = self.project(camera)
         return sel.pick(uv, depth, screen_pos, camera, radius_px, eligible=self.selectable())
 
+    def segment_mask(self, index: int) -> np.ndarray:
+        """(N,) bool: the drawn points of the segment holding point ``index`` (computes segments if needed)."""
+        segments = self.compute_segments() if self.segments is None else self.segments
+        return (segments == segments[index]) & self.selectable()
+
     def select_segment(self, index: int, mode: str = "add") -> int:
         """Select the over-segmentation segment holding point ``index`` (computes segments if needed)."""
-        segments = self.compute_segments() if self.segments is None else self.segments
-        return self.set_selection((segments == segments[index]) & self.selectable(), mode)
+        return self.set_selection(self.segment_mask(index), mode)
+
+    def click_mask(self, tool: str, index: int, camera: sel.Camera, screen_pos, *, angle_deg: float = 20.0,
+                   radius_px: float = 20.0) -> np.ndarray:
+        """(N,) bool: what a click of ``tool`` on point ``index`` at ``screen_pos`` takes (the hover preview)."""
+        if tool == "segment":
+            return self.segment_mask(index)
+        if tool == "region":
+            return self.region_mask(index, angle_deg)
+        if tool == "seed":
+            mask = np.zeros(self.num_points, dtype=bool)
+            mask[index] = True
+            return mask
+        if tool == "point":
+            uv, depth = self.project(camera)
+            return self._visible(camera, uv, depth, sel.brush_mask(uv, depth, np.asarray([screen_pos]), radius_px, camera))
+        raise ConfigError(f"click tool: expected segment, region, seed or point, found {tool!r}")
 
     # ---------------------------------------------------------------- edits
 
@@ -320,27 +377,63 @@ class AnnotationSession:
     # ---------------------------------------------------------------- assists
 
     def compute_segments(self, method: str = "auto", num_segments: int = 300) -> np.ndarray:
-        """Over-segmentation: mesh connected components (if more than one) else supervoxels."""
+        """Over-segmentation for the click tool: ``components`` (mesh connected components), ``supervoxels``,
+        ``proposals`` (:meth:`propose`) or ``auto`` (components when the mesh has more than one, else
+        supervoxels). A one-piece mesh asked for components falls back to supervoxels and says so in
+        :attr:`segments_note`."""
         seg = None
+        note = None
+        if method == "proposals":
+            self.propose()
+            return self.segments
         if method in ("auto", "components") and self.obj.is_mesh:
             seg = assists.mesh_components(self.mesh(), self.obj.point_faces)
-            if method == "auto" and len(np.unique(seg)) < 2:
+            if len(np.unique(seg)) < 2:
                 seg = None
+                note = "the mesh is one connected piece, so components cannot split it: using supervoxels"
+        elif method == "components":
+            note = "a point cloud has no mesh components: using supervoxels"
         if seg is None:
             seg = assists.supervoxels(self.obj.points, self.normals(), num_segments=num_segments)
-        self.segments = seg
+            method = "supervoxels"
+        else:
+            method = "components"
+        self.segments, self.segments_method, self.segments_note = seg, method, note
         return seg
+
+    def propose(self, num_parts: int | None = None) -> int:
+        """Part proposals from geometry (:func:`rgtools.annotator.proposals.propose_parts`) as the segments:
+        the click tool then takes one proposed region, to be named with a part key. Returns the region count."""
+        from rgtools.annotator.proposals import propose_parts
+
+        k = int(num_parts) if num_parts else max(len(self.obj.parts), 2)
+        seg = propose_parts(self.obj.points, self.normals(), k, oriented=self.obj.normals is not None)
+        self.segments, self.segments_method, self.segments_note = seg, "proposals", None
+        return int(seg.max()) + 1
+
+    def label_rest(self, part: int | None = None) -> int:
+        """Label every unlabelled drawn point with ``part`` (default: the active part); returns the count."""
+        part = self.active_part if part is None else int(part)
+        if not 1 <= part <= len(self.obj.parts):
+            raise ConfigError(f"part: expected 1..{len(self.obj.parts)}, found {part}")
+        idx = np.flatnonzero((self.obj.point_labels == 0) & self.selectable())
+        edit = self.apply(idx, part, "fill_rest", part=part)
+        return 0 if edit is None else int(edit.indices.size)
 
     def _proposal(self, labels: np.ndarray, op: str, respect_lock: bool = True, **info: Any) -> int:
         changed = np.flatnonzero(labels != self.obj.point_labels)
         edit = self.apply(changed, labels[changed], op, respect_lock=respect_lock, **info)
         return 0 if edit is None else int(edit.indices.size)
 
-    def grow_region(self, seed_index: int, max_angle_deg: float = 20.0, mode: str = "add") -> int:
-        """Select the smooth region around ``seed_index`` (normal angle below ``max_angle_deg``)."""
+    def region_mask(self, seed_index: int, max_angle_deg: float = 20.0) -> np.ndarray:
+        """(N,) bool: the smooth region around ``seed_index`` (normal angle below ``max_angle_deg``)."""
         mask = assists.grow_region(self.obj.points, self.normals(), int(seed_index), max_angle_deg,
                                    eligible=self.selectable(), oriented=self.obj.normals is not None)
-        return self.set_selection(mask & self.selectable(), mode)
+        return mask & self.selectable()
+
+    def grow_region(self, seed_index: int, max_angle_deg: float = 20.0, mode: str = "add") -> int:
+        """Select the smooth region around ``seed_index`` (normal angle below ``max_angle_deg``)."""
+        return self.set_selection(self.region_mask(seed_index, max_angle_deg), mode)
 
     def plane_select(self, origin, normal, scope: np.ndarray | None = None, mode: str = "replace") -> int:
         """Select the drawn points on the normal's side of a plane, limited to ``scope`` (N,) bool if given
@@ -428,9 +521,18 @@ class AnnotationSession:
         if decision not in ("approved", "rejected"):
             raise ConfigError(f"review decision: expected approved or rejected, found {decision!r}")
         with self._lock:
-            P.set_status(self.obj, decision, user=reviewer or self.user, comment=comment)
-            P.save_object_parts(self.ws, self.obj, event={"op": "review", "user": reviewer or self.user,
-                                                          "decision": decision, "comment": comment})
+            # the annotator may have edited since this (read-only) view was opened: never approve labels the
+            # reviewer did not see, and never write the old labels back over newer ones
+            fresh = P.load_object_parts(self.ws, self.obj.obj_id)
+            if fresh is None or fresh.manifest.get("labels_sha256") != self.obj.manifest.get("labels_sha256") \
+                    or fresh.status != self.obj.status or fresh.parts != self.obj.parts:
+                raise ConfigError(f"object {self.obj.obj_id:03d} changed since it was opened for review; "
+                                  "reopen it (N or the object list) and review again")
+            fresh.face_fill = self.obj.face_fill
+            P.set_status(fresh, decision, user=reviewer or self.user, comment=comment)
+            P.save_object_parts(self.ws, fresh, event={"op": "review", "user": reviewer or self.user,
+                                                       "decision": decision, "comment": comment})
+            self.obj.status, self.obj.manifest = fresh.status, fresh.manifest
 
     def summary(self) -> dict[str, Any]:
         counts = self.obj.counts()

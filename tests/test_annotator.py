@@ -362,23 +362,26 @@ def test_browser_choices_are_validated(sample_root, tmp_path):
     from rgtools.annotator.app import AnnotateConfig, AnnotatorApp
 
     app = AnnotatorApp(AnnotateConfig(root=sample_root, workspace=tmp_path / "ws", objects=[0]))
-    state = SimpleNamespace(session=None, suppress_dropdown=False, gui={"object": SimpleNamespace(value="../../etc/passwd 0"),
-                                               "object_map": {"000 mug": 0}})
+    ui = SimpleNamespace(object=SimpleNamespace(value="../../etc/passwd 0"), object_map={"000 mug": 0})
+    state = SimpleNamespace(session=None, suppress_dropdown=False, ui=ui)
     with pytest.raises(ConfigError, match="unknown choice"):
-        app._open_from_dropdown(state)
+        app.open_from_dropdown(state)
     with pytest.raises(ConfigError, match="not offered"):
-        app._open_object(SimpleNamespace(session=None), 1)  # exists on disk, but not in --objects
+        app.open_object(SimpleNamespace(session=None), 1)  # exists on disk, but not in --objects
     with pytest.raises(ConfigError):
-        app._open_object(SimpleNamespace(session=None), "0/../1")
+        app.open_object(SimpleNamespace(session=None), "0/../1")
+    with pytest.raises(ConfigError, match="999 not under"):  # an id outside the root is refused at start
+        AnnotatorApp(AnnotateConfig(root=sample_root, workspace=tmp_path / "ws", objects=[0, 999]))
 
 
 def test_edit_locks():
-    from rgtools.annotator.app import EditLocks
+    from rgtools.annotator.locks import EditLocks
 
     locks = EditLocks()
-    assert locks.acquire(3, client_id=1) and locks.acquire(3, client_id=1)
-    assert not locks.acquire(3, client_id=2)
+    assert locks.acquire(3, client_id=1)[0] and locks.acquire(3, client_id=1)[0]
+    ok, reason = locks.acquire(3, client_id=2)
+    assert not ok and "another browser tab" in reason
     locks.release(3, client_id=2)  # not the holder: no effect
     assert locks.holder(3) == 1
     locks.release_all(1)
-    assert locks.acquire(3, client_id=2)
+    assert locks.acquire(3, client_id=2)[0]

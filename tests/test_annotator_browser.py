@@ -156,7 +156,7 @@ def test_rect_commit_undo_redo_save(app):
         second = wait_for(lambda: next((x for x in app.states.values() if x is not state and x.session), None),
                           60, what="the second tab")
         assert second.session.read_only and not state.session.read_only
-        app._enqueue(state, app._open_object, 1)  # the first tab moves on (as if picked in the dropdown)
+        app.enqueue(state, app.open_object, 1)  # the first tab moves on (as if picked in the dropdown)
         wait_for(lambda: state.session.obj.obj_id == 1 and not second.session.read_only, 30,
                  what="the second tab to get the released object")
         assert second.session.obj.obj_id == 0 and app.locks.holder(0) == second.client.client_id
