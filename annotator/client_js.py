@@ -75,13 +75,6 @@ _SCRIPT = r"""
     if (!input) return;
     setter.call(input, text); input.dispatchEvent(new Event("input", {bubbles: true}));
   }
-  function mainCanvas() {
-    let best = null, area = 0;
-    for (const c of document.querySelectorAll("canvas")) {
-      const r = c.getBoundingClientRect(); if (r.width * r.height > area) { area = r.width * r.height; best = c; }
-    }
-    return best;
-  }
   const ring = document.createElement("div");
   ring.id = "rg-brush";
   ring.style.cssText = "position:fixed;pointer-events:none;border:2px solid #fff;border-radius:50%;" +
@@ -102,12 +95,10 @@ _SCRIPT = r"""
   document.addEventListener("keyup", (ev) => { if (ev.key === "Alt") altDown = false; });
   window.addEventListener("blur", () => { altDown = false; });
   document.addEventListener("pointermove", (ev) => {
-    const canvas = mainCanvas();
-    if (!canvas) return;
-    const r = canvas.getBoundingClientRect();
-    const x = ev.clientX - r.left, y = ev.clientY - r.top;
-    const over = x >= 0 && y >= 0 && x < r.width && y < r.height &&
-        document.elementFromPoint(ev.clientX, ev.clientY) === canvas;
+    const canvas = document.elementFromPoint(ev.clientX, ev.clientY);
+    const over = !!canvas && canvas.tagName === "CANVAS";  // the 3D view (the panel and dialogs are not)
+    const r = over ? canvas.getBoundingClientRect() : null;
+    const x = over ? ev.clientX - r.left : 0, y = over ? ev.clientY - r.top : 0;
     drawRing(ev, over);
     if (ev.buttons) return;  // dragging: orbit or a gesture, no hover
     const text = over ? ((x + 0.5) / r.width).toFixed(5) + "," + ((y + 0.5) / r.height).toFixed(5) : "out";
@@ -138,7 +129,7 @@ def help_html(rows: list[tuple[str, str]]) -> str:
     """A hidden overlay (shown with ``?``) listing ``(keys, action)`` rows."""
     body = "".join(f"<tr><td style='padding:1px 10px 1px 0;white-space:nowrap'><b>{html.escape(k)}</b></td>"
                    f"<td>{html.escape(a)}</td></tr>" for k, a in rows)
-    return ('<div id="rg-help" style="display:none;position:fixed;left:16px;top:16px;z-index:2000;'
+    return ('<div id="rg-help" style="display:none;position:fixed;left:16px;top:60px;z-index:100000;'
             'background:rgba(255,255,255,0.96);color:#111;border:1px solid #888;border-radius:6px;'
             'padding:10px 14px;font-size:13px;max-height:90vh;overflow:auto;box-shadow:0 4px 18px rgba(0,0,0,.3)">'
             '<div style="font-weight:600;margin-bottom:4px">Shortcuts (? or Esc closes)</div>'

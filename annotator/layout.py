@@ -74,7 +74,7 @@ class Command:
     @property
     def keys(self) -> str:
         if self.hotkey is None:
-            return "palette"
+            return "Ctrl+K menu"
         mod = {"cmd/ctrl": "Ctrl+", "cmd/ctrl+shift": "Ctrl+Shift+", "shift": "Shift+", "alt": "Alt+"}.get(
             self.modifier or "", "")
         return mod + {"enter": "Enter", "escape": "Esc"}.get(self.hotkey, self.hotkey)

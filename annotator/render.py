@@ -135,7 +135,7 @@ def _mask_clouds(state: ClientState, name: str, mask: np.ndarray, color: tuple[i
     scene = state.client.scene
     out = []
     if inner.size:
-        out.append(scene.add_point_cloud(f"{name}/tint", s.obj.points[inner], color, point_size=size(state) * 0.45,
+        out.append(scene.add_point_cloud(f"{name}/tint", s.obj.points[inner], color, point_size=size(state) * 0.55,
                                          point_shape="circle", precision="float32"))
     if border.size:
         out.append(scene.add_point_cloud(f"{name}/outline", s.obj.points[border], color,
