@@ -178,12 +178,15 @@ def merge_close_vertices(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.nd
 
 
 def propagate_seeds(points: np.ndarray, normals: np.ndarray | None, seeds: np.ndarray, seed_labels: np.ndarray,
-                    k: int = 10, crease_weight: float = 20.0, oriented: bool = False) -> np.ndarray:
+                    k: int = 10, crease_weight: float = 20.0, oriented: bool = False,
+                    concave_weight: float = 200.0) -> np.ndarray:
     """(N,) int16 labels: each point takes the label of its geodesically nearest seed.
 
     Geodesics run over the symmetric kNN graph; an edge costs its length × (1 + crease_weight ·
     (1 − |n_i · n_j|)), so fronts slow down at creases where parts usually meet. With ``oriented`` normals
-    (mesh samples) the term is (1 − n_i · n_j), so touching surfaces that face each other are far apart.
+    (mesh samples) the term is (1 − n_i · n_j), so touching surfaces that face each other are far apart, and
+    an edge across a concave crease (normals turning towards each other by > 20°: where glued parts meet)
+    costs ``concave_weight`` times more, so a front does not leak from one part into the next.
     Points not connected to any seed get 0.
     """
     from scipy.sparse import coo_matrix
@@ -202,6 +205,10 @@ def propagate_seeds(points: np.ndarray, normals: np.ndarray | None, seeds: np.nd
     if normals is not None:
         cos = np.einsum("ij,ij->i", normals[rows], normals[cols]).astype(np.float64)
         w *= 1.0 + crease_weight * (1.0 - (cos if oriented else np.abs(cos)))
+        if oriented:  # a concave crease (the normals turn towards each other) is where glued parts meet
+            d = points[rows].astype(np.float64) - points[cols].astype(np.float64)
+            valley = (np.einsum("ij,ij->i", normals[rows] - normals[cols], d) < 0) & (cos < np.cos(np.deg2rad(20.0)))
+            w[valley] *= concave_weight
     graph = coo_matrix((np.concatenate([w, w]), (np.concatenate([rows, cols]), np.concatenate([cols, rows]))),
                        shape=(n, n)).tocsr()
     d, _, sources = dijkstra(graph, directed=False, indices=seeds, min_only=True, return_predecessors=True)
