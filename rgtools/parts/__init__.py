@@ -66,6 +66,7 @@ from rgtools.parts.schema import (
 )
 from rgtools.parts.source import (
     catalog_parts,
+    face_fill_map,
     list_models,
     model_path,
     new_object_parts,
@@ -89,12 +90,13 @@ from rgtools.parts.storage import (
 )
 
 __all__ = [
-    "DEFAULT_NUM_POINTS", "EVENTS", "MANIFEST", "MANIFEST_SCHEMA", "MAX_PARTS", "SCHEMA_VERSION", "STATUSES",
-    "TRANSITIONS", "JOURNAL", "clean_temp_files", "recover", "ExportConfig", "ImportConfig", "ObjectParts", "StatusConfig", "add_part", "append_event",
-    "catalog_parts", "check_obj_id", "check_part_name", "export_ply", "face_labels_from_points",
-    "import_ground_truth", "is_usable", "list_annotated", "list_models", "load_object_parts", "load_or_new",
-    "model_path", "new_object_parts", "now_iso", "object_stats", "parse_obj_ids", "point_labels_from_faces",
-    "read_events", "read_manifest", "read_model", "read_part_ground_truth", "read_ply_labels", "read_status",
-    "remove_part", "rename_part", "run_export", "run_import", "run_set_status", "sample_mesh_points",
-    "save_object_parts", "set_status", "sha256_array", "sha256_file", "sync_face_labels", "workspace_stats",
+    "DEFAULT_NUM_POINTS", "EVENTS", "JOURNAL", "MANIFEST", "MANIFEST_SCHEMA", "MAX_PARTS", "SCHEMA_VERSION",
+    "STATUSES", "TRANSITIONS", "ExportConfig", "ImportConfig", "ObjectParts", "StatusConfig", "add_part",
+    "append_event", "catalog_parts", "check_obj_id", "check_part_name", "clean_temp_files", "export_ply",
+    "face_fill_map", "face_labels_from_points", "import_ground_truth", "is_usable", "list_annotated",
+    "list_models", "load_object_parts", "load_or_new", "model_path", "new_object_parts", "now_iso",
+    "object_stats", "parse_obj_ids", "point_labels_from_faces", "read_events", "read_manifest",
+    "read_model", "read_part_ground_truth", "read_ply_labels", "read_status", "recover", "remove_part",
+    "rename_part", "run_export", "run_import", "run_set_status", "sample_mesh_points", "save_object_parts",
+    "set_status", "sha256_array", "sha256_file", "sync_face_labels", "workspace_stats",
 ]
