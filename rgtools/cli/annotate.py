@@ -29,7 +29,7 @@ def annotate(
     objects: Annotated[str | None, typer.Option("--objects", help="Object ids and ranges, e.g. 0,3,5-7.")] = None,
     host: Annotated[str, typer.Option("--host", help="Address to bind; viser has no authentication.")] = "127.0.0.1",
     port: Annotated[int, typer.Option("--port", help="Port (the next free one is used when busy).")] = 8080,
-    user: Annotated[str | None, typer.Option("--user", help="Your name, written to manifests and event logs.")] = None,
+    user: Annotated[str | None, typer.Option("--user", help="Your name, written to manifests and event logs (default: your login name).")] = None,
     review: Annotated[bool, typer.Option("--review", help="Reviewer mode: read-only, approve or reject.")] = False,
     workspace: Annotated[Path | None, typer.Option(
         "--workspace", help="Workspace folder; default `<root parent>/<root name>.rgtools`.")] = None,

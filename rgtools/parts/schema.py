@@ -6,12 +6,13 @@ import hashlib
 import io
 import logging
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from rgtools.errors import ConfigError
+from rgtools.fileio import sha256_file  # noqa: F401  (re-exported)
+from rgtools.ids import parse_ids
 
 log = logging.getLogger(__name__)
 
@@ -144,14 +145,6 @@ def now_iso() -> str:
     return _dt.datetime.now(_dt.UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
 
 
-def sha256_file(path: str | Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for chunk in iter(lambda: f.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()
-
-
 def sha256_array(array: np.ndarray) -> str:
     """sha256 of an array's ``.npy`` bytes (what :func:`save_object_parts` writes)."""
     return hashlib.sha256(_npy_bytes(array)).hexdigest()
@@ -187,25 +180,9 @@ def check_part_name(name: str) -> str:
 
 
 def parse_obj_ids(text: str | None) -> list[int] | None:
-    """``"0,3,5-7"`` → ``[0, 3, 5, 6, 7]``; None or ``""`` → None (all objects)."""
-    if text is None or not str(text).strip():
-        return None
-    ids: list[int] = []
-    for chunk in str(text).split(","):
-        chunk = chunk.strip()
-        if not chunk:
-            continue
-        try:
-            if "-" in chunk:
-                lo, hi = (int(x) for x in chunk.split("-", 1))
-                if hi < lo:
-                    raise ValueError
-                ids.extend(range(lo, hi + 1))
-            else:
-                ids.append(int(chunk))
-        except ValueError:
-            raise ConfigError(f"--objects: expected ids like '0,3,5-7', found {text!r}") from None
-    return sorted({check_obj_id(i) for i in ids})
+    """``"0,3,5-7"`` → ``[0, 3, 5, 6, 7]``; None or ``""`` → None (all objects). See :mod:`rgtools.ids`."""
+    ids = parse_ids(text, "--objects") if text is not None and str(text).strip() else None
+    return None if ids is None else [check_obj_id(i) for i in ids]
 
 
 def point_labels_from_faces(face_labels: np.ndarray, point_faces: np.ndarray) -> np.ndarray:
