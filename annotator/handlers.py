@@ -40,7 +40,7 @@ from rgtools.annotator.state import (
 from rgtools.errors import ConfigError
 
 if TYPE_CHECKING:
-    from rgtools.annotator.app import AnnotatorApp
+    from rgtools.annotator.state import App as AnnotatorApp
 
 
 def unknown(kind: str, value: Any, allowed: tuple[str, ...]) -> NoReturn:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import functools
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from rgtools.annotator import client_js
@@ -24,40 +24,11 @@ from rgtools.annotator.state import (
     SHOW_ACTIONS,
     VIEWS,
     ClientState,
+    Handles,
 )
 
 if TYPE_CHECKING:
-    import viser
-    from rgtools.annotator.app import AnnotatorApp
-
-
-@dataclass
-class Handles:
-    """Every GUI handle the handlers read or update (viser types)."""
-
-    object: viser.GuiDropdownHandle
-    filter: viser.GuiDropdownHandle
-    overview: viser.GuiMarkdownHandle
-    status: viser.GuiMarkdownHandle
-    progress: viser.GuiProgressBarHandle
-    comment: viser.GuiTextHandle
-    parts_folder: viser.GuiFolderHandle
-    part_name: viser.GuiTextHandle
-    mode: viser.GuiButtonGroupHandle
-    click_tool: viser.GuiButtonGroupHandle
-    visible_only: viser.GuiCheckboxHandle
-    lock: viser.GuiCheckboxHandle
-    brush: viser.GuiSliderHandle
-    selected: viser.GuiMarkdownHandle
-    angle: viser.GuiSliderHandle
-    history: viser.GuiMarkdownHandle
-    point_size: viser.GuiSliderHandle
-    cursor: viser.GuiHtmlHandle
-    hover: viser.GuiTextHandle
-    help: viser.GuiHtmlHandle
-    edit_folders: list[viser.GuiFolderHandle] = field(default_factory=list)
-    object_map: dict[str, int] = field(default_factory=dict)
-    part_commands: list[viser.CommandHandle] = field(default_factory=list)
+    from rgtools.annotator.state import App as AnnotatorApp
 
 
 @dataclass(frozen=True)

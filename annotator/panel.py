@@ -10,7 +10,7 @@ from rgtools.annotator.render import part_color
 from rgtools.annotator.state import ClientState
 
 if TYPE_CHECKING:
-    from rgtools.annotator.app import AnnotatorApp
+    from rgtools.annotator.state import App as AnnotatorApp
 
 GLYPHS = {"todo": "○", "in_progress": "◐", "submitted": "●", "approved": "✓", "rejected": "✗", "auto": "⚙"}
 

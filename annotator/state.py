@@ -9,9 +9,10 @@ from __future__ import annotations
 
 import threading
 import time
+from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Literal, get_args
+from typing import TYPE_CHECKING, Any, Literal, Protocol, get_args
 
 import numpy as np
 from rgtools.annotator import selection as sel
@@ -19,7 +20,10 @@ from rgtools.annotator.navigation import Filter
 from rgtools.annotator.session import AnnotationSession
 
 if TYPE_CHECKING:
-    from rgtools.annotator.layout import Handles
+    import viser
+    from rgtools.annotator.locks import EditLocks
+
+    from rgtools.workspace import Workspace
 
 ClickTool = Literal["segment", "region", "seed", "point"]
 Mode = Literal["add", "subtract"]
@@ -41,6 +45,60 @@ SEGMENT_METHODS: tuple[str, ...] = get_args(SegmentMethod)
 ASSISTS: tuple[str, ...] = get_args(Assist)
 PLANE_ACTIONS: tuple[str, ...] = get_args(PlaneAction)
 VIEWS: tuple[str, ...] = get_args(View)
+
+
+@dataclass
+class Handles:
+    """Every GUI handle the handlers read or update (viser types)."""
+
+    object: viser.GuiDropdownHandle
+    filter: viser.GuiDropdownHandle
+    overview: viser.GuiMarkdownHandle
+    status: viser.GuiMarkdownHandle
+    progress: viser.GuiProgressBarHandle
+    comment: viser.GuiTextHandle
+    parts_folder: viser.GuiFolderHandle
+    part_name: viser.GuiTextHandle
+    mode: viser.GuiButtonGroupHandle
+    click_tool: viser.GuiButtonGroupHandle
+    visible_only: viser.GuiCheckboxHandle
+    lock: viser.GuiCheckboxHandle
+    brush: viser.GuiSliderHandle
+    selected: viser.GuiMarkdownHandle
+    angle: viser.GuiSliderHandle
+    history: viser.GuiMarkdownHandle
+    point_size: viser.GuiSliderHandle
+    cursor: viser.GuiHtmlHandle
+    hover: viser.GuiTextHandle
+    help: viser.GuiHtmlHandle
+    edit_folders: list[viser.GuiFolderHandle] = field(default_factory=list)
+    object_map: dict[str, int] = field(default_factory=dict)
+    part_commands: list[viser.CommandHandle] = field(default_factory=list)
+
+
+class App(Protocol):
+    """What handlers, layout and panel use of :class:`rgtools.annotator.app.AnnotatorApp` (a protocol, so
+    these modules need not import the app: no import cycle)."""
+
+    cfg: Any
+    ws: Workspace
+    locks: EditLocks
+    names: dict[int, str]
+    obj_ids: list[int]
+
+    def notify(self, state: ClientState, title: str, body: str, color: str | None = None) -> None: ...
+    def bind(self, state: ClientState, func: Callable) -> Callable: ...
+    def enqueue(self, state: ClientState, func: Callable, *args: Any) -> None: ...
+    def open_object(self, state: ClientState, obj_id: int, reload: bool = False) -> None: ...
+    def open_from_dropdown(self, state: ClientState) -> None: ...
+    def draw_object(self, state: ClientState) -> None: ...
+    def refresh_object_lists(self) -> None: ...
+    def status_of(self, obj_id: int) -> tuple[str, float]: ...
+    def update_cursor(self, state: ClientState) -> None: ...
+    def rebuild_part_commands(self, state: ClientState) -> None: ...
+    def apply_access(self, state: ClientState) -> None: ...
+    def hover(self, state: ClientState, text: str) -> None: ...
+    def on_part_button(self, state: ClientState, event: Any, k: int) -> None: ...
 
 
 @dataclass
