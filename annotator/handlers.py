@@ -197,8 +197,8 @@ def on_hover(app: AnnotatorApp, state: ClientState) -> None:
         ensure_segments(app, state)
     mask = s.click_mask(state.click_tool, index, camera, pos, angle_deg=state.region_angle_deg,
                         radius_px=state.brush_radius_px)
-    state.last_hover = (index, mask)
     render.draw_hover(state, mask)
+    state.last_hover = (index, mask)
 
 
 # ------------------------------------------------------------------------------------------ tools and modes
@@ -235,10 +235,16 @@ def set_part(app: AnnotatorApp, state: ClientState, k: int) -> None:
 
 
 def commit(app: AnnotatorApp, state: ClientState, part: int | None = None) -> None:
-    """Label the selection with ``part`` (default: the active part); Shift+k commits to part k."""
+    """Label the selection with ``part`` (default: the active part); Shift+k commits to part k.
+
+    Shift+k with nothing selected takes what the pointer highlights (the region a click would take), so
+    naming a proposed region is one key press with the pointer over it.
+    """
     s = state.session
     if part is not None:
         set_part(app, state, part)
+        if not s.selection.any() and state.last_hover is not None:
+            s.set_selection(state.last_hover[1], "replace")
     before, parts_before = s.obj.point_labels.copy(), list(s.obj.parts)
     n = s.commit()
     _redraw(app, state, before, parts_before)
@@ -339,7 +345,7 @@ def segments(app: AnnotatorApp, state: ClientState, method: SegmentMethod) -> No
     match method:
         case "proposals":
             n = s.propose()
-            text = (f"{n} regions proposed for {len(s.obj.parts)} parts: click a region and press Shift+k to name "
+            text = (f"{n} regions proposed for {len(s.obj.parts)} parts: point at a region and press Shift+k to name "
                     "it part k (name two regions alike to merge them); F labels the rest as the active part")
         case "components" | "supervoxels":
             s.compute_segments(method)

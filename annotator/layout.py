@@ -98,7 +98,7 @@ def help_rows(reviewer: bool, num_parts: int) -> list[tuple[str, str]]:
                  ("Alt+drag on the object", "brush (a circle shows its size)"), ("Ctrl+Alt+drag", "lasso"),
                  ("click", "click tool: segment / region / seed / point (the pointer highlights what it takes)"),
                  ("Ctrl+click", "subtract what the click tool takes"),
-                 (f"1–{max(num_parts, 1)}", "active part"), (f"Shift+1–{max(num_parts, 1)}", "commit selection to part k")]
+                 (f"1–{max(num_parts, 1)}", "active part"), (f"Shift+1–{max(num_parts, 1)}", "commit the selection to part k (nothing selected: the highlighted region)")]
     for c in commands():
         if (reviewer and c.editor) or (not reviewer and c.reviewer):
             continue

@@ -24,6 +24,8 @@ PALETTE = [(250, 82, 82), (34, 139, 230), (64, 192, 87), (250, 176, 5), (121, 80
 UNLABELLED = (170, 170, 170)
 SELECTED = (255, 230, 0)
 HOVER = (0, 230, 255)
+#: Meshes with more faces get their convex hull as the (invisible) gesture proxy.
+PROXY_MAX_FACES = 50_000
 LIGHT = np.array([0.5, -0.7, 0.5]) / np.linalg.norm([0.5, -0.7, 0.5])
 
 
@@ -172,6 +174,8 @@ def add_proxy(state: ClientState, bind: Callable[[Callable], Any], on_brush: Cal
     """Transparent mesh that receives brush (Alt) and lasso (Ctrl+Alt) drags."""
     s = state.session
     mesh = s.mesh()
+    if mesh is not None and len(mesh.faces) > PROXY_MAX_FACES:
+        mesh = mesh.convex_hull  # a dense scan: sending every face for an invisible target costs seconds
     if mesh is not None:
         vertices, faces = np.asarray(mesh.vertices, np.float32), np.asarray(mesh.faces, np.int32)
     else:

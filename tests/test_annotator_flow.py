@@ -81,6 +81,10 @@ def test_keyboard_focus_hover_help_and_navigation(tmp_path):
             np.testing.assert_array_equal(state.last_hover[1], s.segment_mask(state.last_hover[0]))
             assert state.hover_handles  # drawn
             assert s.segments_method == "components"
+            # Shift+1 with nothing selected names the highlighted region part 1
+            page.keyboard.press("Shift+1")
+            wait_for(lambda: (s.labels[handle] == 1).all(), 15, what="Shift+1 to name the hovered handle")
+            assert (s.labels == 1).sum() == handle.sum() and s.active_part == 1
 
             # 3. "?" shows every shortcut, Escape hides it
             page.mouse.move(20, 700)
