@@ -107,10 +107,10 @@ def supervoxels(points: np.ndarray, normals: np.ndarray | None, num_segments: in
 
 
 def _normal_graph(points: np.ndarray, normals: np.ndarray, k: int, max_angle_deg: float,
-                  oriented: bool):
+                  oriented: bool, knn_idx: np.ndarray | None = None):
     from scipy.sparse import coo_matrix
 
-    _, idx = knn(points, k)
+    idx = knn(points, k)[1] if knn_idx is None else knn_idx
     n = len(points)
     rows = np.repeat(np.arange(n), idx.shape[1])
     cols = idx.ravel()
@@ -122,14 +122,16 @@ def _normal_graph(points: np.ndarray, normals: np.ndarray, k: int, max_angle_deg
 
 
 def grow_region(points: np.ndarray, normals: np.ndarray, seed_index: int, max_angle_deg: float = 20.0,
-                k: int = 10, eligible: np.ndarray | None = None, oriented: bool = True) -> np.ndarray:
+                k: int = 10, eligible: np.ndarray | None = None, oriented: bool = True,
+                knn_idx: np.ndarray | None = None) -> np.ndarray:
     """(N,) bool: points reachable from ``seed_index`` over kNN edges whose normals differ by < angle.
 
-    ``eligible`` limits the flood (e.g. not hidden, not locked); ``oriented=False`` for PCA normals.
+    ``eligible`` limits the flood (e.g. not hidden, not locked); ``oriented=False`` for PCA normals;
+    ``knn_idx`` (N, k) reuses neighbours computed before (the session caches them).
     """
     from scipy.sparse.csgraph import connected_components
 
-    graph = _normal_graph(points, normals, k, max_angle_deg, oriented)
+    graph = _normal_graph(points, normals, k, max_angle_deg, oriented, knn_idx)
     if eligible is not None:
         keep = np.asarray(eligible, dtype=bool)
         keep = keep.copy()

@@ -3,7 +3,7 @@
 Uses the system browser (Debian ``chromium`` at ``/usr/bin/chromium``) through PyPI ``playwright``; never
 ``playwright install`` (it downloads browsers). WebGL runs on SwiftShader (software), so keep clouds small.
 
-    python -m annotator.browser docs/images/annotator.png    # screenshot of the app on the sample data
+    python -m rgtools.annotator.browser docs/images    # the screenshots of docs/annotator.md
 """
 
 from __future__ import annotations
@@ -73,39 +73,102 @@ def settled_camera(state, timeout_s: float = 30.0, quiet_s: float = 1.5):
     raise TimeoutError(f"the browser camera did not settle within {timeout_s:.0f} s")
 
 
-def screenshot(path: str | Path, width: int = 1280, height: int = 800) -> Path:
-    """Serve the sample data (mug with imported ground truth), open it headless, write a PNG."""
+def _dismiss_notifications(page) -> None:
+    close = page.locator(".mantine-Notification-closeButton")
+    for i in range(close.count()):
+        try:
+            close.nth(i).click(timeout=2000)
+        except Exception:  # closed by itself meanwhile
+            log.debug("notification already gone")
+
+
+def _drill_root(path: Path) -> Path:
+    """A root with the synthetic power drill (one connected piece, four parts)."""
+    from rgtools import fileio, graspnet
+    from rgtools.catalog import bundled_catalog
+    from rgtools.synth.objects import build_object
+
+    entry = next(e for e in bundled_catalog("synthetic") if e.name == "power drill")
+    obj = build_object(entry, 0)
+    graspnet.write_model(path, 0, obj.to_trimesh())
+    graspnet.write_part_ground_truth(path, 0, obj.face_labels.astype("int16"), list(entry.parts))
+    fileio.write_json(path / "catalog.json", {"dataset": "drill", "version": 1, "objects": [
+        {"id": 0, "category": entry.category, "name": entry.name, "parts": list(entry.parts)}]})
+    return path
+
+
+def screenshot(folder: str | Path, width: int = 1280, height: int = 800) -> list[Path]:
+    """Write ``annotator.png`` (mug: labels, a selection, the hover preview), ``annotator_help.png`` (the
+    ``?`` overlay) and ``annotator_proposals.png`` (the drill's part proposals, two regions named)."""
+    import numpy as np
     from rgtools.annotator.app import AnnotateConfig, AnnotatorApp
     from rgtools.annotator.sample_data import make_sample_root
+    from rgtools.annotator.selection import project
 
     from rgtools import parts
     from rgtools.workspace import Workspace
 
-    path = Path(path)
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    out = []
     with tempfile.TemporaryDirectory() as tmp:
         root = make_sample_root(Path(tmp) / "sample")
-        ws = Workspace.for_root(root)
-        parts.import_ground_truth(root, ws, num_points=30_000)
+        parts.import_ground_truth(root, Workspace.for_root(root), num_points=30_000)
         app = AnnotatorApp(AnnotateConfig(root=root, port=0, user="demo", num_points=30_000))
         app.start()
         try:
             with chromium_page(width, height) as page:
                 state = open_app(page, app)
-                # show a live selection too: a rectangle over the front of the mug
                 camera = settled_camera(state)
-                state.session.select_rect(camera, (0.40, 0.40), (0.47, 0.58))
-                app._draw_selection(state)
-                time.sleep(1.0)
+                s = state.session
+                s.select_rect(camera, (0.40, 0.40), (0.47, 0.58))  # a live selection on the body
+                app.enqueue(state, lambda st: __import__("rgtools.annotator.render", fromlist=["x"]).draw_selection(st))
+                uv, _ = project(s.obj.points, camera)
+                handle = parts.read_part_ground_truth(root, 0)[0][s.obj.point_faces] == 1
+                hx, hy = np.median(uv[handle], axis=0) * [camera.image_width, camera.image_height]
+                page.mouse.move(hx + 20, hy + 20)
+                page.mouse.move(hx, hy, steps=3)
+                wait_for(lambda: state.last_hover is not None, 20, what="the hover preview")
                 state.client.get_render(height=240, width=320)  # returns once the browser has drawn frames
-                close = page.locator(".mantine-Notification-closeButton")
-                for i in range(close.count()):  # the "software WebGL" notice
-                    close.nth(i).click()
+                _dismiss_notifications(page)
                 time.sleep(1.0)
-                path.parent.mkdir(parents=True, exist_ok=True)
-                page.screenshot(path=str(path))
+                out.append(folder / "annotator.png")
+                page.screenshot(path=str(out[-1]))
+                page.mouse.move(20, height - 20)
+                page.keyboard.press("?")
+                wait_for(lambda: page.evaluate("document.getElementById('rg-help').style.display") == "block", 10,
+                         what="the help overlay")
+                time.sleep(0.5)
+                out.append(folder / "annotator_help.png")
+                page.screenshot(path=str(out[-1]))
         finally:
             app.stop()
-    return path
+        root = _drill_root(Path(tmp) / "drill")
+        app = AnnotatorApp(AnnotateConfig(root=root, port=0, user="demo", num_points=20_000))
+        app.start()
+        try:
+            with chromium_page(width, height) as page:
+                state = open_app(page, app)
+                settled_camera(state)
+                page.keyboard.press("p")
+                wait_for(lambda: state.session.segments_method == "proposals", 60, what="the proposals")
+                s = state.session
+                gt = parts.read_part_ground_truth(root, 0)[0][s.obj.point_faces]
+                for part in (1, 3):  # name two regions (handle, battery pack) as a user would
+                    region = np.bincount(s.segments[gt == part]).argmax()
+                    s.set_selection(s.segments == region, "replace")
+                    s.commit(part)
+                app.enqueue(state, lambda st: app.draw_object(st))
+                app.enqueue(state, lambda st: __import__("rgtools.annotator.panel", fromlist=["x"]).refresh_status(app, st))
+                time.sleep(1.5)
+                state.client.get_render(height=240, width=320)
+                _dismiss_notifications(page)
+                time.sleep(1.0)
+                out.append(folder / "annotator_proposals.png")
+                page.screenshot(path=str(out[-1]))
+        finally:
+            app.stop()
+    return out
 
 
 def _camera_or_none(state):
@@ -119,5 +182,5 @@ def _camera_or_none(state):
 
 if __name__ == "__main__":
     logging.basicConfig(level=logging.INFO)
-    out = screenshot(sys.argv[1] if len(sys.argv) > 1 else "docs/images/annotator.png")
-    print(f"wrote {out} ({out.stat().st_size // 1024} KB)")
+    for path in screenshot(sys.argv[1] if len(sys.argv) > 1 else "docs/images"):
+        print(f"wrote {path} ({path.stat().st_size // 1024} KB)")

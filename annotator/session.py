@@ -143,10 +143,10 @@ class AnnotationSession:
         return self._knn_normals
 
     def neighbours(self, k: int = 8) -> np.ndarray:
-        """(N, k) int64 nearest neighbours of every point (cached; used to outline selections)."""
-        if self._nbrs is None or self._nbrs.shape[1] != k:
-            self._nbrs = assists.knn(self.obj.points, k)[1]
-        return self._nbrs
+        """(N, k) int64 nearest neighbours of every point (cached; selection outlines and region growing)."""
+        if self._nbrs is None or self._nbrs.shape[1] < k:
+            self._nbrs = assists.knn(self.obj.points, max(k, 10))[1]
+        return self._nbrs[:, :k]
 
     def project(self, camera: sel.Camera) -> tuple[np.ndarray, np.ndarray]:
         """``(uv (N, 2), depth (N,))`` of the annotation points in ``camera`` (see :func:`selection.project`)."""
@@ -428,7 +428,8 @@ class AnnotationSession:
     def region_mask(self, seed_index: int, max_angle_deg: float = 20.0) -> np.ndarray:
         """(N,) bool: the smooth region around ``seed_index`` (normal angle below ``max_angle_deg``)."""
         mask = assists.grow_region(self.obj.points, self.normals(), int(seed_index), max_angle_deg,
-                                   eligible=self.selectable(), oriented=self.obj.normals is not None)
+                                   eligible=self.selectable(), oriented=self.obj.normals is not None,
+                                   knn_idx=self.neighbours(10))
         return mask & self.selectable()
 
     def grow_region(self, seed_index: int, max_angle_deg: float = 20.0, mode: str = "add") -> int:
