@@ -36,13 +36,12 @@ def knn(points: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def estimate_normals(points: np.ndarray, k: int = 16) -> np.ndarray:
-    """(N, 3) float32 unit normals by PCA of each point's k neighbours (unoriented)."""
-    _, idx = knn(points, k)
-    nb = points[idx].astype(np.float64)  # (N, k, 3)
-    nb -= nb.mean(axis=1, keepdims=True)
-    cov = np.einsum("nki,nkj->nij", nb, nb)
-    _, vecs = np.linalg.eigh(cov)
-    return vecs[:, :, 0].astype(np.float32)
+    """(N, 3) float32 unit normals of each point's k-neighbourhood plane (PCA, Open3D), unoriented."""
+    import open3d as o3d
+
+    cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.asarray(points, dtype=np.float64)))
+    cloud.estimate_normals(o3d.geometry.KDTreeSearchParamKNN(int(k)))
+    return np.asarray(cloud.normals, dtype=np.float32)
 
 
 def mesh_components(mesh, point_faces: np.ndarray) -> np.ndarray:

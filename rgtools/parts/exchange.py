@@ -114,24 +114,34 @@ def export_ply(obj: ObjectParts, path: str | Path) -> Path:
 
 
 def read_ply_labels(path: str | Path) -> tuple[np.ndarray, np.ndarray, list[str]]:
-    """Read back a PLY written by :func:`export_ply`: ``(points (N,3) float32, labels (N,) int16, parts)``."""
-    raw = Path(path).read_bytes()
-    end = raw.find(b"end_header\n")
-    if end < 0:
-        raise DataError(path, "not a PLY file (no end_header)")
-    header = raw[:end].decode("ascii").splitlines()
-    fields, parts, n = [], {}, 0
-    for line in header:
+    """Read back a PLY written by :func:`export_ply`: ``(points (N,3) float32, labels (N,) int16, parts)``.
+
+    The vertex data is read by trimesh; the part names come from the header's ``comment part k name``
+    lines (trimesh does not keep comments).
+    """
+    import trimesh
+
+    path = Path(path)
+    try:
+        with open(path, "rb") as f:
+            head = f.read(65536)
+        end = head.find(b"end_header")
+        if not head.startswith(b"ply") or end < 0:
+            raise DataError(path, "not a PLY file (no ply / end_header)")
+        cloud = trimesh.load(path, file_type="ply", process=False)
+        vertex = cloud.metadata["_ply_raw"]["vertex"]["data"]
+        labels = np.asarray(vertex["label"], dtype=np.int16)
+    except DataError:
+        raise
+    except Exception as exc:  # trimesh raises many types on malformed files
+        raise DataError(path, f"not a labelled PLY ({type(exc).__name__}: {exc})") from exc
+    names: dict[int, str] = {}
+    for line in head[:end].decode("ascii", errors="replace").splitlines():
         tok = line.split()
-        if tok[:2] == ["element", "vertex"]:
-            n = int(tok[2])
-        elif tok[0] == "property":
-            fields.append((tok[2], {"float": "<f4", "short": "<i2"}[tok[1]]))
-        elif tok[:2] == ["comment", "part"]:
-            parts[int(tok[2])] = " ".join(tok[3:])
-    rows = np.frombuffer(raw[end + len(b"end_header\n"):], dtype=fields, count=n)
-    points = np.stack([rows["x"], rows["y"], rows["z"]], axis=1).astype(np.float32)
-    return points, rows["label"].astype(np.int16), [parts[k] for k in sorted(parts)]
+        if tok[:2] == ["comment", "part"] and len(tok) >= 4 and tok[2].isdigit():
+            names[int(tok[2])] = " ".join(tok[3:])
+    points = np.asarray(cloud.vertices, dtype=np.float32)
+    return points, labels, [names[k] for k in sorted(names)]
 
 
 def object_stats(obj: ObjectParts) -> dict[str, Any]:
