@@ -191,8 +191,9 @@ class AnnotatorApp:
         if self.server is not None:
             self.server.stop()
             self.server = None
-        for state in list(self.states.values()):
-            if state.session is not None and state.session.dirty and not state.session.read_only:
+        for cid, state in list(self.states.items()):
+            s = state.session
+            if s is not None and s.dirty and not s.read_only and self.locks.still_held(s.obj.obj_id, cid):
                 try:
                     state.session.save("close")
                 except RgtoolsError as exc:

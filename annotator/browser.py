@@ -115,6 +115,7 @@ def screenshot(folder: str | Path, width: int = 1280, height: int = 800) -> list
         root = make_sample_root(Path(tmp) / "sample")
         parts.import_ground_truth(root, Workspace.for_root(root), num_points=30_000)
         app = AnnotatorApp(AnnotateConfig(root=root, port=0, user="demo", num_points=30_000))
+        app.last.set("demo", 0)  # open the mug (the ball is the first object needing work)
         app.start()
         try:
             with chromium_page(width, height) as page:
@@ -125,12 +126,18 @@ def screenshot(folder: str | Path, width: int = 1280, height: int = 800) -> list
                 app.enqueue(state, lambda st: __import__("rgtools.annotator.render", fromlist=["x"]).draw_selection(st))
                 uv, _ = project(s.obj.points, camera)
                 handle = parts.read_part_ground_truth(root, 0)[0][s.obj.point_faces] == 1
-                hx, hy = np.median(uv[handle], axis=0) * [camera.image_width, camera.image_height]
-                page.mouse.move(hx + 20, hy + 20)
-                page.mouse.move(hx, hy, steps=3)
-                wait_for(lambda: state.last_hover is not None, 20, what="the hover preview")
+                px = uv[handle] * [camera.image_width, camera.image_height]
+                hx, hy = px[np.argmin(np.linalg.norm(px - np.median(px, axis=0), axis=1))]  # a pixel on the handle
+
+                def hover() -> None:
+                    page.mouse.move(hx + 20, hy + 20)
+                    page.mouse.move(hx, hy, steps=3)
+
+                gesture_until(hover, lambda: state.last_hover is not None, "the hover preview")
                 state.client.get_render(height=240, width=320)  # returns once the browser has drawn frames
                 _dismiss_notifications(page)
+                state.last_hover = None
+                gesture_until(hover, lambda: state.last_hover is not None, "the hover preview")  # the pointer moved
                 time.sleep(1.0)
                 out.append(folder / "annotator.png")
                 page.screenshot(path=str(out[-1]))

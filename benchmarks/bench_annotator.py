@@ -234,12 +234,12 @@ def bench_proposals(num_points: int = 20_000) -> None:
 
 
 def _dense_scan_root(path: Path, faces: int = 400_000) -> Path:
-    """A root with one GraspNet-size scan: a bumpy sphere of about ``faces`` triangles in one piece."""
+    """A root with one GraspNet-size scan: a bumpy sphere of at most ``faces`` triangles (20·4^k), in one piece."""
     import trimesh
 
     from rgtools import fileio, graspnet
 
-    sub = int(np.ceil(np.log(faces / 20) / np.log(4)))
+    sub = int(np.floor(np.log(faces / 20) / np.log(4)))
     mesh = trimesh.creation.icosphere(subdivisions=sub, radius=0.05)
     v = np.asarray(mesh.vertices)
     v *= (1 + 0.08 * np.sin(40 * v[:, :1]) * np.cos(30 * v[:, 1:2]))
