@@ -16,17 +16,16 @@ reject. A reload (or a restart) reopens the object the user had open last.
 
 from __future__ import annotations
 
-import getpass
 import logging
 import threading
 import time
 import warnings
-from dataclasses import dataclass
 from pathlib import Path
 
 from rgtools.annotator import client_js, layout, panel, render
 from rgtools.annotator import handlers as H
 from rgtools.annotator import navigation as nav
+from rgtools.annotator.config import AnnotateConfig, default_user  # noqa: F401  (re-exported)
 from rgtools.annotator.locks import HEARTBEAT_S, EditLocks, FileLocks
 from rgtools.annotator.session import AnnotationSession, ReadOnlyError
 from rgtools.annotator.state import ClientState, Mode
@@ -39,14 +38,6 @@ from rgtools.workspace import Workspace
 log = logging.getLogger(__name__)
 
 LOCAL_HOSTS = ("127.0.0.1", "localhost", "::1")
-
-
-def default_user() -> str:
-    """The login name (recorded as annotator / reviewer when ``--user`` is not given)."""
-    try:
-        return getpass.getuser() or "unknown"
-    except (KeyError, OSError):  # no passwd entry (containers)
-        return "unknown"
 
 
 def _has_camera(client) -> bool:
@@ -64,42 +55,6 @@ def host_warning(host: str) -> str | None:
         return None
     return (f"serving on {host}: viser has no authentication, so anyone who can reach this address can read "
             "and change the labels; use --host 127.0.0.1 (the default) or an SSH tunnel")
-
-
-@dataclass
-class AnnotateConfig:
-    """Options of ``rgtools annotate``."""
-
-    root: Path
-    """Dataset root (GraspNet-1Billion layout, or a root written by ``rgtools synth``)."""
-    workspace: Path | None = None
-    """Workspace folder (default ``<root parent>/<root name>.rgtools``); labels go to ``parts/%03d/``."""
-    objects: list[int] | None = None
-    """Object ids to offer (default: every model under the root)."""
-    host: str = "127.0.0.1"
-    """Address to bind. viser has no authentication: anything but localhost exposes the labels."""
-    port: int = 8080
-    """Port (the next free one is used when busy; 0 picks any free port)."""
-    user: str | None = None
-    """Annotator name written to manifests and event logs (default: the login name)."""
-    reviewer: bool = False
-    """Reviewer mode: objects open read-only; approve / reject with a comment."""
-    num_points: int = P.DEFAULT_NUM_POINTS
-    """Annotation points sampled from a mesh the first time it is opened."""
-
-    def validate(self) -> None:
-        if not Path(self.root).is_dir():
-            raise ConfigError(f"--root: expected a dataset folder, found no folder at {self.root}")
-        if not 0 <= int(self.port) <= 65535:
-            raise ConfigError(f"--port: expected 0..65535, found {self.port}")
-        if not 100 <= int(self.num_points) <= 5_000_000:
-            raise ConfigError(f"--num-points: expected 100..5000000, found {self.num_points}")
-        if self.objects is not None:
-            self.objects = [P.check_obj_id(i) for i in self.objects]
-        if self.user is None:
-            self.user = default_user()
-        if not self.user.strip() or len(self.user) > 64 or not self.user.isprintable():
-            raise ConfigError(f"--user: expected 1-64 printable characters, found {self.user!r}")
 
 
 class AnnotatorApp:

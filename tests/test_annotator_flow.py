@@ -95,6 +95,13 @@ def test_keyboard_focus_hover_help_and_navigation(tmp_path):
                 assert needle in text
             page.keyboard.press("Escape")
             wait_for(lambda: _help_display(page) == "none", 10, what="the overlay to close")
+            # the brush circle follows the pointer while Alt is held, sized by the brush radius
+            page.mouse.move(hx, hy)
+            page.keyboard.down("Alt")
+            page.mouse.move(hx + 3, hy + 3)
+            ring = "(() => { const r = document.getElementById('rg-brush'); return [r.style.display, r.style.width]; })()"
+            wait_for(lambda: page.evaluate(ring) == ["block", f"{2 * state.brush_radius_px:g}px"], 10, what="the ring")
+            page.keyboard.up("Alt")
 
             # 4. N opens the next object needing work; a reload reopens it
             page.keyboard.press("n")
@@ -105,6 +112,15 @@ def test_keyboard_focus_hover_help_and_navigation(tmp_path):
             again = wait_for(lambda: next((x for c, x in app.states.items() if c not in known and x.session), None),
                              60, what="the reloaded tab")
             assert again.session.obj.obj_id == 1
+            # a manifest with an unknown status: a clear message in the browser, nothing overwritten
+            manifest = app.ws.parts(0) / "manifest.json"
+            doc = __import__("json").loads(manifest.read_text())
+            doc["status"] = "finished?"
+            manifest.write_text(__import__("json").dumps(doc))
+            before = manifest.read_bytes()
+            app.enqueue(again, app.open_object, 0)
+            page.get_by_text("manifest does not match schema").first.wait_for(timeout=20_000)
+            assert again.session.obj.obj_id == 1 and manifest.read_bytes() == before
     finally:
         app.stop()
 

@@ -8,7 +8,8 @@ from typing import Annotated
 
 import typer
 
-from rgtools.cli.options import examples
+from rgtools.cli.options import config_command, examples
+from rgtools.parts.commands import ExportConfig, ImportConfig, StatusConfig
 
 RootOpt = Annotated[Path, typer.Option("--root", help="Dataset root (holds models/, parts_gt/, catalog.json).")]
 WorkspaceOpt = Annotated[Path | None, typer.Option(
@@ -29,20 +30,12 @@ def register(app: typer.Typer) -> None:
     "rgtools parts import-gt --root data/synth",
     "rgtools parts import-gt --root data/synth --objects 0-3 --num-points 50000 --overwrite",
 ))
-def import_gt(
-    root: RootOpt,
-    workspace: WorkspaceOpt = None,
-    objects: ObjectsOpt = None,
-    num_points: Annotated[int, typer.Option("--num-points", help="Annotation points sampled per mesh.")] = 20_000,
-    seed: Annotated[int, typer.Option("--seed", help="Sampling seed.")] = 0,
-    overwrite: Annotated[bool, typer.Option(
-        "--overwrite", help="Also replace annotations with human work (status not todo/auto).")] = False,
-) -> None:
+@config_command(ImportConfig, required=("root",))
+def import_gt(cfg: ImportConfig) -> None:
     """Import `<root>/parts_gt/%03d.npz` face labels as annotations with status "auto"."""
-    from rgtools.parts import ImportConfig, parse_obj_ids, run_import
+    from rgtools.parts import run_import
 
-    done = run_import(ImportConfig(root=root, workspace=workspace, objects=parse_obj_ids(objects),
-                                   num_points=num_points, seed=seed, overwrite=overwrite))
+    done = run_import(cfg)
     typer.echo(f"imported part ground truth for {len(done)} object(s): {', '.join(f'{i:03d}' for i in done)}")
 
 
@@ -50,20 +43,13 @@ def import_gt(
     "rgtools parts export-ply --root data/synth --out labels_ply",
     "rgtools parts export-ply --root data/synth --out labels_ply --objects 2 --usable-only",
 ))
-def export_ply(
-    root: RootOpt,
-    out: Annotated[Path, typer.Option("--out", help="Output folder; one `%03d.ply` per object.")],
-    workspace: WorkspaceOpt = None,
-    objects: ObjectsOpt = None,
-    usable_only: Annotated[bool, typer.Option(
-        "--usable-only", help="Only objects with status approved or auto.")] = False,
-) -> None:
+@config_command(ExportConfig, required=("root", "out"))
+def export_ply(cfg: ExportConfig) -> None:
     """Write annotation points as binary PLY with x y z (nx ny nz) and a `label` field (0 = unlabelled)."""
-    from rgtools.parts import ExportConfig, parse_obj_ids, run_export
+    from rgtools.parts import run_export
 
-    written = run_export(ExportConfig(root=root, out=out, workspace=workspace, objects=parse_obj_ids(objects),
-                                      usable_only=usable_only))
-    typer.echo(f"wrote {len(written)} PLY file(s) to {out}")
+    written = run_export(cfg)
+    typer.echo(f"wrote {len(written)} PLY file(s) to {cfg.out}")
 
 
 @parts_app.command("stats", epilog=examples(
@@ -98,17 +84,10 @@ def stats(
     "rgtools parts set-status --root data/synth --objects 0-23 --status approved --user lead",
     'rgtools parts set-status --root data/synth --objects 4 --status rejected --comment "blade too short"',
 ))
-def set_status(
-    root: RootOpt,
-    status: Annotated[str, typer.Option("--status", help="todo, in_progress, submitted, approved, rejected or auto.")],
-    objects: Annotated[str, typer.Option("--objects", help="Object ids and ranges, e.g. 0,3,5-7.")],
-    workspace: WorkspaceOpt = None,
-    user: Annotated[str | None, typer.Option("--user", help="Reviewer name for the manifest.")] = None,
-    comment: Annotated[str | None, typer.Option("--comment", help="Review comment (required to reject).")] = None,
-) -> None:
+@config_command(StatusConfig, required=("root", "status", "objects"))
+def set_status(cfg: StatusConfig) -> None:
     """Change the review status of several objects (the allowed transitions are checked first)."""
-    from rgtools.parts import StatusConfig, parse_obj_ids, run_set_status
+    from rgtools.parts import run_set_status
 
-    done = run_set_status(StatusConfig(root=root, status=status, objects=parse_obj_ids(objects) or [],
-                                       workspace=workspace, user=user, comment=comment))
-    typer.echo(f"{len(done)} object(s) now {status}")
+    done = run_set_status(cfg)
+    typer.echo(f"{len(done)} object(s) now {cfg.status}")

@@ -3,6 +3,7 @@
 import logging
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Literal
 
 from rgtools.errors import ConfigError
 from rgtools.parts.exchange import export_ply, import_ground_truth
@@ -12,6 +13,8 @@ from rgtools.progress import track
 from rgtools.workspace import Workspace
 
 log = logging.getLogger(__name__)
+
+Status = Literal["todo", "in_progress", "submitted", "approved", "rejected", "auto"]
 
 
 @dataclass
@@ -91,8 +94,8 @@ class StatusConfig:
 
     root: Path
     """Dataset root."""
-    status: str
-    """New status, one of STATUSES (approved / rejected record a review)."""
+    status: Status
+    """New status (approved / rejected record a review; rejecting needs --comment)."""
     objects: list[int]
     """Object ids to change."""
     workspace: Path | None = None
