@@ -177,6 +177,8 @@ class AnnotatorApp:
     def _guard(self, state: ClientState, func, *args):
         """Run a handler under the client lock; user errors become a notification and a console line."""
         with state.lock:
+            if self._stop.is_set():  # queued before the server stopped: nobody to draw for
+                return None
             try:
                 return func(state, *args)
             except RgtoolsError as exc:
