@@ -246,6 +246,30 @@ def check_shards(folder: Path, manifest: dict[str, Any], split: str | None = Non
             raise DataError(path, "sha256 differs from the manifest (corrupt shard); run `rgtools export` again")
 
 
+#: Keys the reader uses from a row of ``index/targets.jsonl``.
+TARGET_KEYS = ("split", "key", "part", "obj_id", "target_name", "instruction_ids")
+
+
+def index_rows(path: Path, required: Sequence[str]) -> list[dict[str, Any]]:
+    """The JSON objects of an export index file; DataError ``file:line`` for a line that is not one with
+    the ``required`` keys (strict UTF-8)."""
+    from rgtools.validate import iter_text_lines
+
+    rows = []
+    for n, line in iter_text_lines(path, "an export index (JSONL)"):
+        if not line.strip():
+            continue
+        try:
+            row = json.loads(line)
+        except ValueError:
+            row = None
+        if not isinstance(row, dict) or not set(required) <= row.keys():
+            raise DataError(f"{path}:{n}", f"malformed index row (expected JSON with {', '.join(required)}); "
+                                           "run `rgtools export` again")
+        rows.append(row)
+    return rows
+
+
 def _resolve_shards(shards: str | Path | Sequence[str | Path], split: str,
                     verify: bool = False) -> tuple[list[str], Path | None]:
     """Shard URLs of ``split`` and the export folder (for the manifest and the index), if known."""
@@ -579,10 +603,9 @@ class ReasoningGraspDataset(_torch_dataset_base()):  # type: ignore[misc]
         if self.folder is None or not (self.folder / "index" / "targets.jsonl").is_file():
             return []
         pairs: set[tuple[str, str]] = set()
-        with open(self.folder / "index" / "targets.jsonl", encoding="utf-8") as f:
-            for row in map(json.loads, f):
-                if row["split"] == self.split:
-                    pairs.update((self.instructions[i]["text"], row["target_name"]) for i in self._target_ids(row))
+        for row in index_rows(self.folder / "index" / "targets.jsonl", TARGET_KEYS):
+            if row["split"] == self.split:
+                pairs.update((self.instructions[i]["text"], row["target_name"]) for i in self._target_ids(row))
         return sorted(pairs)
 
     def count(self) -> int | None:
@@ -599,12 +622,11 @@ class ReasoningGraspDataset(_torch_dataset_base()):  # type: ignore[misc]
         from braceexpand import braceexpand
 
         names = {Path(u).name for url in self.urls for u in braceexpand(url)}
-        with open(self.folder / "index" / "samples.jsonl", encoding="utf-8") as f:
-            keys = {row["key"] for row in map(json.loads, f) if row["shard"] in names}
+        keys = {row["key"] for row in index_rows(self.folder / "index" / "samples.jsonl", ("key", "shard"))
+                if row["shard"] in names}
         total = 0
-        with open(self.folder / "index" / "targets.jsonl", encoding="utf-8") as f:
-            for row in map(json.loads, f):
-                if row["split"] == self.split and row["key"] in keys:
-                    n = len(self._target_ids(row))
-                    total += n if self.instructions_per_target is None else min(n, self.instructions_per_target)
+        for row in index_rows(self.folder / "index" / "targets.jsonl", TARGET_KEYS):
+            if row["split"] == self.split and row["key"] in keys:
+                n = len(self._target_ids(row))
+                total += n if self.instructions_per_target is None else min(n, self.instructions_per_target)
         return total

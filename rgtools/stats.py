@@ -113,7 +113,9 @@ def read_instruction_counts(path: str | Path) -> tuple[int, dict[tuple[int, str 
         raise DataError(path, "instruction file not found")
     counts: dict[tuple[int, str | None], int] = defaultdict(int)
     total = 0
-    for lineno, line in enumerate(path.read_text(encoding="utf-8").splitlines(), start=1):
+    from rgtools.validate import iter_text_lines
+
+    for lineno, line in iter_text_lines(path, "an instruction JSONL file"):  # strict UTF-8, file:line errors
         if not line.strip():
             continue
         try:

@@ -480,6 +480,10 @@ CASES: list[Case] = [
          rel("instr.jsonl:1")),
     Case("merge-bad-time", MERGE(), lambda w: w.instr.write_text(
         first_record_line(w).replace("2026-12-13T00:00:00+00:00", "yesterday") + "\n"), rel("instr.jsonl:1")),
+    Case("stats-instructions-not-utf8", lambda w: ["stats", "--root", w.root, "--instructions", w.instr, "--no-plots"],
+         lambda w: w.instr.write_bytes(w.instr.read_bytes() + b"\xc0\xaf\n"), rel("instr.jsonl:21")),
+    Case("assemble-texts-not-utf8", lambda w: ["instructions", "assemble", w.base / "texts.yaml", "-o", w.base / "a.jsonl"],
+         lambda w: (w.base / "texts.yaml").write_bytes(b"synthetic:\n  mug: [caf\xe9]\n"), rel("texts.yaml:2")),
     # -- train: shards, run folders, options -----------------------------------------------------------
     Case("train-existing-run-without-resume", TRAIN("run"), None, rel("--out")),
     Case("train-out-inside-shards", TRAIN("shards/run"), None, rel("--out")),
@@ -496,6 +500,9 @@ CASES: list[Case] = [
     Case("train-shard-missing", TRAIN(), lambda w: shard_name(w).unlink(), lambda w: shard_name(w).name),
     Case("train-shard-bit-flip-verify", TRAIN("newrun", "--verify"), lambda w: flip_byte(shard_name(w), 700),
          lambda w: shard_name(w).name),
+    Case("eval-samples-index-garbage", EVAL_PREDS,
+         lambda w: (w.shards / "index" / "samples.jsonl").write_text('{"key": "s0"}\n'),
+         rel("shards/index/samples.jsonl:1")),
     Case("train-index-not-utf8", TRAIN(),
          lambda w: (w.shards / "index" / "instructions.jsonl").write_bytes(b"\xff\n"),
          rel("shards/index/instructions.jsonl:1")),

@@ -101,7 +101,9 @@ def read_texts(path: Path, catalog: Path | None = None) -> list[InstructionRecor
 
     A bad target key, an unknown object or part, or a text that is not a string raises ``file:line`` errors.
     """
-    text = path.read_text(encoding="utf-8")
+    from rgtools.validate import read_text
+
+    text = read_text(path, "an instruction authoring YAML file")  # strict UTF-8, file:line errors
     try:
         doc = yaml.safe_load(text)
         dataset = str(doc["dataset"])
@@ -138,7 +140,7 @@ def assemble(cfg: AssembleConfig) -> list[InstructionRecord]:
     """Build and write the reviewed instruction file of ``cfg.texts``; returns the records written."""
     cfg.validate()
     implicit = read_texts(cfg.texts, catalog=cfg.catalog)
-    doc = yaml.safe_load(cfg.texts.read_text(encoding="utf-8"))
+    doc = yaml.safe_load(cfg.texts.read_text(encoding="utf-8"))  # read_texts above checked it
     test_fraction = float(doc.get("test_fraction", 0.2))
     if not 0 <= test_fraction < 1:
         raise DataError(cfg.texts, f"test_fraction must be in [0, 1), found {test_fraction}")
