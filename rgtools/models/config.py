@@ -11,7 +11,7 @@ from typing import Literal
 from rgtools.errors import ConfigError
 
 #: Model names accepted by ``--model``, with the generic family name of each; the row label of a trained
-#: model says what ran (encoder, backend, box source): :func:`rgtools.models.registry.display_name`.
+#: model says what ran (encoder, backend, box source): :func:`rgtools.models.names.display_name`.
 MODEL_LABELS: dict[str, str] = {
     "grconvnet": "GR-ConvNet (no language)",
     "text-grconvnet": "Text + GR-ConvNet",
@@ -137,10 +137,10 @@ class ModelConfig:
 
     @property
     def label(self) -> str:
-        """Row label of the paper-style tables, naming what ran (:func:`rgtools.models.registry.display_name`)."""
-        from rgtools.models.registry import display_name
+        """Row label of the paper-style tables, naming what ran (:func:`rgtools.models.names.display_name`)."""
+        from rgtools.models import names  # names.py reads this config: imported on use
 
-        return display_name(self)
+        return names.display_name(self)
 
     def to_dict(self) -> dict:
         return asdict(self)
