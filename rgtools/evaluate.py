@@ -23,14 +23,24 @@ opening). **R@k** is the fraction of samples with at least one correct rectangle
      "image_size": 224, "text": "mug handle"}
 
 ``rects`` are best first, in crop pixels of an ``image_size``-pixel crop (the crop ``rgtools.data``
-makes; they are rescaled when the evaluation's crop size differs), with the 7 rect columns of
+makes; they are rescaled when the evaluation's crop size differs, pixel centre to pixel centre:
+``x' = (x + 0.5)·f − 0.5``, heights ``·f``, with ``f`` the ratio of the sizes), with the 7 rect columns of
 ``docs/conventions.md``; ``image_size`` (default: the evaluation's) and ``text`` (the generated target
-name, for text accuracy) are optional. A sample with no line counts as a miss. ``rgtools eval --ckpt``
-writes this file for every model it evaluates (``predictions/<label>.jsonl``).
+name, for text accuracy) are optional. A sample with no line counts as a miss. A malformed line (not
+JSON, a missing key, a row without exactly 7 finite numbers) is rejected with the file, line and field.
+``rgtools eval --ckpt`` writes this file for every model it evaluates (``predictions/<label>.jsonl``).
 
-Outputs in ``--out``: ``metrics.json``, ``table3.md`` (R@1 / R@3 per scenario, one row per model, the
-layout of the paper's Table III), ``table2.md`` (text-generation accuracy, Table II) for reasoning
-models, ``overlays/<label>/*.png`` (top-3 predictions in red/orange, ground truth in green).
+**Detection protocols** (``--protocol``), on the same network output: ``topk`` (default) keeps the k
+best local maxima of the smoothed quality map whatever their quality; ``grconvnet`` is GR-ConvNet's
+``detect_grasps`` (``peak_local_max(min_distance=20, threshold_abs=0.2)``), so a sample may get fewer
+than k rectangles. Both separate peaks by 20 px at 224 px, scaled with the crop size.
+
+Outputs in ``--out``: ``metrics.json``, ``table3.md`` (R@1 / R@3 per scenario, one row per model in the
+layout of the paper's Table III: the three models without depth, then with depth, then other rows;
+the paper's numbers in a second table), ``table2.md`` (text-generation accuracy, Table II, with the
+paper's) for reasoning models, ``overlays/<label>/*.png`` (top-3 predictions in red/orange, ground
+truth in green). ``metrics.json`` rows also hold ``per_target``: R@1 / R@3 and text accuracy per target
+name and scenario (where a model fails).
 """
 
 from __future__ import annotations
@@ -55,6 +65,27 @@ from rgtools.maps import maps_to_rects
 log = logging.getLogger(__name__)
 
 KS = (1, 3)
+
+#: Peak selection of each ``--protocol``: (minimum quality of a peak or None, min distance at 224 px).
+PROTOCOLS: dict[str, tuple[float | None, int]] = {"topk": (None, 20), "grconvnet": (0.2, 20)}
+
+#: The paper's Table III (R@1, R@3 in % per scenario, in SCENARIOS order), keyed by (model, depth).
+PAPER_TABLE3: dict[tuple[str, bool], tuple[str, tuple[float, ...]]] = {
+    ("vlm-bbox-grconvnet", False): ("LLaVA → GR-ConvNet", (26.80, 44.66, 18.34, 31.29, 15.38, 37.93, 0.92, 8.53)),
+    ("text-grconvnet", False): ("CLIP + GR-ConvNet", (50.40, 66.38, 44.35, 61.09, 43.78, 59.61, 28.88, 47.37)),
+    ("reasoning-grconvnet", False): ("Reasoning Grasping",
+                                     (64.49, 86.92, 63.55, 77.57, 59.81, 81.31, 61.68, 83.18)),
+    ("vlm-bbox-grconvnet", True): ("LLaVA → GR-ConvNet (with depth)",
+                                   (31.88, 45.95, 20.39, 34.84, 20.11, 36.63, 1.36, 11.95)),
+    ("text-grconvnet", True): ("CLIP + GR-ConvNet (with depth)",
+                               (54.11, 69.57, 45.89, 62.50, 45.53, 62.27, 33.06, 52.25)),
+    ("reasoning-grconvnet", True): ("Reasoning Grasping (with depth)",
+                                    (60.75, 76.63, 57.94, 77.46, 69.16, 77.55, 64.48, 80.37)),
+}
+#: The paper's Table II (text-generation accuracy in %, SCENARIOS order; LLaVA-7B + LoRA).
+PAPER_TABLE2: tuple[float, ...] = (99.01, 92.52, 95.33, 88.79)
+#: Row order of Table III: the paper's three models; others (the no-language ablation) after them.
+TABLE3_ORDER = ("vlm-bbox-grconvnet", "text-grconvnet", "reasoning-grconvnet")
 
 
 @dataclass
@@ -85,10 +116,13 @@ class EvalConfig:
     """Stop after this many samples per model (0: the whole split)."""
     num_overlays: int = 8
     """Overlay PNGs per model (spread over the scenarios)."""
+    protocol: str = "topk"
+    """Peak selection: ``topk`` (the k best peaks whatever their quality; R@k then measures the ranking
+    alone) or ``grconvnet`` (GR-ConvNet's ``detect_grasps``: peaks above quality 0.2)."""
     min_distance: int = 0
     """Peak separation in pixels (0: 20 px scaled to the crop size, as GR-ConvNet at 224)."""
     peak_threshold: float | None = None
-    """Minimum smoothed quality of a peak (None: keep the best k peaks whatever their quality)."""
+    """Minimum smoothed quality of a peak (None: the protocol's: none for ``topk``, 0.2 for ``grconvnet``)."""
     height_ratio: float = 0.5
     """Jaw height of predicted rectangles as a fraction of their opening."""
     constrain_names: bool = False
@@ -111,10 +145,19 @@ class EvalConfig:
             raise ConfigError(f"--iou-threshold must be in [0, 1), got {self.iou_threshold}")
         if not 0 < self.angle_threshold_deg <= 90:
             raise ConfigError(f"--angle-threshold must be in (0, 90], got {self.angle_threshold_deg}")
+        if self.protocol not in PROTOCOLS:
+            raise ConfigError(f"--protocol: expected one of {', '.join(PROTOCOLS)}, got {self.protocol!r}")
         bad = [s for s in (self.scenarios or []) if s not in SCENARIOS]
         if bad:
             raise ConfigError(f"--scenario: unknown {bad}; expected some of {list(SCENARIOS)}")
         return self
+
+    def peak_settings(self, image_size: int) -> tuple[float | None, int]:
+        """(peak threshold, min distance in px) at ``image_size`` for this protocol and the overrides."""
+        threshold, distance = PROTOCOLS[self.protocol]
+        if self.peak_threshold is not None:
+            threshold = self.peak_threshold
+        return threshold, self.min_distance or max(2, round(distance * image_size / 224))
 
 
 @dataclass
@@ -176,14 +219,30 @@ class Tally:
         self.hits = {k: dict.fromkeys(SCENARIOS, 0) for k in KS}
         self.text_n = dict.fromkeys(SCENARIOS, 0)
         self.text_hits = dict.fromkeys(SCENARIOS, 0)
+        #: (target name, scenario) -> [samples, R@1 hits, R@3 hits, text samples, text hits]
+        self.targets: dict[tuple[str, str], list[int]] = {}
 
-    def add(self, scenario: str, hits: dict[int, bool], text_ok: bool | None = None) -> None:
+    def add(self, scenario: str, hits: dict[int, bool], text_ok: bool | None = None, target: str | None = None
+            ) -> None:
         self.n[scenario] += 1
         for k in KS:
             self.hits[k][scenario] += int(hits[k])
         if text_ok is not None:
             self.text_n[scenario] += 1
             self.text_hits[scenario] += int(text_ok)
+        if target is not None:
+            t = self.targets.setdefault((target, scenario), [0, 0, 0, 0, 0])
+            t[0] += 1
+            t[1] += int(hits[1])
+            t[2] += int(hits[3])
+            if text_ok is not None:
+                t[3] += 1
+                t[4] += int(text_ok)
+
+    def per_target(self) -> list[dict]:
+        """One row per (target name, scenario): n, r1, r3 and text accuracy (None without text)."""
+        return [{"target": name, "scenario": scen, "n": t[0], "r1": t[1] / t[0], "r3": t[2] / t[0],
+                 "text": t[4] / t[3] if t[3] else None} for (name, scen), t in sorted(self.targets.items())]
 
     def summary(self) -> tuple[dict, dict | None]:
         scen = {}
@@ -281,13 +340,24 @@ def _pct(v: float | None) -> str:
     return "–" if v is None else f"{100 * v:.2f}%"
 
 
-def table3_markdown(rows: list[dict]) -> str:
-    """R@1 / R@3 per scenario, the layout of the paper's Table III (rows without depth first)."""
-    head = ("| | Explicit Instruction<br>Object Grasping | | Implicit Instruction<br>Object Grasping | | "
-            "Explicit Instruction<br>Part Grasping | | Implicit Instruction<br>Part Grasping | |\n"
-            "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n"
-            "| **Models** | R@1 | R@3 | R@1 | R@3 | R@1 | R@3 | R@1 | R@3 |\n")
-    order = sorted(rows, key=lambda r: bool(r.get("depth")))
+_TABLE3_HEAD = ("| | Explicit Instruction<br>Object Grasping | | Implicit Instruction<br>Object Grasping | | "
+                "Explicit Instruction<br>Part Grasping | | Implicit Instruction<br>Part Grasping | |\n"
+                "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n"
+                "| **Models** | R@1 | R@3 | R@1 | R@3 | R@1 | R@3 | R@1 | R@3 |\n")
+
+
+def table3_order(rows: list[dict]) -> list[dict]:
+    """The paper's row order: its three models without depth, then with depth, then any other rows."""
+    def key(r: dict) -> tuple[int, int]:
+        model = r.get("model", "")
+        rank = TABLE3_ORDER.index(model) if model in TABLE3_ORDER else len(TABLE3_ORDER)
+        return (rank == len(TABLE3_ORDER), bool(r.get("depth")), rank)
+    return sorted(rows, key=key)
+
+
+def table3_markdown(rows: list[dict], *, paper: bool = True) -> str:
+    """R@1 / R@3 per scenario in the layout of the paper's Table III, and (``paper``) the paper's numbers."""
+    order = table3_order(rows)
     lines = []
     for r in order:
         cells = []
@@ -295,20 +365,31 @@ def table3_markdown(rows: list[dict]) -> str:
             cells += [_pct(r["scenarios"][s]["r1"]), _pct(r["scenarios"][s]["r3"])]
         lines.append(f"| {r['label']} | " + " | ".join(cells) + " |")
     counts = ", ".join(f"{s}: {order[0]['scenarios'][s]['n']}" for s in SCENARIOS) if order else ""
-    return ("Grasp prediction accuracy (rectangle metric: IoU > 25 % and angle difference < 30°).\n\n" + head
-            + "\n".join(lines) + f"\n\nTest samples per scenario: {counts}.\n")
+    md = ("Grasp prediction accuracy (rectangle metric: IoU > 25 % and angle difference < 30°).\n\n" + _TABLE3_HEAD
+          + "\n".join(lines) + f"\n\nTest samples per scenario: {counts}.\n")
+    if paper:
+        ref = [f"| {name} | " + " | ".join(f"{v:.2f}%" for v in values) + " |"
+               for name, values in PAPER_TABLE3.values()]
+        md += ("\nFor reference, the paper's Table III (GraspNet-1Billion scenes 0–99, LLaVA-7B + LoRA, "
+               "GPU training; not comparable with a CPU demo):\n\n" + _TABLE3_HEAD + "\n".join(ref) + "\n")
+    return md
 
 
-def table2_markdown(rows: list[dict]) -> str:
+def table2_markdown(rows: list[dict], *, paper: bool = True) -> str:
     """Text-generation accuracy per scenario, the layout of the paper's Table II (one block per model)."""
     parts = ["Text generation accuracy ([SPT]-wrapped target name equals the ground truth).\n"]
+    head = "| | Explicit Instruction | Implicit Instruction |\n| --- | ---: | ---: |\n"
     for r in rows:
         t = r.get("text_accuracy")
         if not t:
             continue
-        parts.append(f"**{r['label']}**\n\n| | Explicit Instruction | Implicit Instruction |\n| --- | ---: | ---: |\n"
+        parts.append(f"**{r['label']}**\n\n{head}"
                      f"| Object Grasping | {_pct(t['object/explicit'])} | {_pct(t['object/implicit'])} |\n"
                      f"| Part Grasping | {_pct(t['part/explicit'])} | {_pct(t['part/implicit'])} |\n")
+    if paper:
+        oe, oi, pe, pi = PAPER_TABLE2
+        parts.append(f"**The paper's Table II (LLaVA-7B + LoRA), for reference**\n\n{head}"
+                     f"| Object Grasping | {oe:.2f}% | {oi:.2f}% |\n| Part Grasping | {pe:.2f}% | {pi:.2f}% |\n")
     return "\n".join(parts)
 
 
@@ -316,10 +397,19 @@ def table2_markdown(rows: list[dict]) -> str:
 # evaluation
 
 
-def _rescale(rects: np.ndarray, factor: float) -> np.ndarray:
-    out = np.array(rects, dtype=np.float32).reshape(-1, 7)
-    out[:, :5] *= factor
-    return out
+def rescale_rects(rects: np.ndarray, src_size: float, dst_size: float) -> np.ndarray:
+    """Rectangles (K, 7) in crop pixels of a ``src_size`` crop → the same crop resized to ``dst_size``.
+
+    Pixel centres are at integer coordinates (``docs/conventions.md``) and the resize maps pixel centre
+    to pixel centre (as ``rgtools.data.crop_transform``), so points map as ``x' = (x + 0.5)·f − 0.5`` with
+    ``f = dst_size / src_size``; the jaw height (column 4) scales by ``f``; score and object id are kept.
+    """
+    out = np.array(rects, dtype=np.float64).reshape(-1, 7)
+    f = float(dst_size) / float(src_size)
+    if f != 1.0:
+        out[:, :4] = (out[:, :4] + 0.5) * f - 0.5
+        out[:, 4] *= f
+    return out.astype(np.float32)
 
 
 def _to_numpy_image(rgb) -> np.ndarray:
@@ -359,7 +449,7 @@ def evaluate_checkpoint(ckpt: str, cfg: EvalConfig, out: Path, *, batches_for=No
     model, doc = load_model(ckpt, device)
     mcfg = model.cfg
     size = mcfg.image_size
-    min_distance = cfg.min_distance or max(2, round(20 * size / 224))
+    threshold, min_distance = cfg.peak_settings(size)
     label = mcfg.label
     if cfg.constrain_names and hasattr(getattr(model, "reasoner", None), "_best_candidates"):
         model.candidates = catalog_names(cfg.data)
@@ -382,7 +472,7 @@ def evaluate_checkpoint(ckpt: str, cfg: EvalConfig, out: Path, *, batches_for=No
             maps = inf.maps.numpy()
             results = []
             for i in range(len(maps)):
-                pred = maps_to_rects(*maps[i], k=max(KS), min_distance=min_distance, threshold=cfg.peak_threshold,
+                pred = maps_to_rects(*maps[i], k=max(KS), min_distance=min_distance, threshold=threshold,
                                      height_ratio=cfg.height_ratio)
                 gt = np.asarray(batch["rects"][i], dtype=np.float32)
                 hits = recall_at_k(pred, gt, iou_threshold=cfg.iou_threshold,
@@ -391,7 +481,7 @@ def evaluate_checkpoint(ckpt: str, cfg: EvalConfig, out: Path, *, batches_for=No
                 if inf.texts is not None:
                     text_ok = bool(inf.text_ok[i]) and canonical_name(inf.texts[i]) == canonical_name(
                         batch["target_name"][i])
-                tally.add(batch["scenario"][i], hits, text_ok)
+                tally.add(batch["scenario"][i], hits, text_ok, batch["target_name"][i])
                 results.append((pred, gt, hits, text_ok))
             seconds += time.perf_counter() - t0
             for i, (pred, gt, hits, _) in enumerate(results):
@@ -425,7 +515,8 @@ def evaluate_checkpoint(ckpt: str, cfg: EvalConfig, out: Path, *, batches_for=No
     return {"label": label, "source": str(ckpt), "model": mcfg.name, "depth": mcfg.use_depth,
             "image_size": size, "scenarios": scen, "text_accuracy": text, "samples": done,
             "seconds": seconds, "seconds_per_1000": 1000 * seconds / done, "predictions": str(pred_path),
-            "overlays": [str(p) for p in overlays], "min_distance": min_distance}
+            "overlays": [str(p) for p in overlays], "protocol": cfg.protocol, "min_distance": min_distance,
+            "peak_threshold": threshold, "per_target": tally.per_target()}
 
 
 def catalog_names(data: str) -> list[str]:
@@ -444,8 +535,51 @@ def catalog_names(data: str) -> list[str]:
     return sorted(set(names))
 
 
+def _bad(path, n: int, field_name: str, problem: str) -> DataError:
+    return DataError(path, f"line {n}, field {field_name}: {problem}")
+
+
+def parse_prediction_line(line: str, path, n: int) -> dict:
+    """One predictions JSONL line → {**record, "rects": (K, 7) float32}; anything malformed raises
+    :class:`DataError` naming the file, the line and the field."""
+    try:
+        rec = json.loads(line)
+    except ValueError as exc:
+        raise DataError(path, f"line {n}: not JSON ({exc})") from exc
+    if not isinstance(rec, dict):
+        raise DataError(path, f"line {n}: expected a JSON object, got {type(rec).__name__}")
+    for name in ("key", "instruction_id", "rects"):
+        if name not in rec:
+            raise _bad(path, n, name, "missing (expected {\"key\", \"instruction_id\", \"rects\": (K, 7)})")
+    for name in ("key", "instruction_id"):
+        if not isinstance(rec[name], str | int) or isinstance(rec[name], bool):
+            raise _bad(path, n, name, f"expected a string, got {rec[name]!r}")
+    rows = rec["rects"]
+    if not isinstance(rows, list):
+        raise _bad(path, n, "rects", f"expected a list of 7-number rows, got {type(rows).__name__}")
+    for i, row in enumerate(rows):
+        if not isinstance(row, list) or len(row) != 7:
+            width = len(row) if isinstance(row, list) else type(row).__name__
+            raise _bad(path, n, f"rects[{i}]", f"expected 7 numbers (cx, cy, ox, oy, h, score, obj_id), got {width}")
+        for j, v in enumerate(row):
+            # bool is an int subclass, and json.loads accepts NaN / Infinity: reject all three explicitly
+            if isinstance(v, bool) or not isinstance(v, int | float):
+                raise _bad(path, n, f"rects[{i}][{j}]", f"expected a number, got {v!r}")
+            if not np.isfinite(v):
+                raise _bad(path, n, f"rects[{i}][{j}]", f"expected a finite number, got {v!r}")
+    size = rec.get("image_size")
+    if size is not None and (isinstance(size, bool) or not isinstance(size, int | float) or not size > 0
+                             or not np.isfinite(size)):
+        raise _bad(path, n, "image_size", f"expected a positive number of pixels, got {size!r}")
+    if "text" in rec and not isinstance(rec["text"], str):
+        raise _bad(path, n, "text", f"expected a string, got {rec['text']!r}")
+    rects = np.asarray(rows, dtype=np.float32).reshape(-1, 7)
+    return {**rec, "rects": rects}
+
+
 def read_predictions(path: str | Path) -> dict[tuple[str, str], dict]:
-    """Read a predictions JSONL file into {(key, instruction_id): record}; malformed lines raise DataError."""
+    """Read a predictions JSONL file into {(key, instruction_id): record}; a malformed line raises
+    :class:`DataError` (``file: line N, field F: problem``), as does a duplicate (key, instruction)."""
     from rgtools.validate import iter_text_lines
 
     records = {}
@@ -453,19 +587,13 @@ def read_predictions(path: str | Path) -> dict[tuple[str, str], dict]:
     for n, line in iter_text_lines(path, "a predictions JSONL file"):
         if not line.strip():
             continue
-        try:
-            rec = json.loads(line)
-            rects = np.asarray(rec["rects"], dtype=np.float32).reshape(-1, 7) if rec["rects"] else \
-                np.zeros((0, 7), np.float32)
-            key = (str(rec["key"]), str(rec["instruction_id"]))
-        except (ValueError, KeyError, TypeError) as exc:
-            raise DataError(path, f"line {n}: expected {{\"key\", \"instruction_id\", \"rects\": (K, 7)}}, "
-                                  f"got {line.strip()[:80]!r} ({exc})") from exc
+        rec = parse_prediction_line(line, path, n)
+        key = (str(rec["key"]), str(rec["instruction_id"]))
         if key in first_line:  # a later line silently replacing an earlier one would change the score
             raise DataError(f"{path}:{n}", f"duplicate prediction for key {key[0]!r}, instruction {key[1]!r} "
                                            f"(also on line {first_line[key]})")
         first_line[key] = n
-        records[key] = {**rec, "rects": rects}
+        records[key] = rec
     return records
 
 
@@ -494,7 +622,7 @@ def evaluate_predictions(path: str, cfg: EvalConfig, out: Path, *, batches_for=N
                     missing += 1
                     pred = np.zeros((0, 7), np.float32)
                 else:
-                    pred = _rescale(rec["rects"], size / float(rec.get("image_size") or size))
+                    pred = rescale_rects(rec["rects"], float(rec.get("image_size") or size), size)
                 hits = recall_at_k(pred, gt, iou_threshold=cfg.iou_threshold,
                                    angle_threshold_deg=cfg.angle_threshold_deg)
                 text_ok = None
@@ -502,7 +630,7 @@ def evaluate_predictions(path: str, cfg: EvalConfig, out: Path, *, batches_for=N
                     text_ok = rec is not None and canonical_name(rec.get("text", "")) == canonical_name(
                         batch["target_name"][i])
                 scen = batch["scenario"][i]
-                tally.add(scen, hits, text_ok)
+                tally.add(scen, hits, text_ok, batch["target_name"][i])
                 if quota.get(scen, 0) > 0:
                     quota[scen] -= 1
                     name = f"{len(overlays):02d}_{slug(scen)}_{slug(str(batch['key'][i]))}.png"
@@ -519,7 +647,8 @@ def evaluate_predictions(path: str, cfg: EvalConfig, out: Path, *, batches_for=N
     scen, text = tally.summary()
     return {"label": label, "source": str(path), "model": "predictions", "depth": False, "image_size": size,
             "scenarios": scen, "text_accuracy": text, "samples": done, "missing": missing, "seconds": seconds,
-            "seconds_per_1000": 1000 * seconds / max(done, 1), "overlays": [str(p) for p in overlays]}
+            "seconds_per_1000": 1000 * seconds / max(done, 1), "overlays": [str(p) for p in overlays],
+            "per_target": tally.per_target()}
 
 
 def evaluate(cfg: EvalConfig, *, batches_for=None) -> EvalResult:
@@ -538,7 +667,7 @@ def evaluate(cfg: EvalConfig, *, batches_for=None) -> EvalResult:
                  rows[-1]["scenarios"]["all"]["r3"] or 0)
     for path in cfg.predictions:
         rows.append(evaluate_predictions(path, cfg, out, batches_for=batches_for))
-    metrics = {"settings": asdict(cfg), "metric": {
+    metrics = {"settings": asdict(cfg), "protocol": cfg.protocol, "metric": {
         "iou": "exact polygon IoU of the rotated rectangles (rgtools.grasps.rect_iou)",
         "iou_threshold": cfg.iou_threshold, "angle_threshold_deg": cfg.angle_threshold_deg,
         "angle": "pi-periodic difference of atan2(open - center)"}, "rows": rows}

@@ -14,6 +14,8 @@ from rgtools.evaluate import (
     match_matrix,
     read_predictions,
     recall_at_k,
+    rescale_rects,
+    table2_markdown,
     table3_markdown,
 )
 from rgtools.grasps import rect_from_center_angle
@@ -109,19 +111,104 @@ def test_evaluate_checkpoint_tables_and_predictions_round_trip(tiny_shards, tiny
     assert again.metrics["rows"][0]["scenarios"] == row["scenarios"]
 
 
-def test_bad_predictions_file(tmp_path):
-    (tmp_path / "bad.jsonl").write_text('{"key": "a", "rects": [[1, 2, 3]]}\n')
-    with pytest.raises(DataError):
+GOOD = [10.0, 12.0, 30.0, 12.0, 10.0, 0.9, 3]
+
+
+@pytest.mark.parametrize(("rects", "field", "problem"), [
+    ([[1, 2, 3, 4, 5]], "rects[0]", "expected 7 numbers"),                     # a 5-number row: not regrouped
+    ([GOOD, [1, 2, 3, 4, 5, 6, 7, 8]], "rects[1]", "got 8"),
+    ([GOOD[:4] + ["x", 0.5, 1]], "rects[0][4]", "expected a number, got 'x'"),
+    ([GOOD[:5] + [float("nan"), 1]], "rects[0][5]", "finite"),
+    ([GOOD[:2] + [True] + GOOD[3:]], "rects[0][2]", "expected a number"),
+    ([1, 2, 3, 4, 5, 6, 7], "rects[0]", "expected 7 numbers"),                  # flat, not a list of rows
+])
+def test_malformed_prediction_rows_name_file_line_and_field(tmp_path, rects, field, problem):
+    path = tmp_path / "bad.jsonl"
+    good = json.dumps({"key": "k0", "instruction_id": "i0", "rects": [GOOD]})
+    path.write_text(good + "\n\n" + json.dumps({"key": "k1", "instruction_id": "i1", "rects": rects},
+                                               allow_nan=True) + "\n")
+    with pytest.raises(DataError) as exc:
+        read_predictions(path)
+    msg = str(exc.value)
+    assert msg.startswith(f"{path}: line 3, field {field}:") and problem in msg and "\n" not in msg
+
+
+@pytest.mark.parametrize(("line", "problem"), [
+    ("not json", "line 1: not JSON"),
+    ('{"key": "a", "rects": []}', "line 1, field instruction_id: missing"),
+    ('{"key": "a", "instruction_id": "b", "rects": [], "image_size": -3}', "field image_size"),
+    ('{"key": "a", "instruction_id": "b", "rects": {"x": 1}}', "field rects: expected a list"),
+])
+def test_malformed_prediction_lines(tmp_path, line, problem):
+    (tmp_path / "bad.jsonl").write_text(line + "\n")
+    with pytest.raises(DataError, match=problem):
         read_predictions(tmp_path / "bad.jsonl")
 
 
-def test_table3_layout():
+def test_rescale_maps_pixel_centres_and_round_trips():
+    rects = np.array([[10.0, 20.5, 31.25, 20.5, 8.0, 0.7, 4.0], [0.0, 0.0, 223.0, 223.0, 1.0, 0.1, 2.0]])
+    up = rescale_rects(rects, 224, 448)
+    # pixel centre 0 of the 224 crop covers [-0.5, 0.5) → centre 0.5 of the 448 crop; 223 → 446.5
+    assert np.allclose(up[1, :4], [0.5, 0.5, 446.5, 446.5])
+    assert np.allclose(up[:, 4], 2 * rects[:, 4]) and np.allclose(up[:, 5:], rects[:, 5:])
+    assert np.allclose(rescale_rects(up, 448, 224), rects, atol=1e-5)
+    assert np.allclose(rescale_rects(rects, 224, 224), rects)
+
+
+def test_prediction_rescaled_from_another_crop_size_is_scored_like_the_original(tiny_shards, tmp_path):
+    """Ground truth written at 64 px and read at 32 px: a naive × 0.5 would shift each point by 0.25 px; the
+    scored rectangles must equal the 32 px ground truth exactly (checked on the decoded records)."""
+    from rgtools.data import ReasoningGraspDataset
+
+    at32 = {(s["key"], s["instruction_id"]): s["rects"].numpy() for s in
+            ReasoningGraspDataset(tiny_shards.path, split="test", image_size=32)}
+    _gt_predictions(tiny_shards, tmp_path / "p64.jsonl", size=64)
+    recs = read_predictions(tmp_path / "p64.jsonl")
+    key = next(iter(recs))
+    back = rescale_rects(recs[key]["rects"], 64, 32)
+    assert np.allclose(back[:, :5], at32[key][:3, :5], atol=0.02)
+
+
+def test_table3_layout_paper_order_and_reference():
     scen = {s: {"n": 2, "r1": 0.5, "r3": 1.0} for s in ("object/explicit", "object/implicit", "part/explicit",
                                                        "part/implicit")}
-    md = table3_markdown([{"label": "B (with depth)", "depth": True, "scenarios": scen},
-                          {"label": "A", "depth": False, "scenarios": scen}])
-    rows = [line for line in md.splitlines() if line.startswith("| A") or line.startswith("| B")]
-    assert rows[0].startswith("| A |") and rows[1].count("50.00%") == 4 and rows[1].count("100.00%") == 4
+    rows = [{"label": "R (with depth)", "model": "reasoning-grconvnet", "depth": True, "scenarios": scen},
+            {"label": "No language", "model": "grconvnet", "depth": False, "scenarios": scen},
+            {"label": "R", "model": "reasoning-grconvnet", "depth": False, "scenarios": scen},
+            {"label": "Box", "model": "vlm-bbox-grconvnet", "depth": False, "scenarios": scen},
+            {"label": "T", "model": "text-grconvnet", "depth": False, "scenarios": scen}]
+    md = table3_markdown(rows)
+    ours, paper = md.split("For reference")
+    labels = [line.split("|")[1].strip() for line in ours.splitlines() if line.startswith("| ") and "%" in line]
+    assert labels == ["Box", "T", "R", "R (with depth)", "No language"]
+    assert ours.count("50.00%") == 20 and ours.count("100.00%") == 20
+    assert "| Reasoning Grasping (with depth) | 60.75% | 76.63% |" in paper and paper.count("%") >= 48
+    assert "CLIP + GR-ConvNet | 50.40%" in paper
+    t2 = table2_markdown([{"label": "R", "text_accuracy": {s: 0.5 for s in scen}}])
+    assert "| Object Grasping | 50.00% | 50.00% |" in t2 and "| Part Grasping | 95.33% | 88.79% |" in t2
+
+
+def test_protocols_resolve_threshold_and_distance():
+    assert EvalConfig(data="x", predictions=[]).peak_settings(224) == (None, 20)
+    assert EvalConfig(data="x", protocol="grconvnet").peak_settings(128) == (0.2, 11)
+    assert EvalConfig(data="x", protocol="grconvnet", peak_threshold=0.5, min_distance=3).peak_settings(64) == (0.5, 3)
+    from rgtools.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="--protocol"):
+        EvalConfig(data="x", ckpts=["r"], protocol="nope").validate()
+
+
+def test_grconvnet_protocol_drops_low_quality_peaks(tiny_shards, tiny_ckpt, tmp_path):
+    top = evaluate(EvalConfig(data=str(tiny_shards.path), ckpts=[str(tiny_ckpt)], out=str(tmp_path / "a"),
+                              num_overlays=0))
+    ref = evaluate(EvalConfig(data=str(tiny_shards.path), ckpts=[str(tiny_ckpt)], out=str(tmp_path / "b"),
+                              num_overlays=0, protocol="grconvnet", peak_threshold=1e6))
+    assert top.metrics["rows"][0]["protocol"] == "topk" and ref.metrics["rows"][0]["peak_threshold"] == 1e6
+    kept = [len(r["rects"]) for r in read_predictions(ref.metrics["rows"][0]["predictions"]).values()]
+    assert max(kept) == 0 and ref.metrics["rows"][0]["scenarios"]["all"]["r3"] == 0.0
+    assert all(len(r["rects"]) == 3 for r in read_predictions(top.metrics["rows"][0]["predictions"]).values())
+    per = top.metrics["rows"][0]["per_target"]
+    assert per and sum(t["n"] for t in per) == top.metrics["rows"][0]["samples"]
 
 
 def test_predict_image_with_depth_and_camera(tiny_ckpt, tmp_path):
