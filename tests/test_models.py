@@ -246,3 +246,50 @@ def test_offline_reasoner_warm_up_learns_names_from_text_alone():
     names, _, ok = reasoner.generate({"instruction": [p[0] for p in pairs]})
     assert names == [p[1] for p in pairs] and all(ok)
     assert reasoner.warm_up([], 10) == [] and reasoner.warm_up(pairs, 0) == []
+
+
+def _ambiguous_batch(n: int = 8, size: int = 32) -> dict:
+    """The same instruction for every sample; which object is meant is visible only in the image (a red
+    square → the mug, a yellow one → the banana, at a random place)."""
+    rng = np.random.default_rng(0)
+    rgb = torch.full((n, 3, size, size), 0.5)
+    names = []
+    for i in range(n):
+        red = i % 2 == 0
+        x, y = (int(v) for v in rng.integers(0, size - 10, 2))
+        rgb[i, :, y:y + 10, x:x + 10] = torch.tensor((0.9, 0.1, 0.1) if red else (0.9, 0.9, 0.1))[:, None, None]
+        names.append("mug" if red else "banana")
+    return {"instruction": ["hand me the thing on the table"] * n, "target_name": names, "rgb": rgb}
+
+
+@pytest.mark.parametrize("image", [True, False])
+def test_offline_reasoner_resolves_the_visible_target_from_the_image(image):
+    torch.manual_seed(0)
+    reasoner = OfflineReasoner(hidden=32, max_answer_tokens=6, image=image)
+    batch = _ambiguous_batch()
+    opt = torch.optim.Adam([p for p in reasoner.parameters() if p.requires_grad], lr=1e-2)
+    for _ in range(120):
+        loss, _ = reasoner.teacher_forced(batch)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+    names, h, ok = reasoner.generate(batch)
+    right = sum(a == b for a, b in zip(names, batch["target_name"], strict=True))
+    if image:
+        assert right == len(names) and all(ok)
+        # h_avg carries the image: the same answer text gives different h_avg for different images
+        _, h_tf = reasoner.teacher_forced({**batch, "target_name": ["mug"] * len(names)})
+        assert (h_tf[0] - h_tf[2]).abs().max() > 1e-3
+        assert torch.allclose(h, reasoner.teacher_forced(batch)[1], atol=1e-5)
+        # constrained decoding sees the image too
+        cnames, _, _ = reasoner.generate(batch, candidates=["mug", "banana", "knife handle"])
+        assert cnames == batch["target_name"]
+    else:  # the text-only decoder gives one answer to one instruction: half right at best
+        assert right <= len(names) // 2
+
+
+def test_old_reasoning_checkpoints_load_as_text_only():
+    old = ModelConfig(name="reasoning-grconvnet").to_dict()
+    del old["reasoner_image"]
+    assert ModelConfig.from_dict(old).reasoner_image is False
+    assert ModelConfig.from_dict(ModelConfig(name="reasoning-grconvnet").to_dict()).reasoner_image is True

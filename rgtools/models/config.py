@@ -72,6 +72,9 @@ class ModelConfig:
     """GRU layers of the offline backend."""
     max_answer_tokens: int = 16
     """Longest generated answer (tokens) of a reasoning backend."""
+    reasoner_image: bool = True
+    """Offline backend: attend to the RGB crop as well as the instruction (False: the instruction only,
+    as checkpoints made before this option)."""
     llava_path: str | None = None
     """Local folder of a ``LlavaForConditionalGeneration`` checkpoint (backend ``llava``)."""
     lora_rank: int = 64
@@ -150,6 +153,8 @@ class ModelConfig:
         if data.get("name") == "vlm-bbox-grconvnet" and "part_box" not in data:
             data = {**data, "part_box": "part"}  # saved before the option: the box predictor learned part boxes
         known = {f.name for f in fields(cls)}
+        data = dict(data)
+        data.setdefault("reasoner_image", False)  # saved before the option existed: the text-only decoder
         return cls(**{k: v for k, v in data.items() if k in known})
 
 

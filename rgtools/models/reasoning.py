@@ -9,8 +9,12 @@ generating) falls back to the mean over all generated positions.
 
 * :class:`OfflineReasoner` trains on CPU with no download: the frozen bundled all-MiniLM-L6-v2 encodes the
   instruction (sentence embedding, cached), and a small GRU decoder generates the answer over MiniLM's
-  WordPiece vocabulary plus ``[SPT]`` (input and output embeddings tied). It reads the instruction only,
-  not the image.
+  WordPiece vocabulary plus ``[SPT]`` (input and output embeddings tied). With ``image=True`` (the default)
+  it also looks at the RGB crop, as LLaVA does: a small CNN turns the crop into a grid of cell features
+  (with their x, y), the instruction attends over the grid to condition the decoder on what is visible,
+  and every decoder step attends over it again (Luong attention); the attended output state, which mixes
+  the name token with the image cells it attended to, is what ``h_avg`` averages. So the generated name
+  can depend on which objects and parts are in view, and ``h_avg`` carries where and what the target is.
 * :class:`rgtools.models.llava.LlavaReasoner`: the paper's LLaVA + LoRA (local weights).
 """
 
@@ -61,8 +65,33 @@ def masked_mean(states: torch.Tensor, mask: torch.Tensor, fallback: torch.Tensor
     return (states * weights).sum(1) / weights.sum(1).clamp(min=1.0)
 
 
+class ImageCells(nn.Module):
+    """A small CNN: RGB crop (B, 3, S, S) in [0, 1] → cell features (B, N, H) with N = (S/8)², each cell's
+    feature concatenated with its centre (x, y) in [−1, 1] before the projection so attention can use
+    position as well as appearance."""
+
+    def __init__(self, hidden: int, width: int = 32):
+        super().__init__()
+        self.net = nn.Sequential(
+            nn.Conv2d(3, width, 3, stride=2, padding=1), nn.ReLU(),
+            nn.Conv2d(width, 2 * width, 3, stride=2, padding=1), nn.ReLU(),
+            nn.Conv2d(2 * width, 2 * width, 3, stride=2, padding=1), nn.ReLU())
+        self.proj = nn.Linear(2 * width + 2, hidden)
+
+    def forward(self, rgb: torch.Tensor) -> torch.Tensor:
+        x = rgb.float()
+        x = x - x.mean(dim=(1, 2, 3), keepdim=True)  # as GR-ConvNet's input: per-image mean removed
+        feats = self.net(x)  # (B, 2W, S/8, S/8)
+        b, _, h, w = feats.shape
+        ys = torch.linspace(-1, 1, h, device=feats.device)
+        xs = torch.linspace(-1, 1, w, device=feats.device)
+        grid = torch.stack(torch.meshgrid(xs, ys, indexing="xy"), dim=0)  # (2, h, w): x, y
+        feats = torch.cat([feats, grid.expand(b, -1, -1, -1)], dim=1)
+        return self.proj(feats.flatten(2).transpose(1, 2))  # (B, N, H)
+
+
 class OfflineReasoner(nn.Module):
-    """MiniLM instruction encoder (frozen) + GRU answer decoder (trainable).
+    """MiniLM instruction encoder (frozen) + GRU answer decoder (trainable), attending to the image.
 
     Parameters
     ----------
@@ -72,11 +101,13 @@ class OfflineReasoner(nn.Module):
         GRU layers.
     max_answer_tokens : int
         Longest generated answer.
+    image : bool
+        Attend to the RGB crop (``batch["rgb"]``) through :class:`ImageCells`; False: the instruction only.
     """
 
     frozen_prefixes = ("encoder.",)
 
-    def __init__(self, hidden: int = 256, layers: int = 1, max_answer_tokens: int = 16):
+    def __init__(self, hidden: int = 256, layers: int = 1, max_answer_tokens: int = 16, image: bool = True):
         super().__init__()
         self.encoder = MiniLMEncoder()
         tok = self.encoder.tokenizer
@@ -97,17 +128,48 @@ class OfflineReasoner(nn.Module):
         self.gru = nn.GRU(2 * hidden, hidden, num_layers=layers, batch_first=True)
         self.out_bias = nn.Parameter(torch.zeros(vocab))
         nn.init.normal_(self.embed.weight, std=hidden ** -0.5)
+        self.image = image
+        if image:
+            self.cells = ImageCells(hidden)
+            self.key = nn.Linear(hidden, hidden)
+            self.value = nn.Linear(hidden, hidden)
+            self.query0 = nn.Linear(MiniLMEncoder.dim, hidden)  # the instruction's query over the cells
+            self.query = nn.Linear(hidden, hidden)               # each decoder step's query
+            self.combine = nn.Linear(2 * hidden, hidden)
 
     # -- pieces -------------------------------------------------------------------------------
-    def _context(self, instructions: list[str]) -> tuple[torch.Tensor, torch.Tensor]:
+    def _memory(self, batch: dict) -> tuple[torch.Tensor, torch.Tensor] | None:
+        """Keys and values (B, N, H) of the image cells, or None (no image, or ``image=False``)."""
+        rgb = batch.get("rgb") if self.image else None
+        if rgb is None:
+            return None
+        cells = self.cells(rgb.to(self.embed.weight.device))
+        return self.key(cells), self.value(cells)
+
+    def _attend(self, query: torch.Tensor, memory: tuple[torch.Tensor, torch.Tensor]) -> torch.Tensor:
+        """Scaled dot-product attention of queries (B, T, H) over the cells → contexts (B, T, H)."""
+        keys, values = memory
+        weights = torch.softmax(query @ keys.transpose(1, 2) * self.hidden_dim ** -0.5, dim=-1)
+        return weights @ values
+
+    def _context(self, instructions: list[str], memory=None) -> tuple[torch.Tensor, torch.Tensor]:
         sent = self.encoder(instructions).to(self.embed.weight.device)
         h0 = torch.tanh(self.init(sent)).view(-1, self.layers, self.hidden_dim).transpose(0, 1).contiguous()
-        return h0, self.cond(sent)
+        cond = self.cond(sent)
+        if memory is not None:  # what in the image the instruction points at conditions every step
+            cond = cond + self._attend(self.query0(sent)[:, None], memory)[:, 0]
+        return h0, cond
 
-    def _run(self, ids: torch.Tensor, h0: torch.Tensor, cond: torch.Tensor, state=None):
+    def _run(self, ids: torch.Tensor, h0: torch.Tensor, cond: torch.Tensor, state=None, memory=None):
+        """(output states (B, T, H), logits (B, T, V), GRU state); the outputs mix in the attended cells
+        when ``memory`` is given (without an image the attention term is zero)."""
         x = self.embed(ids)
         x = torch.cat([x, cond[:, None, :].expand(-1, x.shape[1], -1)], dim=-1)
         states, last = self.gru(x, h0 if state is None else state)
+        if self.image:
+            ctx = self._attend(self.query(states), memory) if memory is not None else torch.zeros_like(states)
+            # residual, so the text-only path (ctx = 0 in the warm-up) keeps the GRU's states
+            states = states + torch.tanh(self.combine(torch.cat([states, ctx], dim=-1)))
         logits = states @ self.embed.weight.T + self.out_bias
         return states, logits, last
 
@@ -125,22 +187,23 @@ class OfflineReasoner(nn.Module):
     def teacher_forced(self, batch: dict) -> tuple[torch.Tensor, torch.Tensor]:
         """Text loss (autoregressive CE on the answer) and ``h_avg`` (B, H) from the ground-truth answer."""
         seq = self.encode_answers(list(batch["target_name"]))
-        h0, cond = self._context(list(batch["instruction"]))
+        memory = self._memory(batch)
+        h0, cond = self._context(list(batch["instruction"]), memory)
         inputs, labels = seq[:, :-1], seq[:, 1:].clone()
         labels[labels == self.pad_id] = -100
-        states, logits, _ = self._run(inputs, h0, cond)
+        states, logits, _ = self._run(inputs, h0, cond, memory=memory)
         loss = F.cross_entropy(logits.reshape(-1, logits.shape[-1]), labels.reshape(-1), ignore_index=-100)
         mask, _ = name_mask(inputs, self.spt_id)
         return loss, masked_mean(states, mask, inputs != self.pad_id)
 
     @torch.no_grad()
-    def _greedy(self, h0: torch.Tensor, cond: torch.Tensor) -> torch.Tensor:
+    def _greedy(self, h0: torch.Tensor, cond: torch.Tensor, memory=None) -> torch.Tensor:
         b = h0.shape[1]
         token = torch.full((b, 1), self.bos_id, dtype=torch.long, device=h0.device)
         out, state = [token], None
         done = torch.zeros(b, dtype=torch.bool, device=h0.device)
         for _ in range(self.max_answer_tokens):
-            _, logits, state = self._run(token, h0, cond, state)
+            _, logits, state = self._run(token, h0, cond, state, memory=memory)
             token = logits[:, -1].argmax(-1, keepdim=True)
             token[done] = self.pad_id
             out.append(token)
@@ -150,7 +213,8 @@ class OfflineReasoner(nn.Module):
         return torch.cat(out, dim=1)
 
     @torch.no_grad()
-    def _best_candidates(self, h0: torch.Tensor, cond: torch.Tensor, candidates: list[str]) -> torch.Tensor:
+    def _best_candidates(self, h0: torch.Tensor, cond: torch.Tensor, candidates: list[str], memory=None
+                         ) -> torch.Tensor:
         """The most likely answer among ``candidates`` for each sample (exact sequence log-probability)."""
         b, n = h0.shape[1], len(candidates)
         cands = self.encode_answers(candidates)  # (N, T)
@@ -158,7 +222,8 @@ class OfflineReasoner(nn.Module):
         scores = torch.empty(b, n, device=h0.device)
         for i in range(b):  # one sample against all candidates at a time
             h = h0[:, i:i + 1].expand(-1, n, -1).contiguous()
-            _, logits, _ = self._run(inputs, h, cond[i:i + 1].expand(n, -1))
+            mem = None if memory is None else tuple(m[i:i + 1].expand(n, -1, -1) for m in memory)
+            _, logits, _ = self._run(inputs, h, cond[i:i + 1].expand(n, -1), memory=mem)
             logp = logits.log_softmax(-1).gather(-1, labels.unsqueeze(-1)).squeeze(-1)
             scores[i] = (logp * (labels != self.pad_id)).sum(1)
         return cands[scores.argmax(1)]
@@ -167,9 +232,11 @@ class OfflineReasoner(nn.Module):
         """Greedy answers, or with ``candidates`` (e.g. the catalog's target names) the most likely of those
         answers; returns the decoded target names, ``h_avg`` (B, H) and whether each answer had an
         ``[SPT] … [SPT]`` pair."""
-        h0, cond = self._context(list(batch["instruction"]))
-        seq = self._greedy(h0, cond) if not candidates else self._best_candidates(h0, cond, list(candidates))
-        states, _, _ = self._run(seq, h0, cond)
+        memory = self._memory(batch)
+        h0, cond = self._context(list(batch["instruction"]), memory)
+        seq = self._greedy(h0, cond, memory) if not candidates else self._best_candidates(
+            h0, cond, list(candidates), memory)
+        states, _, _ = self._run(seq, h0, cond, memory=memory)
         mask, ok = name_mask(seq, self.spt_id)
         valid = (seq != self.pad_id) & (seq != self.bos_id)
         names = [self.tokenizer.decode(seq[i][mask[i]].tolist()).strip() for i in range(len(seq))]
@@ -178,6 +245,7 @@ class OfflineReasoner(nn.Module):
     def warm_up(self, pairs: list[tuple[str, str]], steps: int, *, lr: float = 2e-3, batch_size: int = 32,
                 seed: int = 0) -> list[float]:
         """Text-only pre-training on (instruction, target name) pairs; returns the per-step text losses.
+        (No images: the attention term is zero, so this trains the decoder's reading of instructions.)
 
         The paper's reasoning module is a pre-trained LLaVA that already reads instructions; this backend's
         decoder starts from random weights and otherwise learns to name targets only during the first

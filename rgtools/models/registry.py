@@ -139,7 +139,8 @@ class ReasoningGRConvNet(GraspModel):
             else:
                 from rgtools.models.reasoning import OfflineReasoner
 
-                backend = OfflineReasoner(cfg.decoder_hidden, cfg.decoder_layers, cfg.max_answer_tokens)
+                backend = OfflineReasoner(cfg.decoder_hidden, cfg.decoder_layers, cfg.max_answer_tokens,
+                                          image=cfg.reasoner_image)
         self.reasoner = backend
         self.frozen_prefixes = tuple("reasoner." + p for p in backend.frozen_prefixes)
         self.project = TargetProjection(backend.hidden_dim, cfg.feature_dim)
