@@ -50,6 +50,40 @@ from rgtools.models.config import ModelConfig, TrainConfig  # noqa: E402,F401  (
 
 log = logging.getLogger(__name__)
 
+#: ``rgtools train --preset NAME``: values that replace the defaults (options given explicitly win).
+#: ``paper``: the reasoning-grasping paper's appendix — LLaVA(-7B) + LoRA r 64, batch 8, lr 5e-4 with cosine
+#: annealing, λt = 1 then 0 from the third epoch and λg = 1 (built into ``reasoning-grconvnet``), 224 px
+#: crops, GR-ConvNet C = 32, and 50k LLaVA-Instruct conversations mixed with the grasping data (one
+#: conversation batch every 2 grasp batches: 50k : 100k as in the paper). Needs ``--llava-path`` and
+#: ``--instruct-json``; meant for a GPU (see docs/models.md for the estimated memory and time).
+PRESETS: dict[str, dict[str, dict]] = {
+    "paper": {
+        "model": {"name": "reasoning-grconvnet", "backend": "llava", "lora_rank": 64, "lora_alpha": 128,
+                  "lora_dropout": 0.05, "image_size": 224, "channels": 32, "quality_weight": 1.0},
+        "train": {"batch_size": 8, "lr": 5e-4, "epochs": 5, "instruct_every": 2, "instruct_limit": 50_000,
+                  "instructions_per_target": 0, "grad_clip": 0.0},
+    },
+}
+
+
+def apply_preset(cfg: TrainConfig, name: str, explicit: set[str] | frozenset[str] = frozenset()) -> TrainConfig:
+    """``cfg`` with preset ``name``'s values, except for the fields in ``explicit`` (``"lr"``,
+    ``"model.lora_rank"``, …: options the user gave); the paper preset also checks its inputs."""
+    if name not in PRESETS:
+        raise ConfigError(f"--preset: expected one of {', '.join(PRESETS)}, got {name!r}")
+    preset = PRESETS[name]
+    model = ModelConfig.from_dict({**cfg.model.to_dict(), **{k: v for k, v in preset["model"].items()
+                                                            if f"model.{k}" not in explicit}})
+    model.reasoner_image = cfg.model.reasoner_image
+    values = {k: v for k, v in preset["train"].items() if k not in explicit}
+    out = TrainConfig.from_dict({**cfg.to_dict(), **values, "model": model.to_dict()})
+    if name == "paper":
+        if model.backend == "llava" and not model.llava_path:
+            raise ConfigError("--preset paper trains LLaVA + LoRA: give --llava-path DIR (a local LLaVA-7B folder)")
+        if not out.instruct_json:
+            raise ConfigError("--preset paper mixes 50k LLaVA-Instruct conversations: give --instruct-json FILE")
+    return out
+
 CHECKPOINT = "model.safetensors"
 CONFIG = "config.json"
 STATE = "training_state.pt"
@@ -353,6 +387,8 @@ def _train(cfg: TrainConfig, *, dataset=None, collate=None) -> TrainResult:
         from rgtools.models.llava import InstructMixer
 
         instruct = InstructMixer(cfg.instruct_json, seed=cfg.seed + rank, turns=cfg.instruct_turns)
+        if cfg.instruct_limit and len(instruct.items) > cfg.instruct_limit:  # the same subset on every rank
+            instruct.items = random.Random(cfg.seed).sample(instruct.items, cfg.instruct_limit)
     ddp_model = model
     if distributed:
         from torch.nn.parallel import DistributedDataParallel

@@ -35,6 +35,7 @@ def register(app: typer.Typer) -> None:
             "rgtools train --data shards/synth --model vlm-bbox-grconvnet --box-source vlm "
             "--box-base-url http://127.0.0.1:8000/v1 --box-model llava-hf/llava-v1.6-34b-hf",
             "rgtools train --data shards/synth --model grconvnet --depth --dropout 0.1 --depth-fill inpaint",
+            "rgtools train --data shards/rg --preset paper --llava-path llava-7b/ --instruct-json llava_instruct_150k.json",
             "torchrun --standalone --nproc_per_node 2 --no-python rgtools train --data shards/synth --model grconvnet",
         ),
     )(train_command)
@@ -83,10 +84,25 @@ def register(app: typer.Typer) -> None:
     helps={"model.name": f"Model: {MODEL_NAMES}.", "out": "Run folder (default runs/<model>)."})
 def train_command(
     cfg: TrainConfig,
+    ctx: typer.Context,
+    preset: Annotated[str | None, typer.Option(
+        "--preset", help="paper: the paper's hyperparameters (LLaVA + LoRA r 64, batch 8, lr 5e-4 cosine, "
+        "λt 1 → 0 from epoch 3, 50k LLaVA-Instruct mixing); options given explicitly win.")] = None,
+    print_config: Annotated[bool, typer.Option(
+        "--print-config", help="Print the resolved configuration as JSON and exit without training.")] = False,
     as_json: Annotated[bool, typer.Option("--json", help="Print the result as JSON.")] = False,
 ) -> None:
-    from rgtools.train import train
+    from rgtools.train import apply_preset, train
 
+    if preset:
+        # options given on the command line win; parameters are named by their field path joined with "_"
+        # (typer brings its own copy of click's ParameterSource enum, so compare by name)
+        given = {"model." + p[len("model_"):] if p.startswith("model_") else p for p in ctx.params
+                 if getattr(ctx.get_parameter_source(p), "name", "") in ("COMMANDLINE", "ENVIRONMENT")}
+        cfg = apply_preset(cfg, preset, given)
+    if print_config:
+        typer.echo(json.dumps(cfg.validate().to_dict(), indent=2))
+        return
     model = cfg.model.name
     result = train(cfg)
     summary = {"run": str(result.run_dir), "checkpoint": str(result.checkpoint), "loss_png": str(result.loss_png),

@@ -211,6 +211,8 @@ class TrainConfig:
     """Turns of each LLaVA-Instruct conversation: ``first`` (one human/gpt pair) or ``all``."""
     instruct_max_tokens: int = 256
     """Cut each LLaVA-Instruct answer at this many tokens (0: no cut)."""
+    instruct_limit: int = 0
+    """Use a random subset of at most this many conversations of ``instruct_json`` (0: all; the paper: 50k)."""
     log_every: int = 10
     """Log the running loss every this many steps."""
 
