@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed
 SUDO   := $(shell [ "$$(id -u)" = "0" ] || echo sudo)
 DEB_PACKAGES := libusb-1.0-0 libgomp1 chromium
 
-.PHONY: setup demo test lint bench clean gnapi
+.PHONY: setup demo demo-full test lint bench clean gnapi
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -42,6 +42,10 @@ gnapi: $(GNAPI)/.installed
 
 demo: setup
 	$(BIN)/rgtools demo
+
+# every row of the paper's Table III (3 models × RGB / RGB-D) and the no-language ablation
+demo-full: setup
+	$(BIN)/rgtools demo --full
 
 test: setup
 	$(BIN)/ruff check .

@@ -37,8 +37,15 @@ from rgtools.workspace import Workspace
 
 log = logging.getLogger(__name__)
 
-#: Models the demo trains by default: the no-language ablation, the text baseline, the reasoning model.
+#: Models the demo trains by default: the no-language ablation, the text baseline, the reasoning model
+#: (what fits in about 20 minutes on 2 CPU cores).
 DEFAULT_MODELS = ("grconvnet", "text-grconvnet", "reasoning-grconvnet")
+#: ``--full``: the paper's Table III — its three models × (RGB, RGB-D) — and the no-language ablation.
+FULL_RUNS: tuple[tuple[str, bool], ...] = (
+    ("vlm-bbox-grconvnet", False), ("text-grconvnet", False), ("reasoning-grconvnet", False),
+    ("vlm-bbox-grconvnet", True), ("text-grconvnet", True), ("reasoning-grconvnet", True),
+    ("grconvnet", False),
+)
 
 
 def _demo_object_ids() -> tuple[int, ...]:
@@ -97,6 +104,9 @@ class DemoConfig:
     target on the default export)."""
     depth: bool = False
     """Feed depth to the grasp module as well as RGB."""
+    full: bool = False
+    """Train every row of the paper's Table III (:data:`FULL_RUNS`: three models × RGB / RGB-D, plus the
+    no-language ablation) instead of ``models``; about 2.5 × the default's training time."""
     workers: int = 0
     """Processes for the parallel stages (0 = every CPU core)."""
 
@@ -113,6 +123,11 @@ class DemoConfig:
     @property
     def num_workers(self) -> int:
         return self.workers or os.cpu_count() or 1
+
+    @property
+    def runs(self) -> list[tuple[str, bool]]:
+        """(model name, with depth) of every model to train, in Table III order for ``full``."""
+        return list(FULL_RUNS) if self.full else [(m, self.depth) for m in self.models]
 
 
 @dataclass
@@ -207,16 +222,17 @@ def run_demo(cfg: DemoConfig) -> DemoResult:
 
     # 4. models
     runs = []
-    for name in cfg.models:
-        with timer.stage(f"train {name}"):
+    for name, depth in cfg.runs:
+        run_name = name + ("-depth" if depth and cfg.full else "")
+        with timer.stage(f"train {run_name}"):
             model = ModelConfig(name=name, image_size=cfg.image_size, channels=cfg.channels,
-                                use_depth=cfg.depth, quality_weight=cfg.quality_weight)
+                                use_depth=depth, quality_weight=cfg.quality_weight)
             result = train.train(train.TrainConfig(
-                data=str(shards), model=model, out=str(out / "runs" / name), epochs=cfg.epochs,
+                data=str(shards), model=model, out=str(out / "runs" / run_name), epochs=cfg.epochs,
                 batch_size=cfg.batch_size, lr=cfg.lr, seed=cfg.seed, max_steps_per_epoch=cfg.max_steps_per_epoch,
                 grad_clip=cfg.grad_clip, instructions_per_target=cfg.instructions_per_target,
                 text_warmup_steps=cfg.text_warmup_steps if name == "reasoning-grconvnet" else 0,
-                resume=(out / "runs" / name / "config.json").is_file()))
+                resume=(out / "runs" / run_name / "config.json").is_file()))
             runs.append(result)
     with timer.stage("eval"):
         evaluation = evaluate_mod.evaluate(evaluate_mod.EvalConfig(
@@ -271,6 +287,27 @@ def draw_frame(root: Path, ws: Workspace, scene_id: int, camera: str, ann_id: in
     return path
 
 
+def table3_tables(metric_rows: list[dict]) -> list[tuple[str, list[dict]]]:
+    """Our R@1 / R@3 rows in the paper's order, and the paper's Table III, as report tables."""
+    from rgtools.evaluate import PAPER_TABLE3, SCENARIOS, table3_order
+
+    def cells(values) -> dict:
+        out = {}
+        for i, s in enumerate(SCENARIOS):
+            for j, k in enumerate(("R@1", "R@3")):
+                v = values[2 * i + j]
+                out[f"{s} {k}"] = "–" if v is None else f"{v:.1f}%"
+        return out
+
+    ours = []
+    for r in table3_order(metric_rows):
+        vals = [None if r["scenarios"][s][k] is None else 100 * r["scenarios"][s][k] for s in SCENARIOS
+                for k in ("r1", "r3")]
+        ours.append({"model": r["label"], **cells(vals)})
+    paper = [{"model": name, **cells(values)} for name, values in PAPER_TABLE3.values()]
+    return [("R@1 / R@3, this run", ours), ("R@1 / R@3, the paper's Table III (for reference)", paper)]
+
+
 def write_demo_report(path: Path, root: Path, ws: Workspace, dataset_stats, merged: Path, runs: list,
                       evaluation, stage_seconds: dict[str, float]) -> Path:
     """The demo's HTML report: statistics, sample frames, instructions, R@k, text accuracy, overlays."""
@@ -318,18 +355,13 @@ def write_demo_report(path: Path, root: Path, ws: Workspace, dataset_stats, merg
                             tables=[("records per scenario and split", rows), ("examples", examples)]))
 
     metric_rows = evaluation.metrics.get("rows", [])
-    r_rows = []
-    for r in metric_rows:
-        row = {"model": r["label"]}
-        for s in SCENARIOS:
-            sc = r["scenarios"][s]
-            row[f"{s} R@1"] = "–" if sc["r1"] is None else f"{100 * sc['r1']:.1f}%"
-            row[f"{s} R@3"] = "–" if sc["r3"] is None else f"{100 * sc['r3']:.1f}%"
-        r_rows.append(row)
     sections.append(Section("Grasp prediction accuracy (paper Table III layout)",
                             text="Rectangle metric: IoU &gt; 25 % and angle difference &lt; 30° with any "
-                                 "ground-truth rectangle of the target; held-out instructions.",
-                            tables=[("R@1 / R@3", r_rows)]))
+                                 "ground-truth rectangle of the target; held-out instructions; "
+                                 f"peak selection: {evaluation.metrics.get('protocol', 'topk')}. The paper's "
+                                 "numbers (GraspNet-1Billion, LLaVA-7B, GPU training) are beside ours for "
+                                 "reference, not for comparison with minutes of CPU training.",
+                            tables=table3_tables(metric_rows)))
     t_rows = []
     for r in metric_rows:
         t = r.get("text_accuracy")
@@ -337,6 +369,10 @@ def write_demo_report(path: Path, root: Path, ws: Workspace, dataset_stats, merg
             t_rows.append({"model": r["label"], **{k: "–" if v is None else f"{100 * v:.1f}%"
                                                    for k, v in t.items() if "/" in k}})
     if t_rows:
+        from rgtools.evaluate import PAPER_TABLE2, SCENARIOS
+
+        t_rows.append({"model": "the paper (LLaVA-7B + LoRA)", **{s: f"{v:.1f}%" for s, v in
+                                                                   zip(SCENARIOS, PAPER_TABLE2, strict=True)}})
         sections.append(Section("Text generation accuracy (paper Table II)", tables=[("", t_rows)]))
     loss_figs = [Figure(r.loss_png, f"{Path(r.run_dir).name}: training loss") for r in runs if r.loss_png]
     sections.append(Section("Training", tables=[("", [

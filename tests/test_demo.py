@@ -55,6 +55,7 @@ def test_demo_on_a_graspnet_layout_root(annotated_root, tmp_path):
                     "Prediction overlays", "Stage times"):
         assert heading in html
     assert "<img" in html
+    assert "the paper&#x27;s Table III" in html and "Reasoning Grasping (with depth)" in html  # reference rows
     images = list((result.report.parent / "index_files").iterdir())
     assert any(p.name.endswith(".png") for p in images)
 
@@ -64,3 +65,26 @@ def test_demo_rejects_a_missing_root(tmp_path, capsys):
         main(["demo", "--root", str(tmp_path / "nope"), "--out", str(tmp_path / "o")])
     assert exc.value.code == 1
     assert "expected a GraspNet-1Billion-layout folder" in capsys.readouterr().err
+
+
+def test_full_demo_runs_every_table3_row():
+    from rgtools.demo import FULL_RUNS
+
+    full = DemoConfig(full=True, models=("grconvnet",))
+    assert full.runs == list(FULL_RUNS)
+    assert {(m, d) for m, d in full.runs} >= {(m, d) for m in ("vlm-bbox-grconvnet", "text-grconvnet",
+                                                            "reasoning-grconvnet") for d in (False, True)}
+    assert DemoConfig(models=("grconvnet",), depth=True).runs == [("grconvnet", True)]
+
+
+def test_report_table3_has_our_rows_in_paper_order_and_the_papers():
+    from rgtools.demo import table3_tables
+
+    scen = {s: {"n": 1, "r1": 0.25, "r3": 0.5} for s in ("object/explicit", "object/implicit", "part/explicit",
+                                                        "part/implicit")}
+    rows = [{"label": "no language", "model": "grconvnet", "depth": False, "scenarios": scen},
+            {"label": "reasoning", "model": "reasoning-grconvnet", "depth": False, "scenarios": scen}]
+    (_, ours), (_, paper) = table3_tables(rows)
+    assert [r["model"] for r in ours] == ["reasoning", "no language"]
+    assert ours[0]["part/implicit R@3"] == "50.0%"
+    assert len(paper) == 6 and paper[2]["model"] == "Reasoning Grasping" and paper[2]["object/explicit R@1"] == "64.5%"
