@@ -289,7 +289,7 @@ def draw_frame(root: Path, ws: Workspace, scene_id: int, camera: str, ann_id: in
 
 def table3_tables(metric_rows: list[dict]) -> list[tuple[str, list[dict]]]:
     """Our R@1 / R@3 rows in the paper's order, and the paper's Table III, as report tables."""
-    from rgtools.evaluate import PAPER_TABLE3, SCENARIOS, table3_order
+    from rgtools.evaluate import PAPER_TABLE3, table3_order
 
     def cells(values) -> dict:
         out = {}
@@ -369,7 +369,7 @@ def write_demo_report(path: Path, root: Path, ws: Workspace, dataset_stats, merg
             t_rows.append({"model": r["label"], **{k: "–" if v is None else f"{100 * v:.1f}%"
                                                    for k, v in t.items() if "/" in k}})
     if t_rows:
-        from rgtools.evaluate import PAPER_TABLE2, SCENARIOS
+        from rgtools.evaluate import PAPER_TABLE2
 
         t_rows.append({"model": "the paper (LLaVA-7B + LoRA)", **{s: f"{v:.1f}%" for s, v in
                                                                    zip(SCENARIOS, PAPER_TABLE2, strict=True)}})

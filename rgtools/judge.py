@@ -114,24 +114,42 @@ class JudgeError(RgtoolsError):
 class JudgeConfig:
     """Options of ``rgtools judge``."""
 
-    items: str = field(default="", metadata={"help": "LLaVA-Instruct JSON of (image, conversation) entries."})
-    model_a: str = field(default="", metadata={"help": "First model under test: llava:DIR, run:RUN or openai:MODEL."})
-    model_b: str = field(default="", metadata={"help": "Second model under test (same forms)."})
-    judge_base_url: str = field(default="", metadata={"help": "OpenAI-compatible endpoint of the text-only judge."})
-    judge_model: str = field(default="gpt-4", metadata={"help": "The judge's model name."})
-    answer_base_url: str = field(default="", metadata={"help": "Endpoint of openai:MODEL models under test."})
-    out: str = field(default="runs/judge", metadata={"help": "Output folder."})
-    cache: str = field(default="", metadata={"help": "Response cache (default <out>/cache.jsonl)."})
-    image_root: str = field(default="", metadata={"help": "Folder of the images (default: beside --items)."})
-    max_items: int = field(default=0, metadata={"help": "Judge at most this many items (0: all)."})
-    first_turn_only: bool = field(default=False, metadata={"help": "Only the first question of each entry."})
-    max_new_tokens: int = field(default=256, metadata={"help": "Longest answer of a local LLaVA."})
-    swap: bool = field(default=False, metadata={"help": "Also judge with the answers swapped; average both."})
-    max_attempts: int = field(default=4, metadata={"help": "Requests per answer or judgement before giving up."})
-    backoff: float = field(default=2.0, metadata={"help": "First retry delay in seconds (doubles each retry)."})
-    timeout_s: float = field(default=120.0, metadata={"help": "Per-request timeout in seconds."})
-    api_key: str | None = field(default=None, metadata={"help": "API key (default $OPENAI_API_KEY)."})
-    device: str = field(default="auto", metadata={"help": "Device of local LLaVA models: auto, cpu or cuda."})
+    items: str = ""
+    """LLaVA-Instruct JSON of (image, conversation) entries."""
+    model_a: str = ""
+    """First model under test: llava:DIR, run:RUN or openai:MODEL."""
+    model_b: str = ""
+    """Second model under test (same forms)."""
+    judge_base_url: str = ""
+    """OpenAI-compatible endpoint of the text-only judge."""
+    judge_model: str = "gpt-4"
+    """The judge's model name."""
+    answer_base_url: str = ""
+    """Endpoint of openai:MODEL models under test."""
+    out: str = "runs/judge"
+    """Output folder."""
+    cache: str = ""
+    """Response cache (default: cache.jsonl in --out)."""
+    image_root: str = ""
+    """Folder of the images (default: beside --items)."""
+    max_items: int = 0
+    """Judge at most this many items (0: all)."""
+    first_turn_only: bool = False
+    """Only the first question of each entry."""
+    max_new_tokens: int = 256
+    """Longest answer of a local LLaVA."""
+    swap: bool = False
+    """Also judge with the answers swapped; average both."""
+    max_attempts: int = 4
+    """Requests per answer or judgement before giving up."""
+    backoff: float = 2.0
+    """First retry delay in seconds (doubles each retry)."""
+    timeout_s: float = 120.0
+    """Per-request timeout in seconds."""
+    api_key: str | None = None
+    """API key (default $OPENAI_API_KEY)."""
+    device: str = "auto"
+    """Device of local LLaVA models: auto, cpu or cuda."""
 
     def validate(self) -> JudgeConfig:
         if not self.items or not Path(self.items).is_file():

@@ -10,6 +10,7 @@ import typer
 
 from rgtools.cli.options import config_command, examples
 from rgtools.evaluate import EvalConfig
+from rgtools.judge import JudgeConfig
 from rgtools.models.config import TrainConfig
 from rgtools.predict import PredictConfig
 
@@ -158,34 +159,11 @@ def predict_command(
     typer.echo(f"json: {result.json_path}\noverlay: {result.overlay_path}")
 
 
-def judge_command(
-    items: Annotated[str, typer.Option("--items", help="LLaVA-Instruct JSON of (image, conversation) entries.")],
-    model_a: Annotated[str, typer.Option("--model-a", help="llava:DIR, run:RUN or openai:MODEL.")],
-    model_b: Annotated[str, typer.Option("--model-b", help="llava:DIR, run:RUN or openai:MODEL.")],
-    judge_base_url: Annotated[str, typer.Option("--judge-base-url", help="The judge's OpenAI-compatible URL.")],
-    judge_model: Annotated[str, typer.Option("--judge-model", help="The judge's model name.")] = "gpt-4",
-    answer_base_url: Annotated[str, typer.Option(
-        "--answer-base-url", help="Endpoint of openai:MODEL models under test.")] = "",
-    out: Annotated[str, typer.Option("--out", help="Output folder.")] = "runs/judge",
-    cache: Annotated[str, typer.Option("--cache", help="Response cache (default <out>/cache.jsonl).")] = "",
-    image_root: Annotated[str, typer.Option("--image-root", help="Folder of the images (default: beside --items).")]
-    = "",
-    max_items: Annotated[int, typer.Option("--max-items", help="At most this many items (0: all).")] = 0,
-    first_turn_only: Annotated[bool, typer.Option("--first-turn-only", help="Only each entry's first question.")]
-    = False,
-    max_new_tokens: Annotated[int, typer.Option("--max-new-tokens", help="Longest local LLaVA answer.")] = 256,
-    swap: Annotated[bool, typer.Option("--swap", help="Also judge with the answers swapped; average.")] = False,
-    max_attempts: Annotated[int, typer.Option("--max-attempts", help="Requests before giving up on an item.")] = 4,
-    backoff: Annotated[float, typer.Option("--backoff", help="First retry delay in s (doubles each retry).")] = 2.0,
-    timeout_s: Annotated[float, typer.Option("--timeout", help="Per-request timeout in seconds.")] = 120.0,
-    device: Annotated[str, typer.Option("--device", help="Local LLaVA device: auto, cpu or cuda.")] = "auto",
-) -> None:
-    from rgtools.judge import JudgeConfig, run_judge
+@config_command(JudgeConfig, required=("items", "model_a", "model_b", "judge_base_url"),
+                flags={"timeout_s": "--timeout"})
+def judge_command(cfg: JudgeConfig) -> None:
+    from rgtools.judge import run_judge
 
-    result = run_judge(JudgeConfig(items=items, model_a=model_a, model_b=model_b, judge_base_url=judge_base_url,
-                                   judge_model=judge_model, answer_base_url=answer_base_url, out=out, cache=cache,
-                                   image_root=image_root, max_items=max_items, first_turn_only=first_turn_only,
-                                   max_new_tokens=max_new_tokens, swap=swap, max_attempts=max_attempts,
-                                   backoff=backoff, timeout_s=timeout_s, device=device))
+    result = run_judge(cfg)
     typer.echo(result.report_md.read_text(encoding="utf-8"))
     typer.echo(f"items: {result.items_jsonl}")
