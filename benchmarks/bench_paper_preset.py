@@ -93,8 +93,9 @@ def main() -> None:
                "instruction": ["I want to drink some coffee"] * batch, "target_name": ["mug handle"] * batch}
     llm = model.reasoner.model.base_model.model.model.language_model
     vision = model.reasoner.model.base_model.model.model.vision_tower
-    n_llm_linear = sum(m.base_layer.weight.numel() if hasattr(m, "base_layer") else m.weight.numel()
-                       for m in llm.modules() if isinstance(getattr(m, "base_layer", m), torch.nn.Linear))
+    # frozen linear weights of the LLM (a LoRA wrapper's base layer once) and the LoRA matrices
+    n_llm_linear = sum(m.weight.numel() for name, m in llm.named_modules()
+                       if isinstance(m, torch.nn.Linear) and "lora_" not in name)
     n_lora = sum(p.numel() for n, p in model.named_parameters() if "lora_" in n)
     n_vision = sum(p.numel() for p in vision.parameters())
     tokens = len(model.reasoner.prompt_ids(batch_d["instruction"][0])) + len(
@@ -133,21 +134,27 @@ def main() -> None:
     loss.backward()
     step_s = time.perf_counter() - t0
 
-    c_llm = flops_llm / (n_llm_linear * tokens * batch)
+    # FLOP model: frozen linears 2 (forward) + 2 (input gradient) per parameter and token; LoRA matrices
+    # 2 + 2 + 2 (their own weight gradient). Checked against the measured count of the tiny LLM.
+    n_lora_llm = sum(p.numel() for n, p in llm.named_parameters() if "lora_" in n)
+    predicted = (4 * n_llm_linear + 6 * n_lora_llm) * tokens * batch
     print(f"tiny LLaVA (LLM {layers} × {hidden}, FFN {ffn}; CLIP 224/14), batch {batch}, {tokens} tokens/sample:")
     print(f"  parameters: LLM linear {n_llm_linear / 1e6:.2f} M, vision {n_vision / 1e6:.2f} M, LoRA r{args.rank} "
           f"{n_lora / 1e6:.2f} M")
-    print(f"  one training step: {total_flops / 1e9:.2f} GFLOP ({flops_llm / 1e9:.2f} in the LLM: "
-          f"{c_llm:.2f} FLOP per LLM parameter and token), CPU {step_s:.2f} s")
+    print(f"  one training step: {total_flops / 1e9:.2f} GFLOP, CPU {step_s:.2f} s; the LLM alone "
+          f"{flops_llm / 1e9:.2f} GFLOP measured vs {predicted / 1e9:.2f} from the FLOP model "
+          f"(4 per frozen parameter-token + 6 per LoRA parameter-token)")
     print(f"  activations saved for backward: {act_all / 2**20:.1f} MiB (LLM alone {act_llm / 2**20:.1f} MiB, fp32)")
 
-    n7 = LLAMA7B["params"] - LLAMA7B["vocab"] * LLAMA7B["hidden"]  # linear weights (embedding is a lookup)
-    flops7 = c_llm * n7 * tokens * batch + 2 * VISION_PARAMS * 257 * batch  # vision: forward only (frozen)
+    lora7 = lora_params_7b(args.rank)
+    n7 = LLAMA7B["params"] - 2 * LLAMA7B["vocab"] * LLAMA7B["hidden"]  # decoder linears (no embedding, lm_head)
+    lm_head = LLAMA7B["vocab"] * LLAMA7B["hidden"]
+    flops7 = (4 * (n7 + lm_head) + 6 * lora7) * tokens * batch * (flops_llm / predicted)
+    flops7 += 2 * VISION_PARAMS * 257 * batch  # vision tower: forward only (frozen, no input gradient needed)
     flops_grasp = total_flops - flops_llm - 2 * n_vision * 257 * batch  # GR-ConvNet C = 32 etc., unchanged
     flops7 += max(flops_grasp, 0)
     scale = (LLAMA7B["layers"] * LLAMA7B["hidden"]) / (layers * hidden)
     act7 = act_llm * scale * 0.5 + (act_all - act_llm)  # bf16 LLM activations; the rest as measured
-    lora7 = lora_params_7b(args.rank)
     weights7 = 2 * (LLAMA7B["params"] + VISION_PARAMS)
     mem7 = 1.1 * (weights7 + 16 * lora7 + act7)
     steps = args.grasp_samples / batch
