@@ -105,8 +105,8 @@ class DemoConfig:
     depth: bool = False
     """Feed depth to the grasp module as well as RGB."""
     full: bool = False
-    """Train every row of the paper's Table III (:data:`FULL_RUNS`: three models × RGB / RGB-D, plus the
-    no-language ablation) instead of ``models``; about 2.5 × the default's training time."""
+    """Train every row of the paper's Table III (three models × RGB / RGB-D, plus the no-language ablation)
+    instead of --model; about 2.5 × the default's training time."""
     workers: int = 0
     """Processes for the parallel stages (0 = every CPU core)."""
 

@@ -51,6 +51,7 @@ import re
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from typing import Literal
 
 import numpy as np
 
@@ -116,7 +117,7 @@ class EvalConfig:
     """Stop after this many samples per model (0: the whole split)."""
     num_overlays: int = 8
     """Overlay PNGs per model (spread over the scenarios)."""
-    protocol: str = "topk"
+    protocol: Literal["topk", "grconvnet"] = "topk"
     """Peak selection: ``topk`` (the k best peaks whatever their quality; R@k then measures the ranking
     alone) or ``grconvnet`` (GR-ConvNet's ``detect_grasps``: peaks above quality 0.2)."""
     min_distance: int = 0
