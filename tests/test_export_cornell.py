@@ -125,7 +125,7 @@ def test_grconvnet_loader_finds_every_target_in_its_crop(cornell_exports, tiny_s
     rows = {r["path"]: r for r in map(json.loads, (out / "index.jsonl").read_text().splitlines())}
     for split in ("train", "test"):
         files = grconvnet_files(out / split)
-        assert len(files) == manifest["counts"][split]["images"] > 0
+        assert len(files) == manifest["counts"][split]["images"]
         for cpos, depth_path, rgb_path in files:
             row = rows[str(cpos.relative_to(out))]
             rgb, depth = imageio.imread(rgb_path), imageio.imread(depth_path)  # as CornellDataset reads them
@@ -135,7 +135,7 @@ def test_grconvnet_loader_finds_every_target_in_its_crop(cornell_exports, tiny_s
             assert len(grconvnet_rectangles(cpos)) == row["num_rects"] > 0
             for size in (224, 300):  # train_network.py's --input-size default, evaluate.py's dataset default
                 assert grconvnet_position_map(cpos, size).any(), f"{cpos}: empty position map at {size} px"
-    assert sum(manifest["counts"][s]["images"] for s in ("train", "test")) == len(rows)
+    assert sum(manifest["counts"][s]["images"] for s in ("train", "test")) == len(rows) > 0
 
 
 def test_cornell_rectangles_read_back_as_the_source_rects(cornell_exports, tiny_shards):

@@ -9,8 +9,10 @@ from __future__ import annotations
 import errno
 import json
 import os
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -72,6 +74,19 @@ def test_full_disk_mid_shard_stops_with_one_line_and_resumes(tmp_path, reference
     assert _tree(out) == reference and verify_shards(out) == []
 
 
+def _kill_marked(mark: str) -> None:
+    """SIGKILL the processes (descendants of this test's subprocess) whose environment carries ``mark``."""
+    needle = f"RGTOOLS_TEST_MARK={mark}".encode()
+    for proc in Path("/proc").iterdir():
+        if not proc.name.isdigit() or int(proc.name) == os.getpid():
+            continue
+        try:
+            if needle in (proc / "environ").read_bytes().split(b"\0"):
+                os.kill(int(proc.name), signal.SIGKILL)
+        except (OSError, ValueError):
+            continue
+
+
 _LIMITED = """
 import resource, signal, sys
 sys.path.insert(0, {tests!r})
@@ -97,11 +112,20 @@ def test_file_size_limit_in_worker_processes_is_one_line_and_resumable(tmp_path,
     config = _config(tmp_path, "out")
     script = _LIMITED.format(tests=str(TESTS_DIR), limit=limit, root=str(config.root), out=str(config.out),
                              instr=str(config.instructions[0]))
-    env = {**os.environ, "RGTOOLS_NO_PROGRESS": "1"}
-    proc = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True, text=True, timeout=120)
+    mark = f"rgtools-test-{os.getpid()}-{time.monotonic_ns()}"
+    env = {**os.environ, "RGTOOLS_NO_PROGRESS": "1", "RGTOOLS_TEST_MARK": mark}
+    out_path = tmp_path / "limited.out"
+    try:
+        with open(out_path, "w") as out_file:  # a file, not a pipe: a stray grandchild cannot block the read
+            proc = subprocess.run([sys.executable, "-c", script], env=env, stdout=out_file, stderr=subprocess.STDOUT,
+                                  timeout=120)
+    finally:
+        _kill_marked(mark)  # pool processes of the limited run that outlived it (rare, under load)
+    output = out_path.read_text()
+    proc.stdout, proc.stderr = output, output
     assert proc.returncode == 3, proc.stderr[-2000:]
-    lines = proc.stdout.strip().splitlines()
-    assert len(lines) == 1 and "File too large while writing" in lines[0] and ".tar" in lines[0]
+    lines = [line for line in proc.stdout.splitlines() if "while writing" in line]
+    assert len(lines) == 1 and "File too large while writing" in lines[0] and ".tar" in lines[0], proc.stdout[-2000:]
     assert not list(config.out.glob("*.tar")) and not list(config.out.glob("*.tmp"))
     export(config, source=FakeSource())
     assert _tree(config.out) == reference

@@ -191,8 +191,8 @@ def inpaint_depth(depth_m: np.ndarray) -> np.ndarray:
 
     A 1-pixel reflected border (OpenCV's inpaint mishandles the image edge), values scaled by the
     maximum into [0, 1] (float32 inpainting wants that range), ``cv2.inpaint`` with radius 1 and the
-    Navier–Stokes method, border removed, scaled back. An image without holes, or with nothing but
-    holes, is returned unchanged.
+    Navier–Stokes method, border removed, scaled back; valid pixels keep their exact values. An image
+    without holes, or with nothing but holes, is returned unchanged.
 
     Parameters
     ----------
@@ -209,7 +209,8 @@ def inpaint_depth(depth_m: np.ndarray) -> np.ndarray:
     padded = cv2.copyMakeBorder(depth_m, 1, 1, 1, 1, cv2.BORDER_DEFAULT)
     scale = np.float32(np.abs(padded).max())
     filled = cv2.inpaint(padded / scale, (padded == 0).astype(np.uint8), 1, cv2.INPAINT_NS)
-    return (filled[1:-1, 1:-1] * scale).astype(np.float32)
+    # valid pixels keep their exact values (the scaling round trip would move them by an ulp)
+    return np.where(holes, (filled[1:-1, 1:-1] * scale).astype(np.float32), depth_m)
 
 
 def encode_tiff(depth_m: np.ndarray) -> bytes:
