@@ -5,10 +5,15 @@
    Target ≤ 1 s.
 2. **The default synthetic dataset** (``--dataset``): ``rgtools synth`` defaults → import the ground-truth
    parts as ``auto`` → ``assign`` → ``project --workers 2``. Target ≤ 2 min for assign + project on 2 cores.
+   ``--rect-rule`` picks the project stage's rect rule; the per-part target share is printed too.
+3. **Per-part grasp-point sampling** (``--sampling``): label-time cost per object of the per-part floor and
+   top-up (``min_part_points`` default) against area-only sampling (``min_part_points=0``), one thread,
+   with the grasp points and force-closure, collision-free grasps each part gets.
 
     .venv/bin/python benchmarks/bench_parts.py             # the frame benchmark
     .venv/bin/python benchmarks/bench_parts.py --dataset   # also the whole synthetic dataset
     .venv/bin/python benchmarks/bench_parts.py --dataset --no-frame --root data/synthetic   # reuse a root
+    .venv/bin/python benchmarks/bench_parts.py --no-frame --sampling --objects 0,2,3,4,6,11
 """
 
 from __future__ import annotations
@@ -166,7 +171,37 @@ def _cpu_seconds() -> float:
     return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
 
 
-def bench_dataset(workers: int, existing_root: Path | None) -> None:
+def bench_sampling(obj_ids: list[int]) -> None:
+    """Label time and per-part grasps of library objects: area-only sampling vs the per-part floor."""
+    from scipy.spatial import cKDTree
+
+    from rgtools.catalog import bundled_catalog
+    from rgtools.synth import antipodal
+    from rgtools.synth.objects import build_object
+
+    catalog = bundled_catalog("synthetic")
+    print("per-part grasp-point sampling, 96 points by area, one thread "
+          f"(load average {os.getloadavg()[0]:.1f}); per part: points / force-closure self-collision-free grasps")
+    for obj_id in obj_ids:
+        obj = build_object(catalog[obj_id], 0)
+        cells = []
+        for floor in (0, antipodal.MIN_PART_POINTS):
+            t0, c0 = time.perf_counter(), time.process_time()
+            lab = antipodal.label_object(obj.vertices, obj.faces, 96, np.random.default_rng([0, 2, obj_id]),
+                                         nthreads=1, face_labels=obj.face_labels if obj.parts else None,
+                                         min_part_points=floor, min_part_grasps=antipodal.MIN_PART_GRASPS if floor else 0)
+            wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+            _, face = cKDTree(obj.vertices[obj.faces].mean(axis=1)).query(lab.points)  # the part of each point
+            part = obj.face_labels[face]
+            good = ((lab.scores > 0) & ~lab.collision).reshape(len(part), -1).sum(axis=1)
+            per = ", ".join(f"{name} {int((part == k).sum())}/{int(good[part == k].sum()):,}"
+                            for k, name in enumerate(obj.parts, start=1))
+            cells.append(f"{len(lab.points)} pts {cpu:.1f} s CPU ({wall:.1f} s wall) [{per}]")
+        print(f"  {obj_id:3d} {obj.name:16s} area only: {cells[0]}\n      {'':16s} floor {antipodal.MIN_PART_POINTS}: "
+              f"{cells[1]}")
+
+
+def bench_dataset(workers: int, existing_root: Path | None, rect_rule: str = "cone") -> None:
     """The default ``rgtools synth`` dataset, end to end (synthesis itself is not counted).
 
     With ``existing_root`` (a root written by ``rgtools synth`` with default options) synthesis is
@@ -193,7 +228,8 @@ def bench_dataset(workers: int, existing_root: Path | None) -> None:
         assign.run_assign(assign.AssignConfig(root=root, workspace=ws.path, workers=workers))
         t_assign, c_assign = time.perf_counter() - t0, _cpu_seconds() - c0
         t0, c0 = time.perf_counter(), _cpu_seconds()
-        report = project.run_project(project.ProjectConfig(root=root, workspace=ws.path, workers=workers))
+        report = project.run_project(project.ProjectConfig(root=root, workspace=ws.path, workers=workers,
+                                                           rect_rule=rect_rule))
         t_project, c_project = time.perf_counter() - t0, _cpu_seconds() - c0
         print(f"default synthetic dataset ({report.frames_written} frames, {len(report.objects_with_parts)} objects "
               f"with parts), {workers} workers, load average {load:.1f} at start: synth {t_synth:.1f} s "
@@ -201,10 +237,19 @@ def bench_dataset(workers: int, existing_root: Path | None) -> None:
         print(f"  assign {t_assign:.1f} s wall ({c_assign:.1f} s CPU), project {t_project:.1f} s wall "
               f"({c_project:.1f} s CPU, {1000 * c_project / max(1, report.frames_written):.0f} ms CPU per frame); "
               f"assign + project {t_assign + t_project:.1f} s wall, {(c_assign + c_project) / workers:.1f} s "
-              f"CPU / {workers} cores (target <= 120 s)")
+              f"CPU / {workers} cores (target <= 120 s), rect rule {rect_rule}")
         t0 = time.perf_counter()
-        project.run_project(project.ProjectConfig(root=root, workspace=ws.path, workers=workers))
+        project.run_project(project.ProjectConfig(root=root, workspace=ws.path, workers=workers,
+                                                  rect_rule=rect_rule))
         print(f"  resume with nothing to do: {time.perf_counter() - t0:.2f} s")
+        from rgtools.stats import compute_stats
+
+        s = compute_stats(root, ws.path)
+        shares = sorted(s.parts, key=lambda p: p.target_share)
+        print(f"  parts visible with a rect target: min {100 * shares[0].target_share:.1f} % "
+              f"({shares[0].object_name} / {shares[0].part}), median "
+              f"{100 * shares[len(shares) // 2].target_share:.1f} %; "
+              f"{sum(p.target_share >= 0.95 for p in s.parts)} of {len(s.parts)} parts at >= 95 %")
 
 
 def main() -> None:
@@ -214,12 +259,17 @@ def main() -> None:
     parser.add_argument("--no-frame", action="store_true", help="Skip the single-frame and assign benchmarks.")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--root", type=Path, help="Use this default synthetic root instead of synthesising one.")
+    parser.add_argument("--rect-rule", default="cone", help="The project stage's rect rule (cone, graspnet).")
+    parser.add_argument("--sampling", action="store_true", help="Per-part grasp-point sampling cost per object.")
+    parser.add_argument("--objects", default="0,2,3,4,6,11", help="Library object ids for --sampling.")
     args = parser.parse_args()
     if not args.no_frame:
         bench_frame(args.repeats)
         bench_assign_real_size()
+    if args.sampling:
+        bench_sampling([int(i) for i in args.objects.split(",")])
     if args.dataset:
-        bench_dataset(args.workers, args.root)
+        bench_dataset(args.workers, args.root, args.rect_rule)
 
 
 if __name__ == "__main__":

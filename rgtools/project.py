@@ -13,8 +13,9 @@ For every scene / camera / frame of a root this stage writes ``<ws>/frames/scene
    (silhouette rounding) fall back to the nearest labelled annotation point of the depth back-projection.
 3. **6D grasps**: the scene grasps of the frame (``rgtools.grasps``; friction threshold and the scene's
    collision labels applied), each with the part that ``rgtools assign`` gave its label entry.
-4. **Rect grasps**: the 6D grasps projected with the frame's real camera matrix (graspnetAPI's key points
-   and approach filter); a rect belongs to the part whose mask holds its centre pixel, on the same object,
+4. **Rect grasps**: the 6D grasps projected with the frame's real camera matrix under a rect rule
+   (:mod:`rgtools.grasps.part_rects`: ``cone``, the default, or graspnetAPI's ``graspnet`` approach filter
+   and key points); a rect belongs to the part whose mask holds its centre pixel, on the same object,
    else to no part (0).
 5. **Filters**: a drop list of objects, a minimum object mask area and a minimum part mask area; the 6D
    grasps kept per (object, part) are capped (a seeded random subset; the counts before the cap are stored).
@@ -31,7 +32,7 @@ from collections import OrderedDict
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -48,7 +49,8 @@ from rgtools.formats import (  # noqa: F401  (the format lives in rgtools.format
     save_frame_labels,
 )
 from rgtools.graspnet import CAMERAS, read_grasp_label
-from rgtools.grasps import OBJECT_ID, grasps_to_rects, object_grasps
+from rgtools.grasps import OBJECT_ID, object_grasps
+from rgtools.grasps.part_rects import RectRule, frame_rects
 from rgtools.jobs import run_jobs
 from rgtools.progress import bar
 from rgtools.workspace import Workspace
@@ -323,8 +325,8 @@ class ProjectFilters:
     """Pixels: a part with a smaller visible mask gets no pixels and no rects in the frame."""
     max_grasps_per_part: int = 256
     """6D grasps kept per (object, part) and frame (seeded random subset; ≤ 0 keeps all)."""
-    approach_thresh: float = 0.99
-    """6D → rect: keep grasps whose approach has camera-z component above this (graspnetAPI: 0.99)."""
+    rect_rule: RectRule = field(default_factory=RectRule)
+    """6D → rect rule (:mod:`rgtools.grasps.part_rects`): ``cone`` (default) or graspnetAPI's ``graspnet``."""
 
 
 def project_frame(label: np.ndarray, K: np.ndarray, obj_ids: Sequence[int], poses: np.ndarray,
@@ -384,7 +386,7 @@ def project_frame(label: np.ndarray, K: np.ndarray, obj_ids: Sequence[int], pose
     on_kept = np.isin(grasp_obj, kept_ids)
     if not on_kept.all():
         grasps, grasp_parts, grasp_obj = grasps[on_kept], grasp_parts[on_kept], grasp_obj[on_kept]
-    rects, _ = grasps_to_rects(grasps, K, approach_thresh=filters.approach_thresh)
+    rects, _ = frame_rects(grasps, K, filters.rect_rule)
     rects = np.asarray(rects, np.float32).reshape(-1, 7)
     inside = rects_inside(rects, label.shape)
     rects = rects[inside]
@@ -438,6 +440,13 @@ class ProjectConfig:
     """Object ids to drop everywhere (objects without semantic information)."""
     max_grasps_per_part: int = 256
     """6D grasps stored per (object, part) and frame; ≤ 0 stores all (the counts are always complete)."""
+    rect_rule: Literal["cone", "graspnet"] = "cone"
+    """6D → rect rule: cone (approach within --rect-cone-deg of the camera axis) or graspnet (graspnetAPI's
+    R[2,0] > 0.99, as in rect/%04d.npy); see docs/parts-pipeline.md."""
+    rect_cone_deg: float = 45.0
+    """Cone rule: largest angle between a grasp's approach and the camera axis, degrees."""
+    rect_closing_tilt_deg: float = 30.0
+    """Cone rule: largest tilt of the closing axis out of the image plane, degrees."""
     scenes: list[int] | None = None
     """Scene ids to project; default all scenes of the root."""
     cameras: list[str] | None = None
@@ -459,11 +468,16 @@ class ProjectConfig:
         for cam in self.cameras or []:
             if cam not in CAMERAS:
                 raise ConfigError(f"--cameras {cam}: expected one of {', '.join(CAMERAS)}")
+        self.rect().validate()
+
+    def rect(self) -> RectRule:
+        return RectRule(name=self.rect_rule, cone_deg=float(self.rect_cone_deg),
+                        closing_tilt_deg=float(self.rect_closing_tilt_deg))
 
     def filters(self) -> ProjectFilters:
         return ProjectFilters(drop_objects=tuple(sorted(int(i) for i in self.drop_objects)),
                               min_mask_area=int(self.min_mask_area), min_part_area=int(self.min_part_area),
-                              max_grasps_per_part=int(self.max_grasps_per_part))
+                              max_grasps_per_part=int(self.max_grasps_per_part), rect_rule=self.rect())
 
     def settings(self) -> dict[str, Any]:
         """The settings that change the frame files."""
@@ -471,7 +485,7 @@ class ProjectConfig:
         return {"format_version": FRAME_FORMAT_VERSION, "fric_thresh": self.fric_thresh,
                 "drop_objects": list(f.drop_objects), "min_mask_area": f.min_mask_area,
                 "min_part_area": f.min_part_area, "max_grasps_per_part": f.max_grasps_per_part,
-                "approach_thresh": f.approach_thresh}
+                **f.rect_rule.settings()}
 
 
 @dataclass

@@ -10,6 +10,9 @@ Definitions (per object; a *sample* is one frame of one camera):
   and collision filtered, before the storage cap).
 * **Rect grasps per sample**: the same for its rect grasps (centre in the image).
 * **Num. scenes**: scenes where the object is kept in at least one sample.
+* **Visible with a target** (parts): the share of the samples where the part is visible (mask ≥
+  ``--min-part-area`` pixels) in which it also has at least one rect grasp, i.e. can be a training or
+  test target. A part that is never a target is named in a warning.
 
 Dataset row: objects and parts kept in at least one sample, instructions (approved records of the
 instruction file, else n/a), grasps (6D grasps summed over all samples), grasps per object (grasps divided by the
@@ -70,6 +73,13 @@ class PartStats:
     grasps_6d_per_sample: float
     rects_per_sample: float
     instructions: int | None = None
+    samples_with_target: int = 0
+    """Samples where the part is visible and has ≥ 1 rect grasp."""
+
+    @property
+    def target_share(self) -> float:
+        """Share of the visible samples with a rect target (0 when never visible)."""
+        return self.samples_with_target / self.samples_visible if self.samples_visible else 0.0
 
 
 @dataclass
@@ -87,7 +97,14 @@ class DatasetStats:
     objects_without_parts: list[int] = field(default_factory=list)
 
     def to_json(self) -> dict[str, Any]:
-        return asdict(self)
+        doc = asdict(self)
+        for row, p in zip(doc["parts"], self.parts, strict=True):
+            row["target_share"] = p.target_share
+        return doc
+
+    def parts_never_target(self) -> list[PartStats]:
+        """Parts with no sample where they are visible and have a rect grasp."""
+        return [p for p in self.parts if p.samples_with_target == 0]
 
     def dataset_row(self) -> dict[str, Any]:
         """The dataset-comparison row (the paper's "Comparison with different datasets" table)."""
@@ -155,6 +172,7 @@ def compute_stats(root: str | Path, workspace: str | Path | None = None,
     part_area: dict[tuple[int, int], int] = defaultdict(int)
     part_grasps: dict[tuple[int, int], int] = defaultdict(int)
     part_rects: dict[tuple[int, int], int] = defaultdict(int)
+    part_targets: dict[tuple[int, int], int] = defaultdict(int)
     part_name: dict[tuple[int, int], str] = {}
     for path in track(files, desc="stats", unit="frame"):
         c = _frame_counts(path)
@@ -174,6 +192,7 @@ def compute_stats(root: str | Path, workspace: str | Path | None = None,
             key = (int(obj_id), int(k))
             part_name[key] = str(name)
             part_visible[key] += int(area > 0)
+            part_targets[key] += int(area > 0 and r > 0)
             part_area[key] += int(area)
             part_grasps[key] += int(g)
             part_rects[key] += int(r)
@@ -204,7 +223,8 @@ def compute_stats(root: str | Path, workspace: str | Path | None = None,
             obj_id=obj_id, object_name=obj_name(obj_id), part_index=k, part=part_name[key],
             samples_visible=visible, mean_area=part_area[key] / visible if visible else 0.0,
             grasps_6d_per_sample=part_grasps[key] / n, rects_per_sample=part_rects[key] / n,
-            instructions=None if total_instr is None else instr.get((obj_id, part_name[key]), 0)))
+            instructions=None if total_instr is None else instr.get((obj_id, part_name[key]), 0),
+            samples_with_target=part_targets[key]))
     appearances = sum(obj_samples.values())
     num_grasps = sum(obj_grasps.values())
     return DatasetStats(
@@ -246,9 +266,9 @@ def stats_tables(stats: DatasetStats) -> dict[str, tuple[list[str], list[list[An
     obj_rows = [[o.obj_id, o.name, ", ".join(o.parts) or "-", o.grasps_6d_per_sample, o.rects_per_sample, o.scenes]
                 for o in stats.objects]
     part_header = ["Object id", "Object name", "Part", "Samples visible", "Mean area (px)", "6D grasps per sample",
-                   "Rect grasps per sample"]
+                   "Rect grasps per sample", "Visible with a target (%)"]
     part_rows = [[p.obj_id, p.object_name, p.part, p.samples_visible, p.mean_area, p.grasps_6d_per_sample,
-                  p.rects_per_sample] for p in stats.parts]
+                  p.rects_per_sample, round(100 * p.target_share, 1)] for p in stats.parts]
     if stats.num_instructions is not None:
         obj_header.append("Instructions")
         for row, o in zip(obj_rows, stats.objects, strict=True):
@@ -343,4 +363,9 @@ def run_stats(cfg: StatsConfig) -> DatasetStats:
     if stats.objects_without_parts:
         log.warning("objects without part labels (object level only): %s",
                     ", ".join(map(str, stats.objects_without_parts)))
+    never = stats.parts_never_target()
+    if never:
+        log.warning("parts that are never a target (no sample where they are visible with a rect grasp): %s",
+                    ", ".join(f"{p.obj_id} {p.object_name} / {p.part}" + ("" if p.samples_visible else " (never visible)")
+                              for p in never))
     return stats

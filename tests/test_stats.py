@@ -74,7 +74,35 @@ def test_compute_stats(projected):
     assert s.grasps_per_object == pytest.approx(420 / 4)
     assert s.num_instructions is None and s.dataset_row()["instructions"] == "n/a"
     assert s.objects_without_parts == [3]
+    # handle: visible in 1 sample, with rects there; body: visible in 2, with rects in both
+    assert (handle.samples_with_target, handle.target_share) == (1, 1.0)
     json.dumps(s.to_json())
+
+
+def test_target_share_and_never_target_warning(tmp_path, caplog):
+    root = tmp_path / "data"
+    root.mkdir()
+    fileio.write_json(root / "catalog.json", {"dataset": "t", "version": 1, "objects": [
+        {"id": 2, "name": "knife", "category": "knife", "parts": ["handle", "blade"]}]})
+    ws = Workspace.for_root(root)
+    # blade visible in 3 samples, never with a rect; handle visible in 3, with rects in 2 of them;
+    # a sample where the handle is hidden but has rects (centres elsewhere) does not count as a target
+    rows = [[(2, 1, "handle", 50, 10, 3), (2, 2, "blade", 30, 5, 0)],
+            [(2, 1, "handle", 60, 10, 0), (2, 2, "blade", 30, 0, 0)],
+            [(2, 1, "handle", 70, 10, 1), (2, 2, "blade", 25, 0, 0)],
+            [(2, 1, "handle", 0, 10, 4), (2, 2, "blade", 0, 0, 0)]]
+    for ann_id, r in enumerate(rows):
+        save_frame_labels(ws.frame(0, "kinect", ann_id), frame(0, ann_id, [(2, True, 30, 4)], r))
+    with caplog.at_level("WARNING", logger="rgtools.stats"):
+        s = stats.run_stats(stats.StatsConfig(root=root, plots=False))
+    handle, blade = sorted(s.parts, key=lambda p: p.part_index)
+    assert (handle.samples_visible, handle.samples_with_target) == (3, 2)
+    assert handle.target_share == pytest.approx(2 / 3) and blade.target_share == 0.0
+    assert [p.part for p in s.parts_never_target()] == ["blade"]
+    assert "never a target" in caplog.text and "2 knife / blade" in caplog.text and "handle" not in caplog.text
+    header, table = stats.stats_tables(s)["parts"]
+    assert header[-1] == "Visible with a target (%)" and [r[-1] for r in table] == [66.7, 0.0]
+    assert json.loads((ws.stats_dir / "stats.json").read_text())["parts"][0]["target_share"] == pytest.approx(2 / 3)
 
 
 def test_instruction_counts(projected, tmp_path):

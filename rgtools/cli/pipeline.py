@@ -54,6 +54,7 @@ def register(app: typer.Typer) -> None:
             "rgtools project --root data/synthetic --workers 2",
             "rgtools project --root data/graspnet --fric-thresh 0.2 --min-mask-area 300 --drop-objects 12,19",
             "rgtools project --root data/graspnet --scenes 0-9 --cameras kinect",
+            "rgtools project --root data/graspnet --rect-rule graspnet",
         ),
     )(project)
     app.command(

@@ -85,6 +85,12 @@ def sample_surface(vertices: np.ndarray, faces: np.ndarray, count: int, rng: np.
     -------
     points : (count, 3) float64
     """
+    return sample_surface_faces(vertices, faces, count, rng)[0]
+
+
+def sample_surface_faces(vertices: np.ndarray, faces: np.ndarray, count: int,
+                         rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    """Area-weighted random points on a mesh with the face of each: (count, 3) float64, (count,) int64."""
     tri = np.asarray(vertices, dtype=np.float64)[faces]
     area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
     face = rng.choice(len(faces), size=count, p=area / area.sum())
@@ -92,7 +98,7 @@ def sample_surface(vertices: np.ndarray, faces: np.ndarray, count: int, rng: np.
     flip = u + v > 1
     u[flip], v[flip] = 1 - u[flip], 1 - v[flip]
     t = tri[face]
-    return t[:, 0] + u[:, None] * (t[:, 1] - t[:, 0]) + v[:, None] * (t[:, 2] - t[:, 0])
+    return t[:, 0] + u[:, None] * (t[:, 1] - t[:, 0]) + v[:, None] * (t[:, 2] - t[:, 0]), face
 
 
 def surface_area(vertices: np.ndarray, faces: np.ndarray) -> float:
@@ -100,11 +106,22 @@ def surface_area(vertices: np.ndarray, faces: np.ndarray) -> float:
     return float(0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum())
 
 
-def farthest_points(candidates: np.ndarray, count: int) -> np.ndarray:
-    """Greedy farthest-point subset of ``candidates`` (N, 3), starting from the first; returns (count, 3)."""
+def farthest_points(candidates: np.ndarray, count: int, existing: np.ndarray | None = None) -> np.ndarray:
+    """Greedy farthest-point subset of ``candidates`` (N, 3); returns (count, 3).
+
+    Starts from the first candidate, or, with ``existing`` (E, 3) points, from the candidate farthest
+    from them (the subset then fills the gaps between the existing points).
+    """
     count = min(count, len(candidates))
     chosen = np.zeros(count, dtype=np.int64)
-    dist = np.linalg.norm(candidates - candidates[0], axis=1)
+    if count == 0:
+        return candidates[chosen]
+    if existing is not None and len(existing):
+        dist = cKDTree(np.asarray(existing, np.float64)).query(candidates, k=1)[0]
+        chosen[0] = int(np.argmax(dist))
+        dist = np.minimum(dist, np.linalg.norm(candidates - candidates[chosen[0]], axis=1))
+    else:
+        dist = np.linalg.norm(candidates - candidates[0], axis=1)
     for k in range(1, count):
         chosen[k] = int(np.argmax(dist))
         dist = np.minimum(dist, np.linalg.norm(candidates - candidates[chosen[k]], axis=1))
@@ -293,9 +310,136 @@ def table_collisions(points: np.ndarray, rotations: np.ndarray, depths: np.ndarr
     return (base[:, None, None, None] + low).min(axis=-1) < 0.0
 
 
+#: Grasp points each labelled part gets at least (the floor of :func:`allocate_points`).
+MIN_PART_POINTS = 24
+#: Force-closure, self-collision-free grasps a labelled part should have; a part with fewer gets more
+#: points (:func:`label_object`'s top-up rounds).
+MIN_PART_GRASPS = 200
+#: Top-up rounds per part (each adds as many points as the part has, on the same part).
+TOP_UP_ROUNDS = 2
+
+
+def face_areas(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """(F,) float64 triangle areas, square metres."""
+    tri = np.asarray(vertices, dtype=np.float64)[faces]
+    return 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+
+
+def allocate_points(areas: np.ndarray, num_points: int, min_per_part: int, labelled: np.ndarray) -> np.ndarray:
+    """Grasp points per part: an area-proportional share of ``num_points`` with a floor per labelled part.
+
+    Parameters
+    ----------
+    areas : (P,) float
+        Surface area of each part group (m²; group 0 may be the unlabelled faces).
+    num_points : int
+        Points shared by area (rounded down, the remainder to the largest fractions).
+    min_per_part : int
+        Floor for every group with ``labelled`` and area > 0 (the total then exceeds ``num_points``).
+    labelled : (P,) bool
+        Which groups get the floor (real parts; not the unlabelled faces).
+
+    Returns
+    -------
+    counts : (P,) int64
+        ≥ 1 for every group with area > 0 and ``num_points`` ≥ the number of such groups.
+    """
+    areas = np.asarray(areas, dtype=np.float64)
+    counts = np.zeros(len(areas), dtype=np.int64)
+    present = areas > 0
+    if not present.any():
+        return counts
+    share = num_points * areas / areas.sum()
+    counts = np.floor(share).astype(np.int64)
+    rest = num_points - int(counts.sum())
+    if rest > 0:  # largest remainders first (stable: ties go to the lower index)
+        counts[np.argsort(-(share - counts), kind="stable")[:rest]] += 1
+    floor = np.where(np.asarray(labelled, bool) & present, min_per_part, 0)
+    return np.maximum(counts, np.maximum(floor, present.astype(np.int64)))
+
+
+def grasp_point_groups(vertices: np.ndarray, faces: np.ndarray, face_labels: np.ndarray | None,
+                       num_points: int, min_part_points: int, rng: np.random.Generator
+                       ) -> tuple[np.ndarray, np.ndarray]:
+    """Grasp points sampled per part: farthest-point subsets of each part's own surface samples.
+
+    Without ``face_labels`` (or with only unlabelled faces) this is the whole-surface sampling:
+    ``num_points`` farthest-point picks from area-weighted samples of the mesh.
+
+    Returns
+    -------
+    points : (Np, 3) float64
+    groups : (Np,) int64
+        The part index (0 = unlabelled faces) each point was sampled on.
+    """
+    faces = np.asarray(faces)
+    labels = np.zeros(len(faces), np.int64) if face_labels is None else np.asarray(face_labels, np.int64)
+    ids = np.unique(labels)
+    area = face_areas(vertices, faces)
+    counts = allocate_points(np.array([area[labels == k].sum() for k in ids]), num_points, min_part_points,
+                             ids > 0)
+    points, groups = [], []
+    for k, n in zip(ids.tolist(), counts.tolist(), strict=True):
+        if n == 0:
+            continue
+        sub = faces[labels == k]
+        candidates = sample_surface(vertices, sub, max(20 * n, 500), rng)
+        points.append(farthest_points(candidates, n))
+        groups.append(np.full(n, k, np.int64))
+    return np.concatenate(points), np.concatenate(groups)
+
+
+def _score_points(vertices, faces, points, rotations, depths, cloud, nthreads):
+    scores, widths = antipodal_scores(vertices, faces, points, rotations, depths, nthreads=nthreads)
+    collision = gripper_collisions(points, rotations, depths, widths, cloud, candidates=scores > 0)
+    return scores, widths, collision
+
+
+def good_grasps_per_part(points: np.ndarray, good: np.ndarray, rotations: np.ndarray, depths: np.ndarray,
+                         part_tree: cKDTree, part_of_sample: np.ndarray, num_parts: int) -> np.ndarray:
+    """Good grasps per part, each counted on the part of its grasp centre (as ``rgtools assign`` does).
+
+    Parameters
+    ----------
+    points : (Np, 3) float
+    good : (Np, V·A, D) bool
+        Force-closure and collision-free candidates, rotations in view-major order.
+    rotations : (V·A, 3, 3) float
+        The template rotations (approach = column 0, the same for every angle of a view).
+    depths : (D,) float
+    part_tree : cKDTree
+        Labelled surface samples; ``part_of_sample`` (S,) int their parts.
+    num_parts : int
+
+    Returns
+    -------
+    counts : (num_parts + 1,) int64
+        Index 0 = centres nearest an unlabelled face.
+    """
+    per_view = good.reshape(len(points), NUM_VIEWS, -1, len(depths)).sum(axis=2)  # (Np, V, D)
+    approach = np.asarray(rotations).reshape(NUM_VIEWS, -1, 3, 3)[:, 0, :, 0]  # (V, 3)
+    p, v, d = np.nonzero(per_view)
+    centres = points[p] + np.asarray(depths)[d, None] * approach[v]
+    if len(centres) == 0:
+        return np.zeros(num_parts + 1, np.int64)
+    _, nearest = part_tree.query(centres, k=1)
+    return np.bincount(part_of_sample[nearest], weights=per_view[p, v, d], minlength=num_parts + 1).astype(np.int64)
+
+
 def label_object(vertices: np.ndarray, faces: np.ndarray, num_points: int, rng: np.random.Generator,
-                 nthreads: int = 0) -> GraspLabels:
+                 nthreads: int = 0, face_labels: np.ndarray | None = None,
+                 min_part_points: int = MIN_PART_POINTS, min_part_grasps: int = MIN_PART_GRASPS,
+                 top_up_rounds: int = TOP_UP_ROUNDS) -> GraspLabels:
     """GraspNet-style grasp labels of one object.
+
+    Grasp points are sampled **per part** when ``face_labels`` is given: ``num_points`` are shared by
+    surface area (:func:`allocate_points`) and every labelled part gets at least ``min_part_points``,
+    each part's points being a farthest-point subset of samples on that part's own faces. So a small
+    part (a banana's stem, a toothpaste cap) is labelled as densely as its size allows instead of
+    getting the one or two points of a uniform draw. A part whose points give fewer than
+    ``min_part_grasps`` force-closure (μ ≤ 1), self-collision-free grasps then gets more points on it
+    (as many again, up to ``top_up_rounds`` times): thin parts (a knife blade) have force closure only
+    from a few approaches, so they need more points than their area says.
 
     Parameters
     ----------
@@ -304,22 +448,63 @@ def label_object(vertices: np.ndarray, faces: np.ndarray, num_points: int, rng: 
     faces : (F, 3) int
         Closed, outward-oriented mesh.
     num_points : int
-        Grasp points (farthest-point subset of surface samples).
+        Grasp points shared by area (farthest-point subsets of surface samples).
     rng : numpy.random.Generator
-        Source of the surface samples (labels depend only on it and the mesh).
+        Source of the surface samples (labels depend only on it, the mesh and the options).
+    face_labels : (F,) int, optional
+        1-based part per face (0 = unlabelled); None = one group, the whole surface.
+    min_part_points, min_part_grasps, top_up_rounds : int
+        The per-part floor and top-up (above); 0 turns each off.
 
     Returns
     -------
     GraspLabels
-        With Np = ``num_points`` points, 300 views, 12 angles, 4 depths.
+        Np points (``num_points`` plus the floors and top-ups; points ordered by part), 300 views,
+        12 angles, 4 depths.
     """
-    candidates = sample_surface(vertices, faces, max(20 * num_points, 500), rng)
-    points = farthest_points(candidates, num_points)
+    points, groups = grasp_point_groups(vertices, faces, face_labels, num_points, min_part_points, rng)
     rotations = template_rotations(NUM_VIEWS, NUM_ANGLES).reshape(-1, 3, 3)
     depths = np.asarray(DEPTHS, dtype=np.float32)
-    scores, widths = antipodal_scores(vertices, faces, points, rotations, depths, nthreads=nthreads)
-    collision = gripper_collisions(points, rotations, depths, widths, collision_cloud(vertices, faces, rng),
-                                   candidates=scores > 0)
+    cloud = collision_cloud(vertices, faces, rng)
+    scores, widths, collision = _score_points(vertices, faces, points, rotations, depths, cloud, nthreads)
+    labels = None if face_labels is None else np.asarray(face_labels, np.int64)
+    if labels is not None and min_part_grasps > 0 and top_up_rounds > 0:
+        # good grasps are counted on the part of their grasp centre (point + depth · approach), the part
+        # `rgtools assign` gives them: a dish's base gets the grasps that pinch the rim just above it
+        lookup = sample_surface_faces(vertices, faces, 4000, rng)
+        tree, sample_parts = cKDTree(lookup[0]), labels[lookup[1]]
+        num_parts = int(labels.max())
+
+        def per_part() -> np.ndarray:
+            good = ((scores > 0) & ~collision)
+            return good_grasps_per_part(points, good, rotations, depths, tree, sample_parts, num_parts)
+
+        counts = per_part()
+        tried: set[int] = set()
+        for _ in range(top_up_rounds):
+            short = [k for k in np.unique(groups[groups > 0]).tolist()
+                     if counts[k] < min_part_grasps and not (k in tried and counts[k] == 0)]
+            if not short:
+                break
+            extra = []
+            for k in short:
+                n = int((groups == k).sum())
+                candidates = sample_surface(vertices, np.asarray(faces)[labels == k], max(20 * n, 500), rng)
+                extra.append(farthest_points(candidates, n, existing=points[groups == k]))
+                log.debug("part %d: %d good grasps on %d points; adding %d points", k, counts[k], n, n)
+            new = np.concatenate(extra)
+            s, w, c = _score_points(vertices, faces, new, rotations, depths, cloud, nthreads)
+            new_groups = np.concatenate([np.full(len(e), k, np.int64) for e, k in zip(extra, short, strict=True)])
+            points, groups = np.concatenate([points, new]), np.concatenate([groups, new_groups])
+            scores, widths, collision = (np.concatenate([scores, s]), np.concatenate([widths, w]),
+                                         np.concatenate([collision, c]))
+            tried |= set(short)  # a part that stays at 0 after a round is not tried again
+            counts = per_part()
+        for k in np.flatnonzero(counts[1:] == 0) + 1:
+            log.warning("part %d: no force-closure, collision-free grasp centre on it after %d points (the "
+                        "gripper cannot close on it)", k, int((groups == k).sum()))
+    order = np.argsort(groups, kind="stable")  # points ordered by part
+    points, scores, widths, collision = points[order], scores[order], widths[order], collision[order]
     grid = (len(points), NUM_VIEWS, NUM_ANGLES, len(depths))
     angles = np.asarray(ANGLES, dtype=np.float32)
     offsets = np.empty((*grid, 3), dtype=np.float32)

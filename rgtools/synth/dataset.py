@@ -80,9 +80,12 @@ class SynthConfig:
     cameras: tuple[str, ...] = ("kinect", "realsense")
     """Cameras to render (GraspNet-1Billion intrinsics, 1280×720)."""
     grasp_points: int = 96
-    """Grasp points per object (each has 300 views × 12 angles × 4 depths of labels). After the friction,
-    collision and top-down filters a frame keeps a few percent of them as rectangles: 96 gives a median of
-    14 rectangles per visible object (32 gives 5, too sparse a target for a grasp model)."""
+    """Grasp points per object shared by part area (each has 300 views × 12 angles × 4 depths of labels);
+    every part then gets at least ``min_part_points`` (see :func:`rgtools.synth.antipodal.label_object`)."""
+    min_part_points: int = antipodal.MIN_PART_POINTS
+    """Floor of grasp points per labelled part, so a small or thin part (a stem, a cap, a blade) gets
+    force-closure labels too; 0 = plain area-proportional sampling. Parts with fewer than
+    ``antipodal.MIN_PART_GRASPS`` good grasps get up to two more rounds of as many points."""
     min_objects: int = 4
     """Fewest objects per scene (fewer if the library is smaller)."""
     max_objects: int = 10
@@ -115,6 +118,8 @@ class SynthConfig:
             raise ConfigError(f"model_max_edge must be in (0, 0.1] m, got {self.model_max_edge}")
         if self.max_model_faces < 4:
             raise ConfigError(f"max_model_faces must be ≥ 4, got {self.max_model_faces}")
+        if self.min_part_points < 0:
+            raise ConfigError(f"--min-part-points must be ≥ 0, got {self.min_part_points}")
         if self.workers < 1:
             raise ConfigError(f"--workers must be ≥ 1, got {self.workers}")
         if not 1 <= self.min_objects <= self.max_objects:
@@ -227,9 +232,13 @@ def _object_task(cfg: SynthConfig, root: Path, obj_id: int) -> tuple[int, float]
     catalog = cfg.catalog()
     source = _source_object(cfg, catalog, obj_id)
     obj = _dense(cfg, source)
+    # per-part floor of grasp points for the part-labelled library objects (a user's mesh has no parts)
+    face_labels = obj.face_labels if cfg.objects is None and obj.parts else None
     labels = antipodal.label_object(obj.vertices, obj.faces, cfg.grasp_points,
                                     np.random.default_rng([cfg.seed, _LABEL_STREAM, obj_id]),
-                                    nthreads=_nthreads(cfg))
+                                    nthreads=_nthreads(cfg), face_labels=face_labels,
+                                    min_part_points=cfg.min_part_points,
+                                    min_part_grasps=antipodal.MIN_PART_GRASPS if cfg.min_part_points else 0)
     # the SDF from the source mesh: the same surface as the dense one, far fewer triangles to query
     sdf = remesh.signed_distance_field(source.vertices, source.faces, nthreads=_nthreads(cfg)) if cfg.sdf else None
     graspnet.write_model(root, obj_id, obj.to_trimesh(), sdf=sdf)

@@ -1,0 +1,124 @@
+"""Every part a grasp target: per-part grasp-point sampling and the part rect rules."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import trimesh
+
+from rgtools.errors import ConfigError
+from rgtools.grasps import grasps_to_rects
+from rgtools.grasps.part_rects import RectRule, cone_rects, frame_rects
+from rgtools.project import ProjectConfig
+from rgtools.synth import antipodal
+
+K = np.array([[600.0, 0, 320.0], [0, 600.0, 240.0], [0, 0, 1]])
+
+
+# ----------------------------------------------------------------------------- per-part sampling
+
+
+def test_allocate_points_shares_by_area_with_a_floor():
+    # group 0 = unlabelled faces: its area share, no floor; parts 1 and 2: share, at least the floor
+    counts = antipodal.allocate_points(np.array([0.2, 0.75, 0.05]), 20, 3, np.array([False, True, True]))
+    assert counts.tolist() == [4, 15, 3]
+    assert antipodal.allocate_points(np.array([0.0, 0.9, 0.1]), 10, 0, np.array([False, True, True])).tolist() == [0, 9, 1]
+    # a part too small for even one point by area still gets one without a floor
+    assert antipodal.allocate_points(np.array([0.999, 0.001]), 4, 0, np.array([True, True])).tolist() == [4, 1]
+
+
+def _two_part_box():
+    """A 5×4×10 cm box whose top face (2 of 12 triangles, 9 % of the area) is part 2, the rest part 1."""
+    box = trimesh.creation.box((0.05, 0.04, 0.1))
+    box.apply_translation([0, 0, 0.05])
+    vertices, faces = np.asarray(box.vertices, np.float32), np.asarray(box.faces, np.int32)
+    top = np.isclose(vertices[faces][:, :, 2], 0.1).all(axis=1)
+    return vertices, faces, np.where(top, 2, 1).astype(np.uint8)
+
+
+def test_label_object_samples_every_part_up_to_its_floor():
+    vertices, faces, face_labels = _two_part_box()
+    # area only: 2 points by area → the top gets none (9 % of 2) except the one-point minimum
+    lab = antipodal.label_object(vertices, faces, 2, np.random.default_rng(0), nthreads=1,
+                                 face_labels=face_labels, min_part_points=2, min_part_grasps=0)
+    on_top = np.isclose(lab.points[:, 2], 0.1, atol=1e-6)
+    assert len(lab.points) == 4 and on_top.sum() == 2  # side 2 by area, top raised to the floor of 2
+    assert on_top[-2:].all()  # points are ordered by part
+    good = (lab.scores > 0) & ~lab.collision
+    assert good[on_top].any() and good[~on_top].any()
+
+
+def test_label_object_tops_up_parts_short_of_good_grasps():
+    vertices, faces, face_labels = _two_part_box()
+    lab = antipodal.label_object(vertices, faces, 1, np.random.default_rng(0), nthreads=1,
+                                 face_labels=face_labels, min_part_points=1, min_part_grasps=10**9,
+                                 top_up_rounds=1)
+    on_top = np.isclose(lab.points[:, 2], 0.1, atol=1e-6)
+    # one round: each part short of 10⁹ good grasps gets as many points again, away from its first one
+    assert len(lab.points) == 4 and on_top.sum() == 2
+    assert np.linalg.norm(lab.points[on_top][0] - lab.points[on_top][1]) > 0.01
+    # without face labels: whole-surface sampling, exactly num_points
+    plain = antipodal.label_object(vertices, faces, 3, np.random.default_rng(0), nthreads=1)
+    assert plain.points.shape == (3, 3)
+
+
+def test_farthest_points_fill_the_gaps_of_existing_points():
+    line = np.stack([np.linspace(0, 1, 101), np.zeros(101), np.zeros(101)], axis=1)
+    picked = antipodal.farthest_points(line, 2, existing=np.array([[0.0, 0, 0], [1.0, 0, 0]]))
+    assert sorted(np.round(picked[:, 0], 2).tolist()) in ([0.25, 0.5], [0.5, 0.75])
+
+
+# ----------------------------------------------------------------------------- rect rules
+
+
+def grasp(approach, closing, t, depth=0.02, width=0.04, score=0.9, obj_id=3):
+    """One 6D grasp row (camera frame) from its approach and closing axes."""
+    a = np.asarray(approach, float) / np.linalg.norm(approach)
+    b = np.asarray(closing, float)
+    b = b - (b @ a) * a
+    b /= np.linalg.norm(b)
+    R = np.stack([a, b, np.cross(a, b)], axis=1)
+    return np.r_[score, width, 0.02, depth, R.ravel(), t, obj_id].astype(np.float32)
+
+
+def tilted(deg, closing=(0, 1, 0)):
+    """Approach turned by ``deg`` from camera +z towards +x."""
+    r = np.deg2rad(deg)
+    return grasp([np.sin(r), 0, np.cos(r)], closing, [0.01, -0.02, 0.5])
+
+
+def test_cone_rule_draws_the_executed_rect_at_the_grasp_centre():
+    g = tilted(30)
+    rects, kept = cone_rects(g[None], K, cone_deg=45)
+    assert kept.tolist() == [0]
+    a = g[4:13].reshape(3, 3)[:, 0]
+    c = g[13:16] + 0.02 * a  # centre between the fingertips
+    np.testing.assert_allclose(rects[0, :2], c[:2] / c[2] * 600 + [320, 240], rtol=1e-5)
+    # closing along camera y, in the image plane: the full 4 cm width at the centre's depth
+    half = rects[0, 2:4] - rects[0, :2]
+    np.testing.assert_allclose(np.abs(half), [0, 0.02 * 600 / c[2]], atol=1e-3)
+    assert rects[0, 4] == pytest.approx(0.02 * 600 / c[2], rel=1e-5)
+    assert rects[0, 5] == pytest.approx(0.9) and rects[0, 6] == 3
+
+
+def test_cone_rule_keeps_what_the_graspnet_rule_misses_and_rejects_bad_closings():
+    near, wide, outside = tilted(5), tilted(30), tilted(60)
+    steep_closing = tilted(30, closing=(1, 0, 0))  # closing axis 30° out of the image plane at 30° tilt
+    g = np.stack([near, wide, outside, steep_closing])
+    assert grasps_to_rects(g, K)[1].tolist() == [0]  # graspnetAPI: approach within ~8.1° only
+    assert cone_rects(g, K, cone_deg=45, closing_tilt_deg=20)[1].tolist() == [0, 1]
+    assert cone_rects(g, K, cone_deg=45, closing_tilt_deg=40)[1].tolist() == [0, 1, 3]
+    assert cone_rects(g, K, cone_deg=70, closing_tilt_deg=40)[1].tolist() == [0, 1, 2, 3]
+    # frame_rects dispatches; the graspnet rule is exactly grasps_to_rects
+    np.testing.assert_array_equal(frame_rects(g, K, RectRule("graspnet"))[0], grasps_to_rects(g, K)[0])
+    assert len(frame_rects(g, K)[0]) == 2  # default: cone 45°, closing tilt 30°
+
+
+def test_rect_rule_is_validated_and_changes_the_settings(tmp_path):
+    with pytest.raises(ConfigError, match="rect-rule"):
+        RectRule("sideways").validate()
+    with pytest.raises(ConfigError, match="rect-cone-deg"):
+        ProjectConfig(root=tmp_path, rect_cone_deg=95).validate()
+    cone, gn = ProjectConfig(root=tmp_path).settings(), ProjectConfig(root=tmp_path, rect_rule="graspnet").settings()
+    assert cone["rect_rule"] == "cone" and gn["rect_rule"] == "graspnet" and gn["approach_thresh"] == 0.99
+    assert ProjectConfig(root=tmp_path, rect_cone_deg=30).settings() != cone
