@@ -124,8 +124,8 @@ def tiny_dataset(tmp_path_factory, request):
     """The smallest ``rgtools synth`` dataset: a real GraspNet-1Billion-layout root (treat as read-only).
 
     Objects 0 mug, 2 knife, 7 shampoo bottle, 11 banana, 16 soup can, 17 ball (``TINY_DATASET_OBJECTS``);
-    2 scenes × kinect + realsense × 3 frames of 1280×720; 12 grasp points per object; part ground truth in
-    ``parts_gt/``; seed 0. Built once per source version into pytest's cache (set
+    2 scenes × kinect + realsense × 3 frames of 1280×720; 12 grasp points per object (≥ 4 per part); part
+    ground truth in ``parts_gt/``; seed 0. Built once per source version into pytest's cache (set
     ``RGTOOLS_TINY_DATASET_NOCACHE=1`` to rebuild) and copied into this session's temporary folder, so
     workspaces written next to it stay private. Returns the root ``Path``.
     """
@@ -137,7 +137,7 @@ def tiny_dataset(tmp_path_factory, request):
 
     base = tmp_path_factory.mktemp("tiny_dataset")
     cfg = SynthConfig(out=base / "synth", scenes=2, frames=3, object_ids=TINY_DATASET_OBJECTS,
-                      grasp_points=12, min_objects=4, max_objects=6, seed=0)
+                      grasp_points=12, min_part_points=4, min_objects=4, max_objects=6, seed=0)
     store = getattr(request.config, "cache", None)  # None under -p no:cacheprovider
     if os.environ.get("RGTOOLS_TINY_DATASET_NOCACHE") or store is None:
         return synthesize(cfg).root
