@@ -445,7 +445,7 @@ class ProjectConfig:
     R[2,0] > 0.99, as in rect/%04d.npy); see docs/parts-pipeline.md."""
     rect_cone_deg: float = 45.0
     """Cone rule: largest angle between a grasp's approach and the camera axis, degrees."""
-    rect_closing_tilt_deg: float = 30.0
+    rect_closing_tilt_deg: float = 45.0
     """Cone rule: largest tilt of the closing axis out of the image plane, degrees."""
     scenes: list[int] | None = None
     """Scene ids to project; default all scenes of the root."""

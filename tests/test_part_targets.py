@@ -18,15 +18,6 @@ K = np.array([[600.0, 0, 320.0], [0, 600.0, 240.0], [0, 0, 1]])
 # ----------------------------------------------------------------------------- per-part sampling
 
 
-def test_allocate_points_shares_by_area_with_a_floor():
-    # group 0 = unlabelled faces: its area share, no floor; parts 1 and 2: share, at least the floor
-    counts = antipodal.allocate_points(np.array([0.2, 0.75, 0.05]), 20, 3, np.array([False, True, True]))
-    assert counts.tolist() == [4, 15, 3]
-    assert antipodal.allocate_points(np.array([0.0, 0.9, 0.1]), 10, 0, np.array([False, True, True])).tolist() == [0, 9, 1]
-    # a part too small for even one point by area still gets one without a floor
-    assert antipodal.allocate_points(np.array([0.999, 0.001]), 4, 0, np.array([True, True])).tolist() == [4, 1]
-
-
 def _two_part_box():
     """A 5×4×10 cm box whose top face (2 of 12 triangles, 9 % of the area) is part 2, the rest part 1."""
     box = trimesh.creation.box((0.05, 0.04, 0.1))
@@ -38,28 +29,37 @@ def _two_part_box():
 
 def test_label_object_samples_every_part_up_to_its_floor():
     vertices, faces, face_labels = _two_part_box()
-    # area only: 2 points by area → the top gets none (9 % of 2) except the one-point minimum
+    # whole-surface points first: with the same generator, the same points as without parts
+    plain = antipodal.label_object(vertices, faces, 2, np.random.default_rng(0), nthreads=1)
     lab = antipodal.label_object(vertices, faces, 2, np.random.default_rng(0), nthreads=1,
                                  face_labels=face_labels, min_part_points=2, min_part_grasps=0)
     on_top = np.isclose(lab.points[:, 2], 0.1, atol=1e-6)
-    assert len(lab.points) == 4 and on_top.sum() == 2  # side 2 by area, top raised to the floor of 2
+    assert not np.isclose(plain.points[:, 2], 0.1, atol=1e-6).all()
+    # the small top face (9 % of the area) is raised to the floor of 2, the sides keep theirs
+    assert on_top.sum() == 2 and len(lab.points) == 2 + 2 - int(np.isclose(plain.points[:, 2], 0.1).sum())
+    for p in plain.points:
+        assert np.isclose(lab.points, p, atol=1e-6).all(axis=1).any()
     assert on_top[-2:].all()  # points are ordered by part
     good = (lab.scores > 0) & ~lab.collision
     assert good[on_top].any() and good[~on_top].any()
+    # no floor: exactly the whole-surface points
+    none = antipodal.label_object(vertices, faces, 2, np.random.default_rng(0), nthreads=1,
+                                  face_labels=face_labels, min_part_points=0, min_part_grasps=0)
+    np.testing.assert_array_equal(np.sort(none.points, axis=0), np.sort(plain.points, axis=0))
 
 
 def test_label_object_tops_up_parts_short_of_good_grasps():
     vertices, faces, face_labels = _two_part_box()
-    lab = antipodal.label_object(vertices, faces, 1, np.random.default_rng(0), nthreads=1,
+    base = antipodal.label_object(vertices, faces, 2, np.random.default_rng(0), nthreads=1,
+                                  face_labels=face_labels, min_part_points=1, min_part_grasps=0)
+    lab = antipodal.label_object(vertices, faces, 2, np.random.default_rng(0), nthreads=1,
                                  face_labels=face_labels, min_part_points=1, min_part_grasps=10**9,
                                  top_up_rounds=1)
+    # one round: each part short of 10⁹ good grasps gets as many points again, away from its points
+    assert len(lab.points) == 2 * len(base.points)
     on_top = np.isclose(lab.points[:, 2], 0.1, atol=1e-6)
-    # one round: each part short of 10⁹ good grasps gets as many points again, away from its first one
-    assert len(lab.points) == 4 and on_top.sum() == 2
+    assert on_top.sum() == 2 * np.isclose(base.points[:, 2], 0.1, atol=1e-6).sum()
     assert np.linalg.norm(lab.points[on_top][0] - lab.points[on_top][1]) > 0.01
-    # without face labels: whole-surface sampling, exactly num_points
-    plain = antipodal.label_object(vertices, faces, 3, np.random.default_rng(0), nthreads=1)
-    assert plain.points.shape == (3, 3)
 
 
 def test_farthest_points_fill_the_gaps_of_existing_points():
@@ -111,7 +111,7 @@ def test_cone_rule_keeps_what_the_graspnet_rule_misses_and_rejects_bad_closings(
     assert cone_rects(g, K, cone_deg=70, closing_tilt_deg=40)[1].tolist() == [0, 1, 2, 3]
     # frame_rects dispatches; the graspnet rule is exactly grasps_to_rects
     np.testing.assert_array_equal(frame_rects(g, K, RectRule("graspnet"))[0], grasps_to_rects(g, K)[0])
-    assert len(frame_rects(g, K)[0]) == 2  # default: cone 45°, closing tilt 30°
+    assert len(frame_rects(g, K)[0]) == 3  # default: cone 45°, closing tilt 45°
 
 
 def test_rect_rule_is_validated_and_changes_the_settings(tmp_path):

@@ -58,7 +58,7 @@ RECT_RULES = ("graspnet", "cone")
 #: Default approach cone of the ``cone`` rule, degrees from camera +z.
 CONE_DEG = 45.0
 #: Default tilt of the closing axis out of the image plane allowed by the ``cone`` rule, degrees.
-CLOSING_TILT_DEG = 30.0
+CLOSING_TILT_DEG = 45.0
 #: Grasps converted per block (bounds the temporaries to a few MB).
 _BLOCK = 1 << 16
 

@@ -106,8 +106,8 @@ def surface_area(vertices: np.ndarray, faces: np.ndarray) -> float:
     return float(0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum())
 
 
-def farthest_points(candidates: np.ndarray, count: int, existing: np.ndarray | None = None) -> np.ndarray:
-    """Greedy farthest-point subset of ``candidates`` (N, 3); returns (count, 3).
+def farthest_indices(candidates: np.ndarray, count: int, existing: np.ndarray | None = None) -> np.ndarray:
+    """Greedy farthest-point subset of ``candidates`` (N, 3): (count,) int64 indices in pick order.
 
     Starts from the first candidate, or, with ``existing`` (E, 3) points, from the candidate farthest
     from them (the subset then fills the gaps between the existing points).
@@ -115,7 +115,7 @@ def farthest_points(candidates: np.ndarray, count: int, existing: np.ndarray | N
     count = min(count, len(candidates))
     chosen = np.zeros(count, dtype=np.int64)
     if count == 0:
-        return candidates[chosen]
+        return chosen
     if existing is not None and len(existing):
         dist = cKDTree(np.asarray(existing, np.float64)).query(candidates, k=1)[0]
         chosen[0] = int(np.argmax(dist))
@@ -125,7 +125,12 @@ def farthest_points(candidates: np.ndarray, count: int, existing: np.ndarray | N
     for k in range(1, count):
         chosen[k] = int(np.argmax(dist))
         dist = np.minimum(dist, np.linalg.norm(candidates - candidates[chosen[k]], axis=1))
-    return candidates[chosen]
+    return chosen
+
+
+def farthest_points(candidates: np.ndarray, count: int, existing: np.ndarray | None = None) -> np.ndarray:
+    """The points of :func:`farthest_indices`: (count, 3)."""
+    return candidates[farthest_indices(candidates, count, existing)]
 
 
 def collision_cloud(vertices: np.ndarray, faces: np.ndarray, rng: np.random.Generator,
@@ -310,7 +315,7 @@ def table_collisions(points: np.ndarray, rotations: np.ndarray, depths: np.ndarr
     return (base[:, None, None, None] + low).min(axis=-1) < 0.0
 
 
-#: Grasp points each labelled part gets at least (the floor of :func:`allocate_points`).
+#: Grasp points each labelled part gets at least (the floor of :func:`grasp_point_groups`).
 MIN_PART_POINTS = 24
 #: Force-closure, self-collision-free grasps a labelled part should have; a part with fewer gets more
 #: points (:func:`label_object`'s top-up rounds).
@@ -319,73 +324,38 @@ MIN_PART_GRASPS = 200
 TOP_UP_ROUNDS = 2
 
 
-def face_areas(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    """(F,) float64 triangle areas, square metres."""
-    tri = np.asarray(vertices, dtype=np.float64)[faces]
-    return 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
-
-
-def allocate_points(areas: np.ndarray, num_points: int, min_per_part: int, labelled: np.ndarray) -> np.ndarray:
-    """Grasp points per part: an area-proportional share of ``num_points`` with a floor per labelled part.
-
-    Parameters
-    ----------
-    areas : (P,) float
-        Surface area of each part group (m²; group 0 may be the unlabelled faces).
-    num_points : int
-        Points shared by area (rounded down, the remainder to the largest fractions).
-    min_per_part : int
-        Floor for every group with ``labelled`` and area > 0 (the total then exceeds ``num_points``).
-    labelled : (P,) bool
-        Which groups get the floor (real parts; not the unlabelled faces).
-
-    Returns
-    -------
-    counts : (P,) int64
-        ≥ 1 for every group with area > 0 and ``num_points`` ≥ the number of such groups.
-    """
-    areas = np.asarray(areas, dtype=np.float64)
-    counts = np.zeros(len(areas), dtype=np.int64)
-    present = areas > 0
-    if not present.any():
-        return counts
-    share = num_points * areas / areas.sum()
-    counts = np.floor(share).astype(np.int64)
-    rest = num_points - int(counts.sum())
-    if rest > 0:  # largest remainders first (stable: ties go to the lower index)
-        counts[np.argsort(-(share - counts), kind="stable")[:rest]] += 1
-    floor = np.where(np.asarray(labelled, bool) & present, min_per_part, 0)
-    return np.maximum(counts, np.maximum(floor, present.astype(np.int64)))
-
-
 def grasp_point_groups(vertices: np.ndarray, faces: np.ndarray, face_labels: np.ndarray | None,
                        num_points: int, min_part_points: int, rng: np.random.Generator
                        ) -> tuple[np.ndarray, np.ndarray]:
-    """Grasp points sampled per part: farthest-point subsets of each part's own surface samples.
+    """Grasp points: a farthest-point subset of the whole surface, then a floor per part.
 
-    Without ``face_labels`` (or with only unlabelled faces) this is the whole-surface sampling:
-    ``num_points`` farthest-point picks from area-weighted samples of the mesh.
+    1. ``num_points`` farthest-point picks from area-weighted surface samples (spatially even, so a
+       protruding part gets points by its extent: a toy dog's legs get more than their area share).
+    2. Every labelled part with fewer than ``min_part_points`` of them gets the missing ones: farthest-point
+       picks among samples of its own faces, away from its points so far (a banana's stem, a toothpaste
+       cap, a screwdriver shaft get the floor instead of the one or two points of step 1).
+
+    Without ``face_labels`` (or with ``min_part_points`` = 0) this is step 1 only.
 
     Returns
     -------
     points : (Np, 3) float64
     groups : (Np,) int64
-        The part index (0 = unlabelled faces) each point was sampled on.
+        The part index (0 = unlabelled face) of the face each point lies on.
     """
     faces = np.asarray(faces)
     labels = np.zeros(len(faces), np.int64) if face_labels is None else np.asarray(face_labels, np.int64)
-    ids = np.unique(labels)
-    area = face_areas(vertices, faces)
-    counts = allocate_points(np.array([area[labels == k].sum() for k in ids]), num_points, min_part_points,
-                             ids > 0)
-    points, groups = [], []
-    for k, n in zip(ids.tolist(), counts.tolist(), strict=True):
-        if n == 0:
+    candidates, face = sample_surface_faces(vertices, faces, max(20 * num_points, 500), rng)
+    pick = farthest_indices(candidates, num_points)
+    points, groups = [candidates[pick]], [labels[face[pick]]]
+    for k in np.unique(labels[labels > 0]).tolist() if min_part_points > 0 else []:
+        have = groups[0] == k
+        missing = min_part_points - int(have.sum())
+        if missing <= 0:
             continue
-        sub = faces[labels == k]
-        candidates = sample_surface(vertices, sub, max(20 * n, 500), rng)
-        points.append(farthest_points(candidates, n))
-        groups.append(np.full(n, k, np.int64))
+        samples = sample_surface(vertices, faces[labels == k], max(20 * missing, 500), rng)
+        points.append(farthest_points(samples, missing, existing=points[0][have]))
+        groups.append(np.full(len(points[-1]), k, np.int64))
     return np.concatenate(points), np.concatenate(groups)
 
 
@@ -432,14 +402,14 @@ def label_object(vertices: np.ndarray, faces: np.ndarray, num_points: int, rng: 
                  top_up_rounds: int = TOP_UP_ROUNDS) -> GraspLabels:
     """GraspNet-style grasp labels of one object.
 
-    Grasp points are sampled **per part** when ``face_labels`` is given: ``num_points`` are shared by
-    surface area (:func:`allocate_points`) and every labelled part gets at least ``min_part_points``,
-    each part's points being a farthest-point subset of samples on that part's own faces. So a small
-    part (a banana's stem, a toothpaste cap) is labelled as densely as its size allows instead of
-    getting the one or two points of a uniform draw. A part whose points give fewer than
-    ``min_part_grasps`` force-closure (μ ≤ 1), self-collision-free grasps then gets more points on it
-    (as many again, up to ``top_up_rounds`` times): thin parts (a knife blade) have force closure only
-    from a few approaches, so they need more points than their area says.
+    Grasp points (:func:`grasp_point_groups`): ``num_points`` farthest-point picks over the whole
+    surface, then, with ``face_labels``, a **floor per part**: every labelled part gets at least
+    ``min_part_points`` (a small part such as a banana's stem or a toothpaste cap would otherwise get
+    the one or two points of a uniform spread). A part whose grasp centres (point + depth · approach,
+    the centre ``rgtools assign`` gives its part to) hold fewer than ``min_part_grasps`` force-closure
+    (μ ≤ 1), self-collision-free grasps then gets as many points again on its faces, up to
+    ``top_up_rounds`` times (thin parts have force closure from few approaches); a part still at zero
+    after a round is not tried again, and is named in a warning.
 
     Parameters
     ----------
@@ -448,7 +418,7 @@ def label_object(vertices: np.ndarray, faces: np.ndarray, num_points: int, rng: 
     faces : (F, 3) int
         Closed, outward-oriented mesh.
     num_points : int
-        Grasp points shared by area (farthest-point subsets of surface samples).
+        Grasp points spread over the whole surface (farthest-point subset of surface samples).
     rng : numpy.random.Generator
         Source of the surface samples (labels depend only on it, the mesh and the options).
     face_labels : (F,) int, optional

@@ -80,12 +80,11 @@ class SynthConfig:
     cameras: tuple[str, ...] = ("kinect", "realsense")
     """Cameras to render (GraspNet-1Billion intrinsics, 1280×720)."""
     grasp_points: int = 96
-    """Grasp points per object shared by part area (each has 300 views × 12 angles × 4 depths of labels);
-    every part then gets at least ``min_part_points`` (see :func:`rgtools.synth.antipodal.label_object`)."""
+    """Grasp points per object, farthest-point samples of the whole surface (each has 300 views × 12 angles ×
+    4 depths of labels); every part then gets at least ``min_part_points``."""
     min_part_points: int = antipodal.MIN_PART_POINTS
-    """Floor of grasp points per labelled part, so a small or thin part (a stem, a cap, a blade) gets
-    force-closure labels too; 0 = plain area-proportional sampling. Parts with fewer than
-    ``antipodal.MIN_PART_GRASPS`` good grasps get up to two more rounds of as many points."""
+    """Floor of grasp points per labelled part, so a small or thin part (a stem, a cap, a shaft) gets
+    force-closure labels too (see :func:`rgtools.synth.antipodal.label_object`); 0 = no floor and no top-up."""
     min_objects: int = 4
     """Fewest objects per scene (fewer if the library is smaller)."""
     max_objects: int = 10
