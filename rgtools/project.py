@@ -268,6 +268,35 @@ def rect_parts_from_mask(rects: np.ndarray, label: np.ndarray, part_mask: np.nda
     return out
 
 
+def rect_parts_from_grasps(rects: np.ndarray, rect_grasp_parts: np.ndarray, label: np.ndarray,
+                           visible_keys: np.ndarray) -> np.ndarray:
+    """Part of each rect: its 6D grasp's assigned part, if that part is visible and the centre is on its object.
+
+    Parameters
+    ----------
+    rects : (M, 7) float
+        Rect grasps, centres inside the image.
+    rect_grasp_parts : (M,) int
+        The assigned part of each rect's 6D grasp.
+    label : (H, W) int
+        Label png (obj_id + 1).
+    visible_keys : (n,) int64
+        ``part_key(obj_id, part)`` of the parts visible in the frame (after the minimum part area).
+
+    Returns
+    -------
+    rect_parts : (M,) int16
+        0 where the centre pixel shows another object or the background, or the part is not visible.
+    """
+    rects = np.asarray(rects)
+    obj = np.rint(rects[:, 6]).astype(np.int64)
+    r, c = np.rint(rects[:, 1]).astype(np.int64), np.rint(rects[:, 0]).astype(np.int64)
+    same_obj = np.asarray(label)[r, c].astype(np.int64) == obj + 1
+    parts = np.asarray(rect_grasp_parts, np.int64)
+    ok = same_obj & (parts > 0) & np.isin(part_key(obj, parts), visible_keys)
+    return np.where(ok, parts, 0).astype(np.int16)
+
+
 def rects_inside(rects: np.ndarray, shape: tuple[int, int]) -> np.ndarray:
     """(M,) bool: the rect's centre pixel lies in an image of ``shape`` (H, W)."""
     cols = np.rint(rects[:, 0])
@@ -386,11 +415,14 @@ def project_frame(label: np.ndarray, K: np.ndarray, obj_ids: Sequence[int], pose
     on_kept = np.isin(grasp_obj, kept_ids)
     if not on_kept.all():
         grasps, grasp_parts, grasp_obj = grasps[on_kept], grasp_parts[on_kept], grasp_obj[on_kept]
-    rects, _ = frame_rects(grasps, K, filters.rect_rule)
+    rects, rect_grasp = frame_rects(grasps, K, filters.rect_rule)
     rects = np.asarray(rects, np.float32).reshape(-1, 7)
     inside = rects_inside(rects, label.shape)
-    rects = rects[inside]
-    rect_parts = rect_parts_from_mask(rects, label, part_mask)
+    rects, rect_grasp = rects[inside], rect_grasp[inside]
+    if filters.rect_rule.part_rule == "grasp":
+        rect_parts = rect_parts_from_grasps(rects, grasp_parts[rect_grasp], label, row_key[part_areas > 0])
+    else:
+        rect_parts = rect_parts_from_mask(rects, label, part_mask)
     rect_obj = np.rint(rects[:, 6]).astype(np.int64)
 
     def counts(objs: np.ndarray, parts: np.ndarray | None = None) -> np.ndarray:
@@ -447,6 +479,9 @@ class ProjectConfig:
     """Cone rule: largest angle between a grasp's approach and the camera axis, degrees."""
     rect_closing_tilt_deg: float = 45.0
     """Cone rule: largest tilt of the closing axis out of the image plane, degrees."""
+    rect_part_rule: Literal["mask", "grasp"] = "mask"
+    """A rect's part: mask (the part under its centre pixel) or grasp (its 6D grasp's assigned part, when
+    that part is visible and the centre pixel shows the same object)."""
     scenes: list[int] | None = None
     """Scene ids to project; default all scenes of the root."""
     cameras: list[str] | None = None
@@ -472,7 +507,7 @@ class ProjectConfig:
 
     def rect(self) -> RectRule:
         return RectRule(name=self.rect_rule, cone_deg=float(self.rect_cone_deg),
-                        closing_tilt_deg=float(self.rect_closing_tilt_deg))
+                        closing_tilt_deg=float(self.rect_closing_tilt_deg), part_rule=self.rect_part_rule)
 
     def filters(self) -> ProjectFilters:
         return ProjectFilters(drop_objects=tuple(sorted(int(i) for i in self.drop_objects)),

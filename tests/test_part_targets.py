@@ -122,3 +122,17 @@ def test_rect_rule_is_validated_and_changes_the_settings(tmp_path):
     cone, gn = ProjectConfig(root=tmp_path).settings(), ProjectConfig(root=tmp_path, rect_rule="graspnet").settings()
     assert cone["rect_rule"] == "cone" and gn["rect_rule"] == "graspnet" and gn["approach_thresh"] == 0.99
     assert ProjectConfig(root=tmp_path, rect_cone_deg=30).settings() != cone
+
+
+def test_grasp_part_rule_keeps_the_assigned_part_of_visible_parts_on_their_object():
+    from rgtools.constants import part_key
+    from rgtools.project import rect_parts_from_grasps
+
+    label = np.zeros((10, 20), np.uint8)
+    label[:, :10] = 4  # object 3 on the left half
+    rects = np.zeros((4, 7), np.float32)
+    rects[:, 6] = 3
+    rects[:, :2] = [[2, 5], [3, 5], [15, 5], [4, 4]]  # the third centre is on the background
+    grasp_parts = np.array([2, 1, 2, 0])
+    visible = np.array([part_key(3, 2)])  # part 1 of object 3 is hidden in this frame
+    assert rect_parts_from_grasps(rects, grasp_parts, label, visible).tolist() == [2, 0, 0, 0]

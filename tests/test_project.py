@@ -195,6 +195,13 @@ def test_project_frame_known_answer():
     expected = np.where(label[rows, cols] == out.rects[:, 6] + 1, parts[rows, cols], 0)
     np.testing.assert_array_equal(out.rect_parts, expected)
     assert set(out.rect_parts[on_obj0].tolist()) == {1, 2}
+    # The grasp part rule gives each rect its 6D grasp's part: here the same as the mask under the centre.
+    from rgtools.grasps.part_rects import RectRule
+
+    by_grasp = project.project_frame(label, K, [0, 1, 2], poses, {0: two_box_model()}, grasps, grasp_parts,
+                                     ProjectFilters(min_mask_area=50, min_part_area=1, max_grasps_per_part=0,
+                                                    rect_rule=RectRule(part_rule="grasp")))
+    np.testing.assert_array_equal(by_grasp.rect_parts, out.rect_parts)
     # Counts.
     assert out.part_areas.tolist() == [int((parts == 1).sum()), int((parts == 2).sum())]
     assert out.part_num_grasps.tolist() == [3, 3]

@@ -55,6 +55,9 @@ from rgtools.grasps.rects import grasps_to_rects
 
 #: The rect rules (``RectRule.name``).
 RECT_RULES = ("graspnet", "cone")
+#: How a rect gets its part (``RectRule.part_rule``): the part mask under its centre pixel, or the part
+#: its 6D grasp was assigned (``rgtools assign``) when that part is visible and the centre is on its object.
+PART_RULES = ("mask", "grasp")
 #: Default approach cone of the ``cone`` rule, degrees from camera +z.
 CONE_DEG = 45.0
 #: Default tilt of the closing axis out of the image plane allowed by the ``cone`` rule, degrees.
@@ -75,6 +78,10 @@ class RectRule:
     """``cone``: largest angle between the closing axis and the image plane, degrees."""
     approach_thresh: float = APPROACH_THRESH
     """``graspnet``: keep R[2, 0] > this (graspnetAPI: 0.99)."""
+    part_rule: str = "mask"
+    """``mask``: a rect's part is the part mask under its centre pixel (on the same object); ``grasp``:
+    the part its 6D grasp was assigned, if that part is visible in the frame and the centre pixel shows
+    the same object (the paper's order: assign in 3D, then project)."""
 
     def validate(self) -> None:
         if self.name not in RECT_RULES:
@@ -83,12 +90,16 @@ class RectRule:
             raise ConfigError(f"--rect-cone-deg {self.cone_deg}: expected an angle in (0, 90) degrees")
         if not 0 < self.closing_tilt_deg <= 90:
             raise ConfigError(f"--rect-closing-tilt-deg {self.closing_tilt_deg}: expected an angle in (0, 90]")
+        if self.part_rule not in PART_RULES:
+            raise ConfigError(f"--rect-part-rule {self.part_rule!r}: expected one of {', '.join(PART_RULES)}")
 
     def settings(self) -> dict:
         """What changes the rects (for the settings hash); the unused angles are left out."""
         if self.name == "graspnet":
-            return {"rect_rule": "graspnet", "approach_thresh": self.approach_thresh}
-        return {"rect_rule": "cone", "rect_cone_deg": self.cone_deg, "rect_closing_tilt_deg": self.closing_tilt_deg}
+            return {"rect_rule": "graspnet", "approach_thresh": self.approach_thresh,
+                    "rect_part_rule": self.part_rule}
+        return {"rect_rule": "cone", "rect_cone_deg": self.cone_deg, "rect_closing_tilt_deg": self.closing_tilt_deg,
+                "rect_part_rule": self.part_rule}
 
 
 def cone_rects(grasps: np.ndarray, K: np.ndarray, cone_deg: float = CONE_DEG,
