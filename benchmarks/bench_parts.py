@@ -7,7 +7,7 @@
    parts as ``auto`` → ``assign`` → ``project --workers 2``. Target ≤ 2 min for assign + project on 2 cores.
    ``--rect-rule`` picks the project stage's rect rule; the per-part target share is printed too.
 3. **Per-part grasp-point sampling** (``--sampling``): label-time cost per object of the per-part floor and
-   top-up (``min_part_points`` default) against area-only sampling (``min_part_points=0``), one thread,
+   top-up (``min_part_points`` default) against whole-surface points only (``min_part_points=0``), one thread,
    with the grasp points and force-closure, collision-free grasps each part gets.
 
     .venv/bin/python benchmarks/bench_parts.py             # the frame benchmark
@@ -180,7 +180,7 @@ def bench_sampling(obj_ids: list[int]) -> None:
     from rgtools.synth.objects import build_object
 
     catalog = bundled_catalog("synthetic")
-    print("per-part grasp-point sampling, 96 points by area, one thread "
+    print("per-part grasp-point sampling, 96 whole-surface points, one thread "
           f"(load average {os.getloadavg()[0]:.1f}); per part: points / force-closure self-collision-free grasps")
     for obj_id in obj_ids:
         obj = build_object(catalog[obj_id], 0)
@@ -197,7 +197,7 @@ def bench_sampling(obj_ids: list[int]) -> None:
             per = ", ".join(f"{name} {int((part == k).sum())}/{int(good[part == k].sum()):,}"
                             for k, name in enumerate(obj.parts, start=1))
             cells.append(f"{len(lab.points)} pts {cpu:.1f} s CPU ({wall:.1f} s wall) [{per}]")
-        print(f"  {obj_id:3d} {obj.name:16s} area only: {cells[0]}\n      {'':16s} floor {antipodal.MIN_PART_POINTS}: "
+        print(f"  {obj_id:3d} {obj.name:16s} no floor: {cells[0]}\n      {'':16s} floor {antipodal.MIN_PART_POINTS}: "
               f"{cells[1]}")
 
 

@@ -150,7 +150,21 @@ def test_grasp_label_values_are_in_range(tiny_dataset):
     ladder = np.asarray(FRICTION_LADDER, np.float32)
     for obj_id in graspnet.list_grasp_labels(tiny_dataset):
         label = graspnet.read_grasp_label(tiny_dataset, obj_id)
-        assert label.scores.shape[1:] == (300, 12, 4) and label.points.shape == (12, 3)
+        assert label.scores.shape[1:] == (300, 12, 4) and label.points.shape[1:] == (3,)
+        gt = graspnet.read_part_ground_truth(tiny_dataset, obj_id)
+        if gt is None or not gt[1]:
+            assert len(label.points) == 12  # part-less: the whole-surface points only
+        else:  # 12 whole-surface points, then every part raised to the fixture's floor of 4
+            import open3d as o3d
+
+            mesh = graspnet.read_model_mesh(tiny_dataset, obj_id)
+            scene = o3d.t.geometry.RaycastingScene()
+            scene.add_triangles(o3d.core.Tensor(np.asarray(mesh.vertices, np.float32)),
+                                o3d.core.Tensor(np.asarray(mesh.faces, np.uint32)))
+            closest = scene.compute_closest_points(o3d.core.Tensor(label.points.astype(np.float32)))
+            face = closest["primitive_ids"].numpy().astype(np.int64)  # the face each point lies on
+            per_part = np.bincount(gt[0][face], minlength=len(gt[1]) + 1)[1:]
+            assert len(label.points) >= 12 and (per_part >= 4).all(), (obj_id, per_part)
         angles, depths, widths = np.moveaxis(label.offsets, -1, 0)
         k = angles / (np.pi / 12)
         np.testing.assert_allclose(k, np.round(k), atol=1e-4)
