@@ -85,6 +85,12 @@ def sample_surface(vertices: np.ndarray, faces: np.ndarray, count: int, rng: np.
     -------
     points : (count, 3) float64
     """
+    return sample_surface_faces(vertices, faces, count, rng)[0]
+
+
+def sample_surface_faces(vertices: np.ndarray, faces: np.ndarray, count: int,
+                         rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    """Area-weighted random points on a mesh with the face of each: (count, 3) float64, (count,) int64."""
     tri = np.asarray(vertices, dtype=np.float64)[faces]
     area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
     face = rng.choice(len(faces), size=count, p=area / area.sum())
@@ -92,7 +98,7 @@ def sample_surface(vertices: np.ndarray, faces: np.ndarray, count: int, rng: np.
     flip = u + v > 1
     u[flip], v[flip] = 1 - u[flip], 1 - v[flip]
     t = tri[face]
-    return t[:, 0] + u[:, None] * (t[:, 1] - t[:, 0]) + v[:, None] * (t[:, 2] - t[:, 0])
+    return t[:, 0] + u[:, None] * (t[:, 1] - t[:, 0]) + v[:, None] * (t[:, 2] - t[:, 0]), face
 
 
 def surface_area(vertices: np.ndarray, faces: np.ndarray) -> float:
@@ -100,15 +106,31 @@ def surface_area(vertices: np.ndarray, faces: np.ndarray) -> float:
     return float(0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum())
 
 
-def farthest_points(candidates: np.ndarray, count: int) -> np.ndarray:
-    """Greedy farthest-point subset of ``candidates`` (N, 3), starting from the first; returns (count, 3)."""
+def farthest_indices(candidates: np.ndarray, count: int, existing: np.ndarray | None = None) -> np.ndarray:
+    """Greedy farthest-point subset of ``candidates`` (N, 3): (count,) int64 indices in pick order.
+
+    Starts from the first candidate, or, with ``existing`` (E, 3) points, from the candidate farthest
+    from them (the subset then fills the gaps between the existing points).
+    """
     count = min(count, len(candidates))
     chosen = np.zeros(count, dtype=np.int64)
-    dist = np.linalg.norm(candidates - candidates[0], axis=1)
+    if count == 0:
+        return chosen
+    if existing is not None and len(existing):
+        dist = cKDTree(np.asarray(existing, np.float64)).query(candidates, k=1)[0]
+        chosen[0] = int(np.argmax(dist))
+        dist = np.minimum(dist, np.linalg.norm(candidates - candidates[chosen[0]], axis=1))
+    else:
+        dist = np.linalg.norm(candidates - candidates[0], axis=1)
     for k in range(1, count):
         chosen[k] = int(np.argmax(dist))
         dist = np.minimum(dist, np.linalg.norm(candidates - candidates[chosen[k]], axis=1))
-    return candidates[chosen]
+    return chosen
+
+
+def farthest_points(candidates: np.ndarray, count: int, existing: np.ndarray | None = None) -> np.ndarray:
+    """The points of :func:`farthest_indices`: (count, 3)."""
+    return candidates[farthest_indices(candidates, count, existing)]
 
 
 def collision_cloud(vertices: np.ndarray, faces: np.ndarray, rng: np.random.Generator,
@@ -293,9 +315,101 @@ def table_collisions(points: np.ndarray, rotations: np.ndarray, depths: np.ndarr
     return (base[:, None, None, None] + low).min(axis=-1) < 0.0
 
 
+#: Grasp points each labelled part gets at least (the floor of :func:`grasp_point_groups`).
+MIN_PART_POINTS = 24
+#: Force-closure, self-collision-free grasps a labelled part should have; a part with fewer gets more
+#: points (:func:`label_object`'s top-up rounds).
+MIN_PART_GRASPS = 200
+#: Top-up rounds per part (each adds as many points as the part has, on the same part).
+TOP_UP_ROUNDS = 2
+
+
+def grasp_point_groups(vertices: np.ndarray, faces: np.ndarray, face_labels: np.ndarray | None,
+                       num_points: int, min_part_points: int, rng: np.random.Generator
+                       ) -> tuple[np.ndarray, np.ndarray]:
+    """Grasp points: a farthest-point subset of the whole surface, then a floor per part.
+
+    1. ``num_points`` farthest-point picks from area-weighted surface samples (spatially even, so a
+       protruding part gets points by its extent: a toy dog's legs get more than their area share).
+    2. Every labelled part with fewer than ``min_part_points`` of them gets the missing ones: farthest-point
+       picks among samples of its own faces, away from its points so far (a banana's stem, a toothpaste
+       cap, a screwdriver shaft get the floor instead of the one or two points of step 1).
+
+    Without ``face_labels`` (or with ``min_part_points`` = 0) this is step 1 only.
+
+    Returns
+    -------
+    points : (Np, 3) float64
+    groups : (Np,) int64
+        The part index (0 = unlabelled face) of the face each point lies on.
+    """
+    faces = np.asarray(faces)
+    labels = np.zeros(len(faces), np.int64) if face_labels is None else np.asarray(face_labels, np.int64)
+    candidates, face = sample_surface_faces(vertices, faces, max(20 * num_points, 500), rng)
+    pick = farthest_indices(candidates, num_points)
+    points, groups = [candidates[pick]], [labels[face[pick]]]
+    for k in np.unique(labels[labels > 0]).tolist() if min_part_points > 0 else []:
+        have = groups[0] == k
+        missing = min_part_points - int(have.sum())
+        if missing <= 0:
+            continue
+        samples = sample_surface(vertices, faces[labels == k], max(20 * missing, 500), rng)
+        points.append(farthest_points(samples, missing, existing=points[0][have]))
+        groups.append(np.full(len(points[-1]), k, np.int64))
+    return np.concatenate(points), np.concatenate(groups)
+
+
+def _score_points(vertices, faces, points, rotations, depths, cloud, nthreads):
+    scores, widths = antipodal_scores(vertices, faces, points, rotations, depths, nthreads=nthreads)
+    collision = gripper_collisions(points, rotations, depths, widths, cloud, candidates=scores > 0)
+    return scores, widths, collision
+
+
+def good_grasps_per_part(points: np.ndarray, good: np.ndarray, rotations: np.ndarray, depths: np.ndarray,
+                         part_tree: cKDTree, part_of_sample: np.ndarray, num_parts: int) -> np.ndarray:
+    """Good grasps per part, each counted on the part of its grasp centre (as ``rgtools assign`` does).
+
+    Parameters
+    ----------
+    points : (Np, 3) float
+    good : (Np, V·A, D) bool
+        Force-closure and collision-free candidates, rotations in view-major order.
+    rotations : (V·A, 3, 3) float
+        The template rotations (approach = column 0, the same for every angle of a view).
+    depths : (D,) float
+    part_tree : cKDTree
+        Labelled surface samples; ``part_of_sample`` (S,) int their parts.
+    num_parts : int
+
+    Returns
+    -------
+    counts : (num_parts + 1,) int64
+        Index 0 = centres nearest an unlabelled face.
+    """
+    per_view = good.reshape(len(points), NUM_VIEWS, -1, len(depths)).sum(axis=2)  # (Np, V, D)
+    approach = np.asarray(rotations).reshape(NUM_VIEWS, -1, 3, 3)[:, 0, :, 0]  # (V, 3)
+    p, v, d = np.nonzero(per_view)
+    centres = points[p] + np.asarray(depths)[d, None] * approach[v]
+    if len(centres) == 0:
+        return np.zeros(num_parts + 1, np.int64)
+    _, nearest = part_tree.query(centres, k=1)
+    return np.bincount(part_of_sample[nearest], weights=per_view[p, v, d], minlength=num_parts + 1).astype(np.int64)
+
+
 def label_object(vertices: np.ndarray, faces: np.ndarray, num_points: int, rng: np.random.Generator,
-                 nthreads: int = 0) -> GraspLabels:
+                 nthreads: int = 0, face_labels: np.ndarray | None = None,
+                 min_part_points: int = MIN_PART_POINTS, min_part_grasps: int = MIN_PART_GRASPS,
+                 top_up_rounds: int = TOP_UP_ROUNDS) -> GraspLabels:
     """GraspNet-style grasp labels of one object.
+
+    Grasp points (:func:`grasp_point_groups`): ``num_points`` farthest-point picks over the whole
+    surface, then, with ``face_labels``, a **floor per part**: every labelled part gets at least
+    ``min_part_points`` (a small part such as a banana's stem or a toothpaste cap would otherwise get
+    the one or two points of a uniform spread). A part whose grasp centres (point + depth · approach,
+    the centre ``rgtools assign`` gives its part to) hold fewer than ``min_part_grasps`` force-closure
+    (μ ≤ 1), self-collision-free grasps then gets as many points again on its faces, up to
+    ``top_up_rounds`` times (thin parts have force closure from few approaches); a part still at zero
+    after a round is not tried again, and is named in a warning.
 
     Parameters
     ----------
@@ -304,22 +418,63 @@ def label_object(vertices: np.ndarray, faces: np.ndarray, num_points: int, rng: 
     faces : (F, 3) int
         Closed, outward-oriented mesh.
     num_points : int
-        Grasp points (farthest-point subset of surface samples).
+        Grasp points spread over the whole surface (farthest-point subset of surface samples).
     rng : numpy.random.Generator
-        Source of the surface samples (labels depend only on it and the mesh).
+        Source of the surface samples (labels depend only on it, the mesh and the options).
+    face_labels : (F,) int, optional
+        1-based part per face (0 = unlabelled); None = one group, the whole surface.
+    min_part_points, min_part_grasps, top_up_rounds : int
+        The per-part floor and top-up (above); 0 turns each off.
 
     Returns
     -------
     GraspLabels
-        With Np = ``num_points`` points, 300 views, 12 angles, 4 depths.
+        Np points (``num_points`` plus the floors and top-ups; points ordered by part), 300 views,
+        12 angles, 4 depths.
     """
-    candidates = sample_surface(vertices, faces, max(20 * num_points, 500), rng)
-    points = farthest_points(candidates, num_points)
+    points, groups = grasp_point_groups(vertices, faces, face_labels, num_points, min_part_points, rng)
     rotations = template_rotations(NUM_VIEWS, NUM_ANGLES).reshape(-1, 3, 3)
     depths = np.asarray(DEPTHS, dtype=np.float32)
-    scores, widths = antipodal_scores(vertices, faces, points, rotations, depths, nthreads=nthreads)
-    collision = gripper_collisions(points, rotations, depths, widths, collision_cloud(vertices, faces, rng),
-                                   candidates=scores > 0)
+    cloud = collision_cloud(vertices, faces, rng)
+    scores, widths, collision = _score_points(vertices, faces, points, rotations, depths, cloud, nthreads)
+    labels = None if face_labels is None else np.asarray(face_labels, np.int64)
+    if labels is not None and min_part_grasps > 0 and top_up_rounds > 0:
+        # good grasps are counted on the part of their grasp centre (point + depth · approach), the part
+        # `rgtools assign` gives them: a dish's base gets the grasps that pinch the rim just above it
+        lookup = sample_surface_faces(vertices, faces, 4000, rng)
+        tree, sample_parts = cKDTree(lookup[0]), labels[lookup[1]]
+        num_parts = int(labels.max())
+
+        def per_part() -> np.ndarray:
+            good = ((scores > 0) & ~collision)
+            return good_grasps_per_part(points, good, rotations, depths, tree, sample_parts, num_parts)
+
+        counts = per_part()
+        tried: set[int] = set()
+        for _ in range(top_up_rounds):
+            short = [k for k in np.unique(groups[groups > 0]).tolist()
+                     if counts[k] < min_part_grasps and not (k in tried and counts[k] == 0)]
+            if not short:
+                break
+            extra = []
+            for k in short:
+                n = int((groups == k).sum())
+                candidates = sample_surface(vertices, np.asarray(faces)[labels == k], max(20 * n, 500), rng)
+                extra.append(farthest_points(candidates, n, existing=points[groups == k]))
+                log.debug("part %d: %d good grasps on %d points; adding %d points", k, counts[k], n, n)
+            new = np.concatenate(extra)
+            s, w, c = _score_points(vertices, faces, new, rotations, depths, cloud, nthreads)
+            new_groups = np.concatenate([np.full(len(e), k, np.int64) for e, k in zip(extra, short, strict=True)])
+            points, groups = np.concatenate([points, new]), np.concatenate([groups, new_groups])
+            scores, widths, collision = (np.concatenate([scores, s]), np.concatenate([widths, w]),
+                                         np.concatenate([collision, c]))
+            tried |= set(short)  # a part that stays at 0 after a round is not tried again
+            counts = per_part()
+        for k in np.flatnonzero(counts[1:] == 0) + 1:
+            log.warning("part %d: no force-closure, collision-free grasp centre on it after %d points (the "
+                        "gripper cannot close on it)", k, int((groups == k).sum()))
+    order = np.argsort(groups, kind="stable")  # points ordered by part
+    points, scores, widths, collision = points[order], scores[order], widths[order], collision[order]
     grid = (len(points), NUM_VIEWS, NUM_ANGLES, len(depths))
     angles = np.asarray(ANGLES, dtype=np.float32)
     offsets = np.empty((*grid, 3), dtype=np.float32)
