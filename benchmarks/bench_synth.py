@@ -92,6 +92,7 @@ def main() -> None:
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--out", type=Path, default=None, help="keep the dataset here (default: a temp folder)")
     parser.add_argument("--skip-dataset", action="store_true")
+    parser.add_argument("--skip-labelling", action="store_true", help="no separate per-object labelling figures")
     parser.add_argument("--demo-objects", action="store_true",
                         help="only the demo's 24-object subset (default: the whole library)")
     parser.add_argument("--extrapolate", type=int, default=0, metavar="SCENES",
@@ -101,7 +102,8 @@ def main() -> None:
     print(f"cpus: {os.cpu_count()}, load average: {os.getloadavg()[0]:.1f}")
     bench_render(textures=False)
     bench_render(textures=True)
-    bench_labelling(args.grasp_points, ["mug", "knife", "cracker box", "ball", "teapot", "scissors"])
+    if not args.skip_labelling:
+        bench_labelling(args.grasp_points, ["mug", "knife", "cracker box", "ball", "teapot", "scissors"])
     if args.skip_dataset:
         return
     tmp = Path(tempfile.mkdtemp(prefix="bench_synth_"))
