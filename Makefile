@@ -47,7 +47,9 @@ demo: setup
 demo-full: setup
 	$(BIN)/rgtools demo --full
 
+# graspnetAPI's own evaluator runs in the tests when its venv builds (a failed install only skips that test)
 test: setup
+	-$(MAKE) --no-print-directory gnapi
 	$(BIN)/ruff check .
 	$(BIN)/python -m pytest
 
