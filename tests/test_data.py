@@ -284,11 +284,20 @@ def test_inpaint_depth_fills_holes_like_the_reference():
     assert not inpaint_depth(np.zeros((4, 4))).any()
 
 
-def test_reader_inpaints_depth_on_request(tiny_shards):
-    plain = next(iter(ReasoningGraspDataset(tiny_shards.path, image_size=32)))
-    filled = next(iter(ReasoningGraspDataset(tiny_shards.path, image_size=32, depth_fill="inpaint")))
-    holes = plain["depth"] <= 0
-    assert bool(holes.any()) and bool((filled["depth"] > 0).all())
-    assert torch.equal(filled["depth"][~holes], plain["depth"][~holes])
+def test_reader_inpaints_depth_on_request(tiny_shards, monkeypatch):
+    import rgtools.data as data_mod
+
+    plain = list(ReasoningGraspDataset(tiny_shards.path, image_size=32, instructions_per_target=1))
+    filled = list(ReasoningGraspDataset(tiny_shards.path, image_size=32, instructions_per_target=1,
+                                        depth_fill="inpaint"))
+    for a, b in zip(plain, filled, strict=True):
+        holes = a["depth"] <= 0
+        assert bool((b["depth"] > 0).all()) or bool((a["depth"] <= 0).all())
+        assert torch.equal(b["depth"][~holes], a["depth"][~holes])
+    # The reader calls inpaint_depth on every crop's depth in metres (whether or not this export has holes).
+    seen = []
+    monkeypatch.setattr(data_mod, "inpaint_depth", lambda d: seen.append(d.shape) or d + 1.0)
+    marked = next(iter(ReasoningGraspDataset(tiny_shards.path, image_size=32, depth_fill="inpaint")))
+    assert seen and seen[0] == (32, 32) and torch.allclose(marked["depth"], plain[0]["depth"] + 1.0)
     with pytest.raises(ConfigError):
         ReasoningGraspDataset(tiny_shards.path, depth_fill="mean")
