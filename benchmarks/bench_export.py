@@ -9,6 +9,9 @@ the export still reads and decodes every file), then prints:
   sha256s are compared), and the speed-up;
 - the per-core rate extrapolated to GraspNet-1Billion (97,280 frames) on 16 cores, ideal and with the
   measured parallel efficiency;
+- the Cornell export (``--format cornell``, object level, 640×480 windows, serial): CPU per frame, images
+  per frame, MB per image, and the cost of inpainting a 1280×720 depth image with 1, 10 and 30 % holes
+  (``--no-cornell`` skips it);
 - reader samples/s of ``ReasoningGraspDataset`` at 224 px with 0 and N DataLoader workers (each sample
   is one (frame, target, instruction); a frame has ``--objects`` objects with 2 parts each), next to
   the GR-ConvNet training rate measured by ``benchmarks/bench_model.py``'s ``bench_train`` (the
@@ -172,6 +175,36 @@ def _noop(x):
     return x
 
 
+def bench_cornell(cfg, num_frames: int) -> None:
+    """Cornell export figures (serial, one thread) and the inpainting cost of a full frame."""
+    from rgtools.export import export
+    from rgtools.export.cornell import inpaint_depth
+
+    t0, c0 = time.perf_counter(), time.process_time()
+    manifest = export(cfg)
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    counts = manifest["counts"].values()
+    images = sum(c["images"] for c in counts)
+    size = sum(c["bytes"] for c in counts)
+    print(f"cornell export serial (object level, 640×480): {1000 * cpu / num_frames:.0f} ms CPU/frame "
+          f"(wall {1000 * wall / num_frames:.0f}), {images / num_frames:.1f} images/frame, "
+          f"{size / max(images, 1) / 1e6:.2f} MB/image; paper split (51,200 frames) on 16 cores: "
+          f"{51_200 * cpu / num_frames / 16 / 3600:.2f} h, {51_200 * size / num_frames / 1e9:.0f} GB")
+    rng = np.random.default_rng(0)
+    yy, xx = np.mgrid[0:H, 0:W].astype(np.float32)
+    depth = (0.7 + 0.00005 * yy + 0.02 * np.sin(xx / 90)).astype(np.float32)
+    for frac in (0.01, 0.1, 0.3):
+        holed = np.where(rng.random((H, W)) < frac, np.float32(0), depth)
+        best = min(_timed(inpaint_depth, holed) for _ in range(2))
+        print(f"  inpaint 1280×720 depth, {frac:.0%} holes: {1000 * best:.0f} ms")
+
+
+def _timed(fn, *args) -> float:
+    t0 = time.perf_counter()
+    fn(*args)
+    return time.perf_counter() - t0
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--scenes", type=int, default=2)
@@ -185,6 +218,7 @@ def main() -> None:
     parser.add_argument("--reader-samples", type=int, default=200)
     parser.add_argument("--repeat", type=int, default=2, help="export runs per executor (the best is kept)")
     parser.add_argument("--train-steps", type=int, default=5, help="GR-ConvNet steps timed for the comparison")
+    parser.add_argument("--no-cornell", action="store_true", help="skip the Cornell export figures")
     args = parser.parse_args()
 
     os.environ.setdefault("RGTOOLS_NO_PROGRESS", "1")
@@ -245,6 +279,11 @@ def main() -> None:
         cpu_accounting(ExportConfig(root=root, out=base / "out-cpu", instructions=[instructions],
                                     frames_per_shard=args.frames_per_shard, max_grasps=args.max_grasps,
                                     scenes=f"0-{args.scenes - 1}", test_scenes=str(args.scenes - 1)), args.workers)
+
+        if not args.no_cornell:
+            bench_cornell(ExportConfig(root=root, out=base / "out-cornell", instructions=[instructions],
+                                       executor="serial", format="cornell", frames_per_shard=args.frames_per_shard,
+                                       scenes=f"0-{args.scenes - 1}", test_scenes=str(args.scenes - 1)), num_frames)
 
         import torch
 
