@@ -65,6 +65,7 @@ from rgtools._optional import require
 from rgtools.constants import DEPTH_SCALE, SCENARIOS
 from rgtools.errors import ConfigError, DataError
 from rgtools.export.sample import decode_sample
+from rgtools.grasps.camera import inpaint_depth  # noqa: F401  (re-exported: the reader fills holes with it)
 
 log = logging.getLogger(__name__)
 
@@ -161,36 +162,6 @@ def mask_bbox(mask: np.ndarray, crop: tuple[float, float, float]) -> np.ndarray 
     box[[0, 2]] = (box[[0, 2]] - x0) * scale
     box[[1, 3]] = (box[[1, 3]] - y0) * scale
     return box.astype(np.float32)
-
-
-def inpaint_depth(depth: np.ndarray) -> np.ndarray:
-    """Fill the invalid pixels (0, negative or not finite) of a depth image as GR-ConvNet's reference does.
-
-    ``DepthImage.inpaint`` of skumra/robotic-grasping: a 1-pixel reflected border (OpenCV's inpainting
-    mishandles the image edge), the image scaled into [-1, 1] as float32, ``cv2.inpaint`` with Navier-Stokes
-    and radius 1, border removed, scale restored.
-
-    Parameters
-    ----------
-    depth : (H, W) float, metres (any unit works: the result has the same unit)
-
-    Returns
-    -------
-    (H, W) float32 with no invalid pixel left (valid pixels unchanged); all zeros when every pixel is invalid.
-    """
-    d = np.asarray(depth, dtype=np.float32)
-    missing = ~(np.isfinite(d) & (d > 0))
-    if not missing.any():
-        return d.copy()
-    if missing.all():
-        return np.zeros_like(d)
-    d = np.where(missing, np.float32(0), d)
-    padded = cv2.copyMakeBorder(d, 1, 1, 1, 1, cv2.BORDER_DEFAULT)
-    mask = cv2.copyMakeBorder(missing.astype(np.uint8), 1, 1, 1, 1, cv2.BORDER_DEFAULT)
-    scale = float(np.abs(padded).max())
-    filled = cv2.inpaint(padded / np.float32(scale), mask, 1, cv2.INPAINT_NS)
-    # Valid pixels keep their exact value (the reference's scale round trip changes them by float rounding).
-    return np.where(missing, filled[1:-1, 1:-1] * np.float32(scale), d).astype(np.float32)
 
 
 def rects_bbox(rects_crop: np.ndarray) -> np.ndarray:

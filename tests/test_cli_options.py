@@ -84,7 +84,8 @@ def test_help_is_the_field_docstring():
 
 
 def test_every_train_option_is_declared_once():
-    """The train command's options are exactly the config fields (plus --json): nothing copied by hand."""
+    """The train command's options are exactly the config fields plus the command's own switches (--preset,
+    --print-config, --json): nothing copied by hand."""
     import dataclasses
 
     from rgtools.cli import app
@@ -94,6 +95,6 @@ def test_every_train_option_is_declared_once():
     names = {p.name for p in command.params}
     fields = {f.name for f in dataclasses.fields(TrainConfig) if f.name != "model"}
     fields |= {f"model_{f.name}" for f in dataclasses.fields(ModelConfig)}
-    assert names == fields | {"as_json"}
+    assert names - fields == {"as_json", "preset", "print_config"} and fields <= names
     lora = next(p for p in command.params if p.name == "model_lora_alpha")
     assert lora.default == ModelConfig().lora_alpha

@@ -79,6 +79,7 @@ class _Option:
     annotation: Any
     default: Any
     convert: Callable[[Any], Any] | None
+    field_type: Any = None
 
 
 def _strip_none(tp: Any) -> tuple[Any, bool]:
@@ -126,9 +127,13 @@ def _cli_type(name: str, tp: Any, flag: str) -> tuple[Any, Callable[[Any], Any] 
     raise TypeError(f"config field {name!r}: no command-line form for type {tp!r}")
 
 
-def _metavar(annotation: Any, convert: Callable[[Any], Any] | None) -> str | None:
+def _metavar(tp: Any, annotation: Any, convert: Callable[[Any], Any] | None) -> str | None:
     if convert is None:
         return None
+    base, _ = _strip_none(tp)
+    args = typing.get_args(base)
+    if typing.get_origin(base) is tuple and len(args) > 1 and Ellipsis not in args:
+        return ",".join(t.__name__.upper() for t in args)  # a fixed tuple: "INT,INT"
     return "IDS" if annotation == (str | None) else "PATH" if annotation == (list[Path] | None) else "A,B"
 
 
@@ -159,7 +164,7 @@ def _options(cls: type, prefix: tuple[str, ...], flags: dict[str, str], exclude:
         if annotation is bool and default is True and "/" not in flag:  # a default-off flag is just --flag
             flag = f"{flag}/--no-{flag[2:]}"
         param = "_".join((*prefix, f.name))
-        found.append((_Option((*prefix, f.name), param, annotation, default, convert), flag, docs.get(f.name, "")))
+        found.append((_Option((*prefix, f.name), param, annotation, default, convert, tp), flag, docs.get(f.name, "")))
     return found
 
 
@@ -204,7 +209,7 @@ def config_command(config: type, *, flags: dict[str, str] | None = None, exclude
                                            metavar=opt.param.upper())
             else:
                 typer_opt = typer.Option(*flag.split(" "), help=help_text, show_default=default not in (..., None),
-                                         metavar=_metavar(opt.annotation, opt.convert))
+                                         metavar=_metavar(opt.field_type, opt.annotation, opt.convert))
             ann = Annotated[opt.annotation, typer_opt]
             if opt.param in taken:
                 raise TypeError(f"{fn.__name__}: option {opt.param!r} is both a config field and a parameter")

@@ -65,6 +65,7 @@ from rgtools.export.encode import encode_json, encode_png
 from rgtools.export.sample import LabelledFrame, frame_targets
 from rgtools.export.units import SPLITS, FrameId, ShardPlan
 from rgtools.export.writer import no_space_error
+from rgtools.grasps.camera import inpaint_depth
 
 log = logging.getLogger(__name__)
 
@@ -184,33 +185,6 @@ def crop_window(image: np.ndarray, origin: tuple[int, int], size_wh: tuple[int, 
         return np.ascontiguousarray(part)
     border = cv2.BORDER_REPLICATE if pad == "edge" else cv2.BORDER_CONSTANT
     return cv2.copyMakeBorder(np.ascontiguousarray(part), 0, bottom, 0, right, border, value=0)
-
-
-def inpaint_depth(depth_m: np.ndarray) -> np.ndarray:
-    """Fill the holes (0) of a float32 depth image in metres the way Cornell's depth tiffs were made.
-
-    A 1-pixel reflected border (OpenCV's inpaint mishandles the image edge), values scaled by the
-    maximum into [0, 1] (float32 inpainting wants that range), ``cv2.inpaint`` with radius 1 and the
-    Navier–Stokes method, border removed, scaled back; valid pixels keep their exact values. An image
-    without holes, or with nothing but holes, is returned unchanged.
-
-    Parameters
-    ----------
-    depth_m : (H, W) float32, metres, 0 = hole
-
-    Returns
-    -------
-    filled : (H, W) float32, metres
-    """
-    depth_m = np.asarray(depth_m, dtype=np.float32)
-    holes = depth_m == 0
-    if not holes.any() or holes.all():
-        return depth_m.copy()
-    padded = cv2.copyMakeBorder(depth_m, 1, 1, 1, 1, cv2.BORDER_DEFAULT)
-    scale = np.float32(np.abs(padded).max())
-    filled = cv2.inpaint(padded / scale, (padded == 0).astype(np.uint8), 1, cv2.INPAINT_NS)
-    # valid pixels keep their exact values (the scaling round trip would move them by an ulp)
-    return np.where(holes, (filled[1:-1, 1:-1] * scale).astype(np.float32), depth_m)
 
 
 def encode_tiff(depth_m: np.ndarray) -> bytes:

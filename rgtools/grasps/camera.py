@@ -6,6 +6,7 @@ Depth images are uint16 millimetres with 0 = invalid.
 
 from __future__ import annotations
 
+import cv2
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -147,3 +148,35 @@ def depth_to_points(depth_mm: ArrayLike, K: str | ArrayLike, depth_scale: float 
     np.multiply(z, v[:, None], out=points[..., 1])
     points[..., 2] = z
     return points
+
+
+def inpaint_depth(depth: np.ndarray) -> np.ndarray:
+    """Fill the invalid pixels (0, negative or not finite) of a depth image as GR-ConvNet's reference does.
+
+    The one inpainting of rgtools: the shard reader (``--depth-fill inpaint``) and the Cornell export use it.
+
+    ``DepthImage.inpaint`` of skumra/robotic-grasping: a 1-pixel reflected border (OpenCV's inpainting
+    mishandles the image edge), the image scaled into [-1, 1] as float32, ``cv2.inpaint`` with Navier-Stokes
+    and radius 1, border removed, scale restored.
+
+    Parameters
+    ----------
+    depth : (H, W) float, metres (any unit works: the result has the same unit)
+
+    Returns
+    -------
+    (H, W) float32 with no invalid pixel left (valid pixels unchanged); all zeros when every pixel is invalid.
+    """
+    d = np.asarray(depth, dtype=np.float32)
+    missing = ~(np.isfinite(d) & (d > 0))
+    if not missing.any():
+        return d.copy()
+    if missing.all():
+        return np.zeros_like(d)
+    d = np.where(missing, np.float32(0), d)
+    padded = cv2.copyMakeBorder(d, 1, 1, 1, 1, cv2.BORDER_DEFAULT)
+    mask = cv2.copyMakeBorder(missing.astype(np.uint8), 1, 1, 1, 1, cv2.BORDER_DEFAULT)
+    scale = float(np.abs(padded).max())
+    filled = cv2.inpaint(padded / np.float32(scale), mask, 1, cv2.INPAINT_NS)
+    # Valid pixels keep their exact value (the reference's scale round trip changes them by float rounding).
+    return np.where(missing, filled[1:-1, 1:-1] * np.float32(scale), d).astype(np.float32)

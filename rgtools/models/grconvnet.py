@@ -137,7 +137,7 @@ def prepare_input(rgb: torch.Tensor | None, depth: torch.Tensor | None, depth_fi
         Centred by subtracting the per-image mean over all channels.
     depth : (B, 1, S, S) float metres (0 = invalid), or None
         Invalid pixels are set to the image's mean valid depth (``depth_fill="mean"``) or inpainted first
-        (``"inpaint"``: :func:`rgtools.data.inpaint_depth`, GR-ConvNet's reference), then the mean is
+        (``"inpaint"``: :func:`rgtools.grasps.camera.inpaint_depth`, GR-ConvNet's reference), then the mean is
         subtracted and the result clipped to [-1, 1].
 
     Returns
@@ -148,7 +148,7 @@ def prepare_input(rgb: torch.Tensor | None, depth: torch.Tensor | None, depth_fi
     if depth is not None:
         depth = depth.float()
         if depth_fill == "inpaint" and bool((depth <= 0).any()):
-            from rgtools.data import inpaint_depth
+            from rgtools.grasps.camera import inpaint_depth
 
             filled_np = [inpaint_depth(d[0]) for d in depth.detach().cpu().numpy()]
             depth = torch.from_numpy(np.stack(filled_np)[:, None]).to(depth.device)
