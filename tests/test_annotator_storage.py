@@ -119,7 +119,7 @@ def test_orphan_temp_files_are_cleaned_on_start(sample_root, ws):
 
     s = AnnotationSession.open(sample_root, ws, 0, user="ana", num_points=2000)
     s.save("create")
-    orphan = ws.parts(0) / ".point_labels.abc123.tmp.npy"
+    orphan = ws.parts(0) / ".point_labels.abc12345.tmp.npy"
     orphan.write_bytes(b"partial")
     app = AnnotatorApp(AnnotateConfig(root=sample_root, workspace=ws.path, port=0))
     app._startup_cleanup()

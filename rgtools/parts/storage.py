@@ -195,27 +195,17 @@ def recover(ws: Workspace, obj_id: int) -> bool:
     return True
 
 
-def clean_temp_files(ws: Workspace, obj_ids: Iterable[int] | None = None) -> list[Path]:
-    """Delete the temporary files of writes that were killed (``.<name>.<random>.tmp<suffix>``, see
-    :func:`rgtools.fileio.atomic_path`) in the given object folders (default: all). Returns them.
+def clean_temp_files(ws: Workspace, obj_ids: Iterable[int] | None = None) -> int:
+    """Delete the temporary files of killed writes (:func:`rgtools.fileio.clean_orphan_temps`) in the given
+    object folders (default: all); returns how many were removed.
 
     Call only for folders no live process is writing (the annotator checks the edit locks first).
     """
     if not ws.parts_dir.is_dir():
-        return []
+        return 0
     folders = ([ws.parts(check_obj_id(i)) for i in obj_ids] if obj_ids is not None
                else [p for p in ws.parts_dir.iterdir() if p.is_dir() and p.name.isdigit()])
-    removed = []
-    for folder in folders:
-        if not folder.is_dir():
-            continue
-        for path in folder.glob(".*.tmp*"):
-            if path.is_file() and ".tmp" in path.name:
-                path.unlink(missing_ok=True)
-                removed.append(path)
-    if removed:
-        log.info("removed %d temporary file(s) of interrupted writes", len(removed))
-    return removed
+    return sum(fileio.clean_orphan_temps(folder, recursive=False) for folder in folders if folder.is_dir())
 
 
 def save_object_parts(ws: Workspace, obj: ObjectParts, event: dict[str, Any] | None = None) -> Path:
