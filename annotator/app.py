@@ -347,6 +347,7 @@ class AnnotatorApp:
             if old.obj.obj_id != obj_id:
                 self._release(old.obj.obj_id, cid)
         s.before_save = lambda: self._check_lock(obj_id, cid)
+        self.last.set(self.cfg.user, obj_id)  # before anything a reload could race with
         state.session = s
         state.read_only_reason = reason if read_only else None
         state.opened_at = time.monotonic()
@@ -375,7 +376,6 @@ class AnnotatorApp:
                  "read-only" if read_only else "editing")
         if not (self.ws.parts(obj_id) / P.MANIFEST).is_file() and not read_only:
             s.save("create")  # after drawing (first view is faster); the points are fixed from now on
-        self.last.set(self.cfg.user, obj_id)
         if reason and not read_only:
             self.notify(state, "Lock taken over", reason, color="orange")
         if read_only and not self.cfg.reviewer:
