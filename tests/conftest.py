@@ -9,6 +9,11 @@ os.environ.setdefault("MPLBACKEND", "Agg")
 
 
 import pytest  # noqa: E402
+from hypothesis import HealthCheck, settings  # noqa: E402
+
+# No per-example deadline: CI machines and loaded dev machines vary by 10x; the properties are what is tested.
+settings.register_profile("rgtools", deadline=None, suppress_health_check=[HealthCheck.too_slow])
+settings.load_profile("rgtools")
 
 
 @pytest.fixture(scope="session")
