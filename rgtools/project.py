@@ -208,9 +208,9 @@ class ProjectConfig:
     """Cone rule: largest angle between a grasp's approach and the camera axis, degrees."""
     rect_closing_tilt_deg: float = 45.0
     """Cone rule: largest tilt of the closing axis out of the image plane, degrees."""
-    rect_part_rule: Literal["mask", "grasp"] = "mask"
-    """A rect's part: mask (the part under its centre pixel) or grasp (its 6D grasp's assigned part, when
-    that part is visible and the centre pixel shows the same object)."""
+    rect_part_rule: Literal["mask", "grasp"] = "grasp"
+    """A rect's part: grasp (its 6D grasp's assigned part, when that part is visible and the centre pixel
+    shows the same object) or mask (the part under its centre pixel)."""
     scenes: list[int] | None = None
     """Scene ids to project; default all scenes of the root."""
     cameras: list[str] | None = None

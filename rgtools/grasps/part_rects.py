@@ -78,7 +78,7 @@ class RectRule:
     """``cone``: largest angle between the closing axis and the image plane, degrees."""
     approach_thresh: float = APPROACH_THRESH
     """``graspnet``: keep R[2, 0] > this (graspnetAPI: 0.99)."""
-    part_rule: str = "mask"
+    part_rule: str = "grasp"
     """``mask``: a rect's part is the part mask under its centre pixel (on the same object); ``grasp``:
     the part its 6D grasp was assigned, if that part is visible in the frame and the centre pixel shows
     the same object (the paper's order: assign in 3D, then project)."""
