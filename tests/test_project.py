@@ -386,16 +386,30 @@ def test_run_over_a_root_matches_ground_truth_and_resumes(mini_root, tmp_path):
             assert fl.obj_num_grasps[fl.obj_ids == obj_id].tolist() == [expected]
         a0 = assign_mod.load_assignment(ws.assign(0))
         assert a0.label_shape == label_shape
-        # Rects: centre in the image, part = part mask at the centre on the same object.
+        # Rects (default part rule "grasp"): a part only with the centre on the same object and the part
+        # visible; it agrees with the part mask under the centre for nearly every rect.
         c = np.rint(fl.rects[:, :2]).astype(int)
         on_obj = label[c[:, 1], c[:, 0]] == fl.rects[:, 6] + 1
-        np.testing.assert_array_equal(fl.rect_parts, np.where(on_obj, fl.part_mask[c[:, 1], c[:, 0]], 0))
+        assert not fl.rect_parts[~on_obj].any()
+        visible = {(int(o), int(k))
+                   for o, k, area in zip(fl.part_obj_ids, fl.part_indices, fl.part_areas, strict=True) if area}
+        on_part = fl.rect_parts > 0
+        assert {(int(o), int(k)) for o, k in zip(fl.rects[on_part, 6], fl.rect_parts[on_part], strict=True)} <= visible
+        assert (fl.rect_parts == np.where(on_obj, fl.part_mask[c[:, 1], c[:, 0]], 0)).mean() > 0.9
     # Resume: nothing to do; a removed frame is rewritten alone; a changed setting re-runs everything.
     assert project.run_project(cfg).frames_written == 0
     ws.frame(0, "kinect", 1).unlink()
     assert project.run_project(cfg).frames_written == 1
     cfg.min_part_area = 5
     assert project.run_project(cfg).frames_written == 3
+    # The "mask" part rule: the part mask at the centre pixel, on the same object.
+    cfg.rect_part_rule = "mask"
+    assert project.run_project(cfg).frames_written == 3
+    for a, (label, _) in enumerate(mini_root.gts):
+        fl = project.load_frame_labels(ws.frame(0, "kinect", a))
+        c = np.rint(fl.rects[:, :2]).astype(int)
+        on_obj = label[c[:, 1], c[:, 0]] == fl.rects[:, 6] + 1
+        np.testing.assert_array_equal(fl.rect_parts, np.where(on_obj, fl.part_mask[c[:, 1], c[:, 0]], 0))
     # A truncated frame file is rewritten, not trusted.
     path = ws.frame(0, "kinect", 2)
     path.write_bytes(path.read_bytes()[:50])
