@@ -267,8 +267,9 @@ def test_offline_reasoner_resolves_the_visible_target_from_the_image(image):
     torch.manual_seed(0)
     reasoner = OfflineReasoner(hidden=32, max_answer_tokens=6, image=image)
     batch = _ambiguous_batch()
-    opt = torch.optim.Adam([p for p in reasoner.parameters() if p.requires_grad], lr=1e-2)
-    for _ in range(120):
+    # lr 1e-2 (as the text-only tests) oscillates once the attention path is on; 3e-3 names all 8 by step 200
+    opt = torch.optim.Adam([p for p in reasoner.parameters() if p.requires_grad], lr=3e-3)
+    for _ in range(240):
         loss, _ = reasoner.teacher_forced(batch)
         opt.zero_grad()
         loss.backward()
