@@ -206,7 +206,10 @@ def test_grconvnet_protocol_drops_low_quality_peaks(tiny_shards, tiny_ckpt, tmp_
     assert top.metrics["rows"][0]["protocol"] == "topk" and ref.metrics["rows"][0]["peak_threshold"] == 1e6
     kept = [len(r["rects"]) for r in read_predictions(ref.metrics["rows"][0]["predictions"]).values()]
     assert max(kept) == 0 and ref.metrics["rows"][0]["scenarios"]["all"]["r3"] == 0.0
-    assert all(len(r["rects"]) == 3 for r in read_predictions(top.metrics["rows"][0]["predictions"]).values())
+    # top-k keeps peaks whatever their quality: every sample gets some (at most k; a tiny crop may hold fewer
+    # peaks that are min_distance apart)
+    counts = [len(r["rects"]) for r in read_predictions(top.metrics["rows"][0]["predictions"]).values()]
+    assert min(counts) >= 1 and max(counts) <= 3
     per = top.metrics["rows"][0]["per_target"]
     assert per and sum(t["n"] for t in per) == top.metrics["rows"][0]["samples"]
 
