@@ -39,7 +39,7 @@ J = TypeVar("J")
 Executor = Literal["serial", "process", "ray"]
 EXECUTORS: tuple[str, ...] = ("serial", "process", "ray")
 #: Modules the fork server imports once for every stage (its workers inherit them).
-PRELOAD: tuple[str, ...] = ("numpy", "scipy.io", "cv2", "rgtools.graspnet")
+PRELOAD: tuple[str, ...] = ("rgtools._die_with_parent", "numpy", "scipy.io", "cv2", "rgtools.graspnet")
 
 _initialized: set[int] = set()  # Ray: initializers already run in this worker process
 

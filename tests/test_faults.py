@@ -617,6 +617,25 @@ def _temp_files(folder: Path) -> list[str]:
     return sorted(p.name for p in folder.rglob("*") if fileio._TEMP_RE.match(p.name))
 
 
+def _group_alive(pgid: int) -> bool:
+    try:
+        os.killpg(pgid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    # zombies count as gone: only processes that can still write matter
+    for proc in Path("/proc").iterdir():
+        if proc.name.isdigit():
+            try:
+                fields = (proc / "stat").read_text().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[2]) == pgid and fields[0] != "Z":
+                return True
+    return False
+
+
 def _processes_mentioning(text: str) -> list[int]:
     pids = []
     for proc in Path("/proc").iterdir():
@@ -654,20 +673,34 @@ def test_kill_project_at_random_instants(base_world: World, tmp_path):
     repo = Path(__file__).resolve().parent.parent
     base_cmd = [sys.executable, "-c", "from rgtools.cli import main; main()", "-q", "project", "--root", str(w.root)]
 
-    t0 = time.monotonic()
-    subprocess.run([*base_cmd, "--workers", "1", "--force"], check=True, env=env, cwd=repo, capture_output=True)
-    full = time.monotonic() - t0
+    durations = []
+    for _ in range(2):  # the second (warm) run is the one the kills are spread over
+        t0 = time.monotonic()
+        subprocess.run([*base_cmd, "--workers", "1", "--force"], check=True, env=env, cwd=repo,
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        durations.append(time.monotonic() - t0)
+    full = 0.9 * min(durations)
     rng = random.Random(2026)
     killed = finished = temps_seen = 0
     rewritten: list[int] = []  # per kill: frames rewritten before it (0 = killed while starting up)
     for i in range(KILLS):
         workers = "2" if i % 4 == 3 else "1"
-        stamps = {p: p.stat().st_mtime_ns for p in frames.rglob("*.npz")}
-        proc = subprocess.Popen([*base_cmd, "--workers", workers, "--force"], env=env, cwd=repo,
-                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        stamps = {p: p.stat().st_mtime_ns for p in frames.rglob("*.npz") if not fileio._TEMP_RE.match(p.name)}
+        log = tmp_path / f"kill{i}.err"  # a file, not a pipe: an orphan holding a pipe would hang the test
+        with open(log, "wb") as err_file:
+            proc = subprocess.Popen([*base_cmd, "--workers", workers, "--force"], env=env, cwd=repo,
+                                    stdout=subprocess.DEVNULL, stderr=err_file, start_new_session=True)
         time.sleep(rng.uniform(0.05, full))
-        proc.send_signal(signal.SIGKILL)
-        _, err = proc.communicate()
+        proc.send_signal(signal.SIGKILL)  # the run's main process only: its workers must follow by themselves
+        proc.wait()
+        err = log.read_bytes()
+        deadline = time.monotonic() + 20
+        while _group_alive(proc.pid) and time.monotonic() < deadline:
+            time.sleep(0.1)
+        orphans = _group_alive(proc.pid)
+        if orphans:
+            os.killpg(proc.pid, signal.SIGKILL)
+        assert not orphans, f"kill {i}: processes of the killed run outlived it"
         if proc.returncode == -signal.SIGKILL:
             killed += 1
             rewritten.append(sum(p.stat().st_mtime_ns != t for p, t in stamps.items()))
