@@ -14,10 +14,8 @@ from __future__ import annotations
 import argparse
 import json
 import tempfile
-import threading
 import time
 from collections import Counter
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
 
 import numpy as np
@@ -104,32 +102,13 @@ def answerability(dataset: str, use_encoder: bool) -> None:
                   f"(encoding {len(train) + len(test)} texts took {time.perf_counter() - start:.1f} s)")
 
 
-class _Server:
-    def __init__(self):
-        answer = json.dumps({"questions": [f"Which thing helps with chore {i}?" for i in range(5)],
-                             "instructions": [f"Bring me what I need for chore {i}." for i in range(5)]})
-        self.count = 0
-        outer = self
+def _server():
+    """A loopback endpoint that answers every generation request with the same valid draft."""
+    from rgtools.testing import FakeChatServer
 
-        class Handler(BaseHTTPRequestHandler):
-            def do_POST(self):  # noqa: N802
-                body = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
-                outer.count += 1
-                payload = json.dumps({"id": "x", "object": "chat.completion", "created": 0, "model": body["model"],
-                                      "choices": [{"index": 0, "finish_reason": "stop",
-                                                   "message": {"role": "assistant", "content": answer}}]}).encode()
-                self.send_response(200)
-                self.send_header("Content-Type", "application/json")
-                self.send_header("Content-Length", str(len(payload)))
-                self.end_headers()
-                self.wfile.write(payload)
-
-            def log_message(self, *args):
-                pass
-
-        self.httpd = ThreadingHTTPServer(("127.0.0.1", 0), Handler)
-        threading.Thread(target=self.httpd.serve_forever, daemon=True).start()
-        self.url = f"http://127.0.0.1:{self.httpd.server_address[1]}/v1"
+    answer = json.dumps({"questions": [f"Which thing helps with chore {i}?" for i in range(5)],
+                         "instructions": [f"Bring me what I need for chore {i}." for i in range(5)]})
+    return FakeChatServer(lambda body, n: answer)
 
 
 def main() -> None:
@@ -146,8 +125,7 @@ def main() -> None:
                 MergeConfig(inputs=tuple(files), out=Path(tmp) / "m.jsonl")))
         print(f"{dataset}: {n} records; read {t_read * 1e3:.0f} ms, validate {t_val * 1e3:.0f} ms, "
               f"merge {t_merge * 1e3:.0f} ms")
-    server = _Server()
-    with tempfile.TemporaryDirectory() as tmp:
+    with _server() as server, tempfile.TemporaryDirectory() as tmp:
         cfg = GenerateConfig(base_url=server.url, model="bench", out=Path(tmp) / "d.jsonl")
         start = time.perf_counter()
         first = generate_instructions(cfg)
@@ -157,7 +135,6 @@ def main() -> None:
         t_again = time.perf_counter() - start
     print(f"generate (loopback server, synthetic, {len(first.records) // 10} targets): first run {t_first:.2f} s "
           f"({first.requests} requests), cached re-run {t_again:.2f} s ({again.requests} requests)")
-    server.httpd.shutdown()
     for dataset in ("synthetic", "graspnet"):
         answerability(dataset, not args.no_encoder)
 

@@ -39,26 +39,10 @@ GPUS = {"A100 80GB (312 TFLOP/s bf16 dense)": 312e12, "H100 80GB SXM (989 TFLOP/
 
 
 def tiny_llava(path: Path, layers: int, hidden: int, ffn: int):
-    import transformers
-    from tokenizers import Tokenizer, models, pre_tokenizers
+    from rgtools.testing import tiny_llava as build
 
-    words = "USER ASSISTANT : I want to drink some coffee hand me the mug handle cup knife".split()
-    vocab = {w: i for i, w in enumerate(["<unk>", "<s>", "</s>", "<pad>", *words])}
-    tk = Tokenizer(models.WordLevel(vocab, unk_token="<unk>"))
-    tk.pre_tokenizer = pre_tokenizers.Whitespace()
-    tok = transformers.PreTrainedTokenizerFast(tokenizer_object=tk, unk_token="<unk>", bos_token="<s>",
-                                               eos_token="</s>", pad_token="<pad>")
-    tok.add_special_tokens({"additional_special_tokens": ["<image>", "[SPT]"]})
-    cfg = transformers.LlavaConfig(
-        vision_config=transformers.CLIPVisionConfig(hidden_size=64, intermediate_size=128, num_hidden_layers=2,
-                                                    num_attention_heads=4, image_size=224, patch_size=14),
-        text_config=transformers.LlamaConfig(vocab_size=len(tok), hidden_size=hidden, intermediate_size=ffn,
-                                             num_hidden_layers=layers, num_attention_heads=4, num_key_value_heads=4,
-                                             bos_token_id=1, eos_token_id=2, pad_token_id=3),
-        image_token_index=tok.convert_tokens_to_ids("<image>"), image_seq_length=256)
-    torch.manual_seed(0)
-    transformers.LlavaForConditionalGeneration(cfg).save_pretrained(path)
-    tok.save_pretrained(path)
+    words = "I want to drink some coffee hand me the mug handle cup knife".split()
+    build(path, words, layers=layers, hidden=hidden, ffn=ffn, image_size=224, patch_size=14, vision_hidden=64)
 
 
 def lora_params_7b(rank: int) -> float:

@@ -1,8 +1,6 @@
 """The generator against a loopback server that speaks the chat-completions API (no network)."""
 
 import json
-import threading
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 
 import pytest
 
@@ -15,6 +13,7 @@ from rgtools.instructions.client import (
 )
 from rgtools.instructions.prompts import DEFAULT_DESCRIPTION_PROMPT, load_prompt
 from rgtools.instructions.records import read_records
+from rgtools.testing import FakeChatServer
 
 pytest.importorskip("openai")
 
@@ -27,56 +26,17 @@ def good_answer(messages):
     })
 
 
-class FakeServer:
-    """Answers POST /v1/chat/completions with ``reply(messages, body) -> content``."""
+def FakeServer(reply):  # noqa: N802 (reads like the class it returns)
+    """The loopback server (:class:`rgtools.testing.FakeChatServer`) answering ``reply(messages, body)``;
+    a request for model ``missing`` gets an HTTP 404 like a real endpoint's."""
 
-    def __init__(self, reply):
-        self.reply = reply
-        self.requests = []
-        server = self
+    def answer(body, n):
+        if body["model"] == "missing":
+            return ("error", 404, {"error": {"message": "model 'missing' not found\n(try another)",
+                                             "type": "invalid_request_error"}})
+        return reply(body["messages"], body)
 
-        class Handler(BaseHTTPRequestHandler):
-            def do_POST(self):  # noqa: N802 (http.server API)
-                body = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
-                server.requests.append(body)
-                if body["model"] == "missing":
-                    payload = json.dumps({"error": {"message": "model 'missing' not found\n(try another)",
-                                                    "type": "invalid_request_error"}}).encode()
-                    self.send_response(404)
-                    self.send_header("Content-Type", "application/json")
-                    self.send_header("Content-Length", str(len(payload)))
-                    self.end_headers()
-                    self.wfile.write(payload)
-                    return
-                content = server.reply(body["messages"], body)
-                payload = json.dumps({
-                    "id": "cmpl-1", "object": "chat.completion", "created": 0, "model": body["model"],
-                    "choices": [{"index": 0, "finish_reason": "stop",
-                                 "message": {"role": "assistant", "content": content}}],
-                    "usage": {"prompt_tokens": 1, "completion_tokens": 1, "total_tokens": 2}}).encode()
-                self.send_response(200)
-                self.send_header("Content-Type", "application/json")
-                self.send_header("Content-Length", str(len(payload)))
-                self.end_headers()
-                self.wfile.write(payload)
-
-            def log_message(self, *args):
-                pass
-
-        self.httpd = ThreadingHTTPServer(("127.0.0.1", 0), Handler)
-        self.thread = threading.Thread(target=self.httpd.serve_forever, daemon=True)
-
-    @property
-    def base_url(self):
-        return f"http://127.0.0.1:{self.httpd.server_address[1]}/v1"
-
-    def __enter__(self):
-        self.thread.start()
-        return self
-
-    def __exit__(self, *exc):
-        self.httpd.shutdown()
-        self.httpd.server_close()
+    return FakeChatServer(answer)
 
 
 def _cfg(tmp_path, base_url, **kw):

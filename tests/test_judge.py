@@ -2,9 +2,6 @@
 random LLaVA built from configs."""
 
 import json
-import threading
-import time
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 
 import cv2
 import numpy as np
@@ -12,6 +9,7 @@ import pytest
 
 from rgtools.errors import ConfigError, DataError
 from rgtools.judge import JudgeConfig, JudgeError, read_items, run_judge
+from rgtools.testing import FakeChatServer
 
 pytest.importorskip("openai")
 pytest.importorskip("jsonschema")
@@ -23,54 +21,11 @@ def verdict(a=8, b=6):
     return json.dumps({"assistant_1": s(a), "assistant_2": s(b), "explanation": "ok"})
 
 
-class FakeServer:
-    """POST /v1/chat/completions → ``reply(body, n)`` (n: the request's number); ``reply`` may return
-    ("sleep", seconds, text) to answer late."""
-
-    def __init__(self, reply):
-        self.reply, self.requests = reply, []
-        server = self
-
-        class Handler(BaseHTTPRequestHandler):
-            def do_POST(self):  # noqa: N802 (http.server API)
-                body = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
-                server.requests.append(body)
-                content = server.reply(body, len(server.requests))
-                if isinstance(content, tuple):
-                    time.sleep(content[1])
-                    content = content[2]
-                payload = json.dumps({"id": "c", "object": "chat.completion", "created": 0, "model": body["model"],
-                                      "choices": [{"index": 0, "finish_reason": "stop",
-                                                   "message": {"role": "assistant", "content": content}}]}).encode()
-                try:
-                    self.send_response(200)
-                    self.send_header("Content-Type", "application/json")
-                    self.send_header("Content-Length", str(len(payload)))
-                    self.end_headers()
-                    self.wfile.write(payload)
-                except OSError:  # the client timed out and went away
-                    pass
-
-            def log_message(self, *args):
-                pass
-
-        self.httpd = ThreadingHTTPServer(("127.0.0.1", 0), Handler)
-        self.thread = threading.Thread(target=self.httpd.serve_forever, daemon=True)
-
-    @property
-    def url(self):
-        return f"http://127.0.0.1:{self.httpd.server_address[1]}/v1"
+class FakeServer(FakeChatServer):
+    """:class:`rgtools.testing.FakeChatServer` (``reply(body, n)``), telling the judge's requests apart."""
 
     def judge_requests(self):
         return [r for r in self.requests if r["messages"][0]["role"] == "system"]
-
-    def __enter__(self):
-        self.thread.start()
-        return self
-
-    def __exit__(self, *exc):
-        self.httpd.shutdown()
-        self.httpd.server_close()
 
 
 def reply_ok(body, n):
@@ -210,29 +165,11 @@ def test_local_tiny_llava_answers_and_is_judged(tmp_path, items, tiny_llava):
 def tiny_llava(tmp_path_factory):
     """A random 2-layer LLaVA (CLIP 32 px / patch 8, Llama hidden 64) with a word-level tokenizer, saved."""
     pytest.importorskip("peft")
-    transformers = pytest.importorskip("transformers")
-    import torch
-    from tokenizers import Tokenizer, models, pre_tokenizers
+    pytest.importorskip("transformers")
+    from rgtools.testing import tiny_llava as build
 
-    words = ["USER", "ASSISTANT", ":", "What", "is", "it", "?", "colour", "Describe", "the", "image", ".", "a", "wall"]
-    vocab = {w: i for i, w in enumerate(["<unk>", "<s>", "</s>", "<pad>", *words])}
-    tk = Tokenizer(models.WordLevel(vocab, unk_token="<unk>"))
-    tk.pre_tokenizer = pre_tokenizers.Whitespace()
-    tok = transformers.PreTrainedTokenizerFast(tokenizer_object=tk, unk_token="<unk>", bos_token="<s>",
-                                               eos_token="</s>", pad_token="<pad>")
-    tok.add_special_tokens({"additional_special_tokens": ["<image>", "[SPT]"]})
-    cfg = transformers.LlavaConfig(
-        vision_config=transformers.CLIPVisionConfig(hidden_size=32, intermediate_size=64, num_hidden_layers=2,
-                                                    num_attention_heads=4, image_size=32, patch_size=8),
-        text_config=transformers.LlamaConfig(vocab_size=len(tok), hidden_size=64, intermediate_size=128,
-                                             num_hidden_layers=2, num_attention_heads=4, num_key_value_heads=4,
-                                             bos_token_id=1, eos_token_id=2, pad_token_id=3),
-        image_token_index=tok.convert_tokens_to_ids("<image>"), image_seq_length=16)
-    torch.manual_seed(0)
-    model = transformers.LlavaForConditionalGeneration(cfg)
-    path = tmp_path_factory.mktemp("tiny_llava")
-    model.save_pretrained(path)
-    tok.save_pretrained(path)
+    words = ["What", "is", "it", "?", "colour", "Describe", "the", "image", ".", "a", "wall"]
+    path = build(tmp_path_factory.mktemp("tiny_llava"), words)
     return path, None
 
 

@@ -3,8 +3,6 @@ weights, row labels, per-head dropout, depth inpainting and the LLaVA template o
 
 import base64
 import json
-import threading
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 
 import cv2
 import numpy as np
@@ -17,6 +15,7 @@ from rgtools.models import ModelConfig, build_model
 from rgtools.models.baselines import TrainedBoxPredictor, VLMBoxSource, box_mask, parse_box
 from rgtools.models.grconvnet import GRConvNet, prepare_input
 from rgtools.models.registry import display_name
+from rgtools.testing import FakeChatServer
 
 
 @pytest.fixture(scope="module")
@@ -129,46 +128,9 @@ def png_box(messages):
     return [int(xs.min()), int(ys.min()), int(xs.max()) + 1, int(ys.max()) + 1]
 
 
-class FakeVLM:
+def FakeVLM(reply):  # noqa: N802 (reads like the class it returns)
     """A loopback OpenAI-compatible server whose ``reply(messages) -> content`` answers boxes."""
-
-    def __init__(self, reply):
-        self.reply, self.requests = reply, []
-        server = self
-
-        class Handler(BaseHTTPRequestHandler):
-            def do_POST(self):  # noqa: N802 (http.server API)
-                body = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
-                server.requests.append(body)
-                content = server.reply(body["messages"])
-                payload = json.dumps({"id": "c", "object": "chat.completion", "created": 0, "model": body["model"],
-                                      "choices": [{"index": 0, "finish_reason": "stop",
-                                                   "message": {"role": "assistant", "content": content}}],
-                                      "usage": {"prompt_tokens": 1, "completion_tokens": 1,
-                                                "total_tokens": 2}}).encode()
-                self.send_response(200)
-                self.send_header("Content-Type", "application/json")
-                self.send_header("Content-Length", str(len(payload)))
-                self.end_headers()
-                self.wfile.write(payload)
-
-            def log_message(self, *args):
-                pass
-
-        self.httpd = ThreadingHTTPServer(("127.0.0.1", 0), Handler)
-        self.thread = threading.Thread(target=self.httpd.serve_forever, daemon=True)
-
-    @property
-    def base_url(self):
-        return f"http://127.0.0.1:{self.httpd.server_address[1]}/v1"
-
-    def __enter__(self):
-        self.thread.start()
-        return self
-
-    def __exit__(self, *exc):
-        self.httpd.shutdown()
-        self.httpd.server_close()
+    return FakeChatServer(lambda body, n: reply(body["messages"]))
 
 
 def red_scene(n=3, size=32):

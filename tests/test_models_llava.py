@@ -14,29 +14,12 @@ from rgtools.models.llava import InstructMixer, LlavaReasoner  # noqa: E402
 @pytest.fixture(scope="module")
 def tiny_llava(tmp_path_factory):
     """A random 2-layer LLaVA (CLIP 32 px / patch 8, Llama hidden 64) and a word-level tokenizer, saved."""
-    from tokenizers import Tokenizer, models, pre_tokenizers
+    from rgtools.testing import tiny_llava as build
 
     batch = fake_collate(FakeDataset(12, 32, seed=3).samples)
     words = {w for t in batch["instruction"] + batch["target_name"] for w in t.split()}
-    words |= {"USER", "ASSISTANT", ":", "photo", "a", "describe", "it", "is"}
-    vocab = {w: i for i, w in enumerate(["<unk>", "<s>", "</s>", "<pad>", *sorted(words)])}
-    tk = Tokenizer(models.WordLevel(vocab, unk_token="<unk>"))
-    tk.pre_tokenizer = pre_tokenizers.Whitespace()
-    tok = transformers.PreTrainedTokenizerFast(tokenizer_object=tk, unk_token="<unk>", bos_token="<s>",
-                                               eos_token="</s>", pad_token="<pad>")
-    tok.add_special_tokens({"additional_special_tokens": ["<image>", "[SPT]"]})
-    cfg = transformers.LlavaConfig(
-        vision_config=transformers.CLIPVisionConfig(hidden_size=32, intermediate_size=64, num_hidden_layers=2,
-                                                    num_attention_heads=4, image_size=32, patch_size=8),
-        text_config=transformers.LlamaConfig(vocab_size=len(tok), hidden_size=64, intermediate_size=128,
-                                             num_hidden_layers=2, num_attention_heads=4, num_key_value_heads=4,
-                                             bos_token_id=1, eos_token_id=2, pad_token_id=3),
-        image_token_index=tok.convert_tokens_to_ids("<image>"), image_seq_length=16)
-    torch.manual_seed(0)
-    model = transformers.LlavaForConditionalGeneration(cfg)
-    path = tmp_path_factory.mktemp("tiny_llava")
-    model.save_pretrained(path)
-    tok.save_pretrained(path)
+    words |= {"photo", "a", "describe", "it", "is"}
+    path = build(tmp_path_factory.mktemp("tiny_llava"), words)
     return path, batch
 
 
