@@ -144,6 +144,8 @@ def read_camera(spec: str) -> np.ndarray | str:
             K = np.array([[doc["fx"], 0, doc["cx"]], [0, doc["fy"], doc["cy"]], [0, 0, 1]], dtype=np.float64)
     except (OSError, ValueError, KeyError, TypeError) as exc:
         raise DataError(spec, f"expected {{\"K\": 3x3}} or {{\"fx\", \"fy\", \"cx\", \"cy\"}} ({exc})") from exc
+    if not np.all(np.isfinite(K)) or K[0, 0] <= 0 or K[1, 1] <= 0:
+        raise DataError(spec, f"intrinsics must be finite with fx, fy > 0, got fx={K[0, 0]}, fy={K[1, 1]}")
     return K
 
 
@@ -181,6 +183,8 @@ def predict(cfg: PredictConfig | None = None, /, **kwargs) -> PredictResult:
         raise ConfigError(f"--depth: the model in {cfg.ckpt} was trained with depth; give a depth image")
     if cfg.crop is not None:
         x0, y0, side = (int(v) for v in cfg.crop)
+        if x0 < 0 or y0 < 0 or x0 + side > w or y0 + side > h:
+            raise ConfigError(f"--crop {x0},{y0},{side}: the square must lie inside the {w}x{h} image")
     else:
         side = min(h, w)
         x0, y0 = (w - side) // 2, (h - side) // 2

@@ -266,3 +266,18 @@ def test_catalog_names_for_constrained_decoding(tmp_path):
     assert obj.name in names and (not obj.parts or obj.target_name(obj.parts[0]) in names)
     with pytest.raises(DataError):
         catalog_names(str(tmp_path / "missing"))
+
+
+def test_predict_refuses_bad_intrinsics_and_a_crop_outside_the_image(tiny_ckpt, tmp_path):
+    from rgtools.errors import RgtoolsError
+
+    rng = np.random.default_rng(0)
+    cv2.imwrite(str(tmp_path / "rgb.png"), rng.integers(0, 255, (48, 64, 3), dtype=np.uint8))
+    cv2.imwrite(str(tmp_path / "depth.png"), np.full((48, 64), 700, np.uint16))
+    (tmp_path / "K.json").write_text(json.dumps({"fx": 0.0, "fy": 60.0, "cx": 32.0, "cy": 24.0}))
+    with pytest.raises(RgtoolsError, match="fx, fy > 0"):
+        predict(PredictConfig(ckpt=str(tiny_ckpt), rgb=str(tmp_path / "rgb.png"), depth=str(tmp_path / "depth.png"),
+                              camera=str(tmp_path / "K.json"), instruction="pick up the mug", out=str(tmp_path / "p")))
+    with pytest.raises(RgtoolsError, match="inside the 64x48 image"):
+        predict(PredictConfig(ckpt=str(tiny_ckpt), rgb=str(tmp_path / "rgb.png"), crop=(40, 0, 40),
+                              instruction="pick up the mug", out=str(tmp_path / "p")))
