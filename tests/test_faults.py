@@ -815,10 +815,12 @@ def test_output_lock_refuses_waits_and_is_not_inherited(tmp_path):
             with fileio.output_lock(tmp_path, "export", wait=0.3):
                 pass
         # a forked worker of the holder closes its copy of the lock: it must not keep the folder locked
-        child = mp.get_context("fork").Process(target=time_sleep, args=(3,))
+        child = mp.get_context("fork").Process(target=time_sleep, args=(60,))
         child.start()
     try:
-        with fileio.output_lock(tmp_path, "export"):
+        # the child drops its copy in its at-fork hook, which a busy machine may schedule a little late:
+        # wait up to 10 s (an inherited lock would hold for the child's whole 60 s)
+        with fileio.output_lock(tmp_path, "export", wait=10):
             pass
     finally:
         child.kill()
