@@ -102,9 +102,6 @@ def _process(fn, jobs, workers, initializer, initargs, preload) -> Iterator[tupl
         except BaseException:
             for future in pending:
                 future.cancel()
-            # the run stops here: end the workers now rather than let busy ones finish jobs nobody reads
-            for process in list((getattr(pool, "_processes", None) or {}).values()):
-                process.terminate()
             raise
 
 
