@@ -161,9 +161,8 @@ def assignment_source_hash(path: str | Path) -> str | None:
 # ----------------------------------------------------------------------------- frames/.../%04d.npz
 
 
-FRAME_FORMAT_VERSION = 1
-
-
+FRAME_FORMAT_VERSION = 2
+"""2: ``rect_fallback`` added."""
 
 
 @dataclass(frozen=True)
@@ -203,6 +202,9 @@ class FrameLabels:
         Mask pixels, 6D grasps (before the cap) and rect grasps of each part.
     settings_hash : str
         Hash of the settings and inputs that produced the file (resuming compares it).
+    rect_fallback : (M,) bool
+        The rect comes from the ``topdown`` fallback (``rgtools.grasps.part_rects``), not the rect rule;
+        default all False.
     """
 
     scene_id: int
@@ -226,6 +228,11 @@ class FrameLabels:
     part_num_grasps: np.ndarray
     part_num_rects: np.ndarray
     settings_hash: str = ""
+    rect_fallback: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        if self.rect_fallback is None:
+            object.__setattr__(self, "rect_fallback", np.zeros(len(self.rects), bool))
 
     def part_pixels(self, label: np.ndarray, obj_id: int, part: int) -> np.ndarray:
         """(H, W) bool mask of one object's part, given the frame's label png."""
@@ -239,7 +246,7 @@ FRAME_ARRAYS: dict[str, tuple[Any, int]] = {
     "part_mask": (np.uint8, 2), "rects": (np.float32, 2), "rect_parts": (np.int16, 1),
     "grasps": (np.float32, 2), "grasp_parts": (np.int16, 1), "part_obj_ids": (np.int32, 1),
     "part_indices": (np.int16, 1), "part_names": (np.str_, 1), "part_areas": (np.int32, 1),
-    "part_num_grasps": (np.int32, 1), "part_num_rects": (np.int32, 1),
+    "part_num_grasps": (np.int32, 1), "part_num_rects": (np.int32, 1), "rect_fallback": (np.bool_, 1),
 }
 
 
@@ -272,6 +279,7 @@ def load_frame_labels(path: str | Path) -> FrameLabels:
     checks = [("rects", arrays["rects"].shape[1:] == (7,) or len(arrays["rects"]) == 0),
               ("grasps", arrays["grasps"].shape[1:] == (17,) or len(arrays["grasps"]) == 0),
               ("rect_parts", len(arrays["rect_parts"]) == len(arrays["rects"])),
+              ("rect_fallback", len(arrays["rect_fallback"]) == len(arrays["rects"])),
               ("grasp_parts", len(arrays["grasp_parts"]) == len(arrays["grasps"]))]
     for name, ok in checks:
         if not ok:

@@ -16,7 +16,9 @@ For every scene / camera / frame of a root this stage writes ``<ws>/frames/scene
 4. **Rect grasps**: the 6D grasps projected with the frame's real camera matrix under a rect rule
    (:mod:`rgtools.grasps.part_rects`: ``cone``, the default, or graspnetAPI's ``graspnet`` approach filter
    and key points); a rect belongs to the part whose mask holds its centre pixel, on the same object,
-   else to no part (0).
+   else to no part (0). A visible part left without a rect gets ``topdown`` fallback rects: its
+   force-closure grasps re-executed straight down and checked against the depth image
+   (``--rect-fallback``; :func:`rgtools.grasps.part_rects.topdown_rects`).
 5. **Filters**: a drop list of objects, a minimum object mask area and a minimum part mask area; the 6D
    grasps kept per (object, part) are capped (a seeded random subset; the counts before the cap are stored).
 
@@ -29,7 +31,7 @@ from __future__ import annotations
 import hashlib
 import logging
 from collections import OrderedDict
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
@@ -38,7 +40,7 @@ import numpy as np
 
 from rgtools import fileio, graspnet, parts
 from rgtools.assign import labels_hash, load_assignment
-from rgtools.constants import part_key
+from rgtools.constants import DEPTH_SCALE, part_key
 from rgtools.errors import ConfigError, DataError
 from rgtools.formats import (  # noqa: F401  (the format lives in rgtools.formats; these names stay importable here)
     FRAME_FORMAT_VERSION,
@@ -49,7 +51,7 @@ from rgtools.formats import (  # noqa: F401  (the format lives in rgtools.format
 )
 from rgtools.graspnet import CAMERAS, read_grasp_label
 from rgtools.grasps import OBJECT_ID, object_grasps
-from rgtools.grasps.part_rects import RectRule, frame_rects
+from rgtools.grasps.part_rects import RectRule, frame_rects, topdown_rects
 from rgtools.jobs import run_jobs
 from rgtools.part_masks import (  # noqa: F401  (re-exported: the stage's geometry)
     PartModel,
@@ -90,7 +92,8 @@ class ProjectFilters:
 def project_frame(label: np.ndarray, K: np.ndarray, obj_ids: Sequence[int], poses: np.ndarray,
                   models: Mapping[int, PartModel], grasps: np.ndarray, grasp_parts: np.ndarray,
                   filters: ProjectFilters, depth_mm: np.ndarray | None = None, *, scene_id: int = 0,
-                  camera: str = "", ann_id: int = 0, seed: int = 0) -> FrameLabels:
+                  camera: str = "", ann_id: int = 0, seed: int = 0, table_from_cam: np.ndarray | None = None,
+                  fallback_grasps: Callable[[int], tuple[np.ndarray, np.ndarray]] | None = None) -> FrameLabels:
     """Project part labels into one frame.
 
     Parameters
@@ -109,6 +112,12 @@ def project_frame(label: np.ndarray, K: np.ndarray, obj_ids: Sequence[int], pose
         Part index of each grasp (from the assignment).
     filters : ProjectFilters
     depth_mm : (H, W) uint16 or None
+    table_from_cam : (4, 4) float or None
+        ``T_table←cam`` of the frame; with ``depth_mm`` and ``fallback_grasps`` it enables the rect rule's
+        ``topdown`` fallback.
+    fallback_grasps : callable obj_id → (grasps (N, 17), parts (N,)) or None
+        An object's force-closure 6D grasps in the camera frame without the scene collision filter, with
+        their parts (only called for objects with a visible part that the rect rule left without a rect).
 
     Returns
     -------
@@ -152,6 +161,16 @@ def project_frame(label: np.ndarray, K: np.ndarray, obj_ids: Sequence[int], pose
         rect_parts = rect_parts_from_grasps(rects, grasp_parts[rect_grasp], label, row_key[part_areas > 0])
     else:
         rect_parts = rect_parts_from_mask(rects, label, part_mask)
+    rect_fallback = np.zeros(len(rects), bool)
+    rule = filters.rect_rule
+    if rule.fallback == "topdown" and fallback_grasps is not None and table_from_cam is not None \
+            and depth_mm is not None:
+        extra, extra_parts = _fallback_rects(rects, rect_parts, part_obj, part_idx, part_areas, label, K,
+                                             table_from_cam, depth_mm, fallback_grasps, rule, seed)
+        if len(extra):
+            rects = np.concatenate([rects, extra])
+            rect_parts = np.concatenate([rect_parts, extra_parts])
+            rect_fallback = np.concatenate([rect_fallback, np.ones(len(extra), bool)])
     rect_obj = np.rint(rects[:, 6]).astype(np.int64)
 
     def counts(objs: np.ndarray, parts: np.ndarray | None = None) -> np.ndarray:
@@ -177,7 +196,41 @@ def project_frame(label: np.ndarray, K: np.ndarray, obj_ids: Sequence[int], pose
         part_obj_ids=part_obj.astype(np.int32), part_indices=part_idx.astype(np.int16),
         part_names=np.array([r[2] for r in part_rows], dtype=np.str_),
         part_areas=part_areas.astype(np.int32), part_num_grasps=part_num_grasps, part_num_rects=part_num_rects,
+        rect_fallback=rect_fallback,
     )
+
+
+def _fallback_rects(rects: np.ndarray, rect_parts: np.ndarray, part_obj: np.ndarray, part_idx: np.ndarray,
+                    part_areas: np.ndarray, label: np.ndarray, K: np.ndarray, table_from_cam: np.ndarray,
+                    depth_mm: np.ndarray, fallback_grasps: Callable[[int], tuple[np.ndarray, np.ndarray]],
+                    rule: RectRule, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """``topdown`` rects (M, 7) and their parts (M,) for the visible parts the rule left without a rect."""
+    have = set(part_key(np.rint(rects[:, 6]).astype(np.int64), rect_parts.astype(np.int64))[rect_parts > 0].tolist())
+    keys = part_key(part_obj, part_idx)
+    missing = [(int(o), int(k)) for o, k, key, area in zip(part_obj, part_idx, keys, part_areas, strict=True)
+               if area > 0 and int(key) not in have]
+    if not missing:
+        return np.zeros((0, 7), np.float32), np.zeros(0, np.int16)
+    depth_m = np.asarray(depth_mm, np.float64) / DEPTH_SCALE
+    visible = keys[part_areas > 0]
+    out_rects, out_parts = [], []
+    by_obj: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+    for obj_id, part in missing:
+        if obj_id not in by_obj:
+            by_obj[obj_id] = fallback_grasps(obj_id)
+        g, g_parts = by_obj[obj_id]
+        mine = np.asarray(g_parts) == part
+        if not mine.any():
+            continue
+        r, _ = topdown_rects(np.asarray(g)[mine], K, table_from_cam, depth_m, rule.closing_tilt_deg,
+                             rule.topdown_clearance, rule.topdown_max, (seed, obj_id, part))
+        r = r[rects_inside(r, label.shape)]
+        p = rect_parts_from_grasps(r, np.full(len(r), part, np.int16), label, visible)
+        out_rects.append(r[p > 0])
+        out_parts.append(p[p > 0])
+    if not out_rects:
+        return np.zeros((0, 7), np.float32), np.zeros(0, np.int16)
+    return np.concatenate(out_rects).astype(np.float32), np.concatenate(out_parts).astype(np.int16)
 
 
 # ----------------------------------------------------------------------------- the stage
@@ -208,6 +261,14 @@ class ProjectConfig:
     """Cone rule: largest angle between a grasp's approach and the camera axis, degrees."""
     rect_closing_tilt_deg: float = 45.0
     """Cone rule: largest tilt of the closing axis out of the image plane, degrees."""
+    rect_fallback: Literal["topdown", "none"] = "topdown"
+    """For a visible part the rect rule leaves without a rect in a frame: topdown (its force-closure grasps
+    re-executed straight down along the table normal and checked against the depth image; at most
+    --topdown-max per part) or none; see docs/parts-pipeline.md."""
+    topdown_clearance: float = 0.001
+    """Topdown fallback: metres above the fingertips an observed point may lie in a finger's column."""
+    topdown_max: int = 32
+    """Topdown fallback: rects kept per part and frame (best μ first)."""
     rect_part_rule: Literal["mask", "grasp"] = "grasp"
     """A rect's part: grasp (its 6D grasp's assigned part, when that part is visible and the centre pixel
     shows the same object) or mask (the part under its centre pixel)."""
@@ -236,7 +297,9 @@ class ProjectConfig:
 
     def rect(self) -> RectRule:
         return RectRule(name=self.rect_rule, cone_deg=float(self.rect_cone_deg),
-                        closing_tilt_deg=float(self.rect_closing_tilt_deg), part_rule=self.rect_part_rule)
+                        closing_tilt_deg=float(self.rect_closing_tilt_deg), part_rule=self.rect_part_rule,
+                        fallback=self.rect_fallback, topdown_clearance=float(self.topdown_clearance),
+                        topdown_max=int(self.topdown_max))
 
     def filters(self) -> ProjectFilters:
         return ProjectFilters(drop_objects=tuple(sorted(int(i) for i in self.drop_objects)),
@@ -326,6 +389,15 @@ def _scene_collisions(scene_id: int) -> tuple[list[int], list[np.ndarray] | None
     return value
 
 
+def _table_from_camera0(scene_id: int, camera: str) -> np.ndarray:
+    """``cam0_wrt_table`` (``T_table←cam0``) of a scene's camera, cached per worker."""
+    cache: dict = _worker.setdefault("tables", {})
+    if (scene_id, camera) not in cache:
+        path = graspnet.camera_file(_worker["inputs"].root, scene_id, camera, "cam0_wrt_table")
+        cache[(scene_id, camera)] = graspnet.read_cam0_wrt_table(path)
+    return cache[(scene_id, camera)]
+
+
 def scene_part_grasps(obj_ids: Sequence[int], poses: np.ndarray, labels: Mapping[int, Any],
                       assignments: Mapping[int, Any], collisions: Mapping[int, np.ndarray] | None = None,
                       fric_thresh: float = 0.4) -> tuple[np.ndarray, np.ndarray]:
@@ -388,9 +460,18 @@ def _run_frame(task: tuple[int, str, int, str]) -> None:
     assignments = {o: a for o in keep if (a := _assignment(o)) is not None}
     grasps, grasp_parts = scene_part_grasps(obj_ids, poses, labels, assignments, by_obj, inputs.fric_thresh)
     del labels
+    pose_of = {int(o): p for o, p in zip(obj_ids, poses, strict=True)}
+
+    def fallback_grasps(obj_id: int) -> tuple[np.ndarray, np.ndarray]:
+        # The topdown fallback re-executes grasps, so the scene collision filter does not apply to them.
+        return scene_part_grasps([obj_id], pose_of[obj_id][None], {obj_id: _grasp_label(obj_id)},
+                                 assignments, None, inputs.fric_thresh)
+
     result = project_frame(label, K, obj_ids, poses, inputs.models, grasps, grasp_parts, f, depth,
                            scene_id=scene_id, camera=camera, ann_id=ann_id,
-                           seed=_frame_seed(scene_id, camera, ann_id))
+                           seed=_frame_seed(scene_id, camera, ann_id),
+                           table_from_cam=_table_from_camera0(scene_id, camera) @ frame.camera_pose,
+                           fallback_grasps=fallback_grasps)
     save_frame_labels(out, FrameLabels(**{**result.__dict__, "settings_hash": inputs.settings_hash}))
 
 

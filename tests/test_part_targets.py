@@ -136,3 +136,86 @@ def test_grasp_part_rule_keeps_the_assigned_part_of_visible_parts_on_their_objec
     grasp_parts = np.array([2, 1, 2, 0])
     visible = np.array([part_key(3, 2)])  # part 1 of object 3 is hidden in this frame
     assert rect_parts_from_grasps(rects, grasp_parts, label, visible).tolist() == [2, 0, 0, 0]
+
+
+# ----------------------------------------------------------------------------- the topdown fallback
+
+
+def _overhead_camera(height=0.5):
+    """``T_table←cam`` of a camera ``height`` m above the table origin looking straight down (image x = table x)."""
+    T = np.eye(4)
+    T[:3, :3] = np.diag([1.0, -1.0, -1.0])
+    T[2, 3] = height
+    return T
+
+
+def _flat_blade_scene(obstacle=False):
+    """Depth (m) of a 2 cm wide, 2 mm thick blade lying along table y under an overhead camera, and a
+    force-closure grasp across it whose own approach is horizontal (in scene collision as a 6D grasp)."""
+    T = _overhead_camera()
+    H, W = 480, 640
+    depth = np.full((H, W), 0.5)
+    cols = np.arange(W)
+    x = (cols - 320) / 600 * 0.5
+    depth[:, np.abs(x) <= 0.01] = 0.498
+    if obstacle:  # a 5 cm tall box where the +x finger comes down
+        depth[200:280, (x > 0.016) & (x < 0.024)] = 0.45
+    c_table = np.array([0.0, 0.0, 0.001])       # contact centre at the blade's mid-thickness
+    c_cam = np.linalg.inv(T)[:3] @ np.r_[c_table, 1]
+    approach = np.array([0.0, 1.0, 0.0])          # camera y: along the table, the 6D grasp's own approach
+    g = grasp(approach, (1, 0, 0), c_cam - 0.02 * approach, width=0.03, depth=0.02, score=0.9, obj_id=5)
+    return T, depth, g
+
+
+def test_topdown_fallback_re_executes_a_grasp_straight_down_and_draws_it():
+    from rgtools.grasps.part_rects import topdown_rects
+
+    T, depth, g = _flat_blade_scene()
+    rects, kept = topdown_rects(g[None], K, T, depth)
+    assert kept.tolist() == [0]
+    z = 0.499
+    np.testing.assert_allclose(rects[0, :2], [320, 240], atol=1e-3)        # π(c)
+    np.testing.assert_allclose(np.abs(rects[0, 2:4] - rects[0, :2]), [0.015 * 600 / z, 0], atol=1e-3)
+    assert rects[0, 4] == pytest.approx(0.02 * 600 / z, rel=1e-5) and rects[0, 6] == 5
+    # a tall object in a finger's column, or a closing axis that is not horizontal: no rect
+    T, depth, g = _flat_blade_scene(obstacle=True)
+    assert len(topdown_rects(g[None], K, T, depth)[0]) == 0
+    T, depth, g = _flat_blade_scene()
+    steep = grasp([0, 1, 0], (1, 0, 1.5), g[13:16], width=0.03, depth=0.02)
+    assert len(topdown_rects(steep[None], K, T, depth, closing_tilt_deg=45)[0]) == 0
+    # the blade's own top surface is not in the finger columns (they stand outside the 3 cm opening)
+    assert len(topdown_rects(g[None], K, T, depth, clearance=0.0)[0]) == 1
+
+
+def test_project_frame_falls_back_to_topdown_rects_only_for_parts_without_a_rect():
+    from rgtools.project import PartModel, ProjectFilters, project_frame
+
+    T, depth, g = _flat_blade_scene()
+    # object 5: a blade (part 1) seen from overhead; its model is a thin box in its own frame = the table's
+    box = trimesh.creation.box((0.02, 0.16, 0.002))
+    box.apply_translation([0, 0, 0.001])
+    model = PartModel(obj_id=5, parts=["blade"], vertices=np.asarray(box.vertices, np.float32),
+                      faces=np.asarray(box.faces), face_labels=np.ones(len(box.faces), np.int16),
+                      points=np.asarray(box.vertices, np.float32), point_labels=np.ones(len(box.vertices), np.int16))
+    pose = np.linalg.inv(T)                              # T_cam←obj with the object at the table origin
+    label = np.where(depth < 0.4999, 6, 0).astype(np.uint8)[:, :]
+    label[:160], label[320:] = 0, 0                        # the blade's 16 cm in the image rows 160–320
+    depth_mm = np.rint(depth * 1000).astype(np.uint16)
+    no_rect = np.zeros((0, 17), np.float32)              # the scene's only 6D grasp of it collides
+
+    def fallback(obj_id):
+        assert obj_id == 5
+        return g[None], np.array([1], np.int16)
+
+    run = dict(label=label, K=K, obj_ids=[5], poses=pose[None], models={5: model}, grasp_parts=np.zeros(0),
+               depth_mm=depth_mm, table_from_cam=T, fallback_grasps=fallback)
+    out = project_frame(grasps=no_rect, filters=ProjectFilters(), **run)
+    assert out.part_areas[0] > 0 and out.part_num_rects.tolist() == [1] and out.rect_fallback.tolist() == [True]
+    assert out.rect_parts.tolist() == [1]
+    none = project_frame(grasps=no_rect, filters=ProjectFilters(rect_rule=RectRule(fallback="none")), **run)
+    assert len(none.rects) == 0 and none.part_num_rects.tolist() == [0]
+    # a part that already has a rect from the rule gets no fallback rects
+    own = g.copy()
+    own[4:13] = grasp([0, 0, 1], (1, 0, 0), g[13:16])[4:13]
+    ruled = project_frame(grasps=own[None], filters=ProjectFilters(), **{**run, "grasp_parts": np.ones(1)})
+    assert ruled.part_num_rects.tolist() == [1] and ruled.rect_fallback.tolist() == [False]
