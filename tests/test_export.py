@@ -452,3 +452,28 @@ def test_frames_without_part_labels_are_reported(projected_root, tmp_path):
     shutil.copytree(root, copy)
     with pytest.raises(ConfigError, match="no part labels"):
         export(ExportConfig(root=copy, out=tmp_path / "out", instructions=[instructions], executor="serial"))
+
+
+def test_re_projected_frames_rewrite_the_shards_that_hold_them(projected_root, tmp_path):
+    """A resumed export compares its inputs too: frames re-projected with other settings are not kept stale."""
+    import shutil
+
+    from rgtools.project import ProjectConfig, run_project
+
+    root, instructions = projected_root
+    copy = tmp_path / "root"
+    shutil.copytree(root, copy)
+    shutil.copytree(root.parent / "root.rgtools", tmp_path / "root.rgtools")
+    config = ExportConfig(root=copy, out=tmp_path / "out", instructions=[instructions], executor="serial",
+                          frames_per_shard=2)
+    export(config)
+    before = _shard_bytes(tmp_path / "out")
+    export(config)
+    assert _shard_bytes(tmp_path / "out") == before  # nothing changed: every shard kept
+    run_project(ProjectConfig(root=copy, min_mask_area=0, min_part_area=0, fric_thresh=0.2))
+    export(config)
+    after = _shard_bytes(tmp_path / "out")
+    assert after.keys() == before.keys() and any(after[k] != before[k] for k in before)
+    fresh = tmp_path / "fresh"
+    export(ExportConfig(root=copy, out=fresh, instructions=[instructions], executor="serial", frames_per_shard=2))
+    assert _shard_bytes(fresh) == after  # the resumed shards are what a fresh export writes

@@ -64,7 +64,7 @@ from rgtools.errors import ConfigError, DataError
 from rgtools.export.encode import encode_json, encode_png
 from rgtools.export.sample import LabelledFrame, frame_targets
 from rgtools.export.units import SPLITS, FrameId, ShardPlan
-from rgtools.export.writer import no_space_error
+from rgtools.export.writer import input_stamps, no_space_error
 from rgtools.grasps.camera import inpaint_depth
 
 log = logging.getLogger(__name__)
@@ -253,6 +253,8 @@ class CornellJob:
         doc = {"format_version": CORNELL_FORMAT_VERSION, "name": group_name(self.plan),
                "frames": [f.key for f in self.plan.frames], "settings": self.settings.to_json(),
                "catalog": {str(k): [v[0], list(v[1])] for k, v in sorted(self.catalog.items())}}
+        if (stamps := input_stamps(self.source, self.plan.frames)) is not None:
+            doc["inputs"] = stamps
         return CornellJob(self.plan, self.out_dir, self.source, self.settings, self.catalog, self.overwrite,
                           hashlib.sha256(encode_json(doc)).hexdigest())
 

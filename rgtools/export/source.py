@@ -14,8 +14,11 @@ from rgtools.catalog import catalog_for_root
 from rgtools.errors import ConfigError
 from rgtools.export.sample import LabelledFrame
 from rgtools.export.units import FrameId
-from rgtools.formats import load_frame_labels
+from rgtools.formats import frame_settings_hash, load_frame_labels
 from rgtools.workspace import Workspace
+
+#: Root files whose size and modification time enter a frame's :meth:`DatasetSource.stamp`.
+_STAMPED_KINDS = ("rgb", "depth", "label", "meta")
 
 
 @dataclass(frozen=True)
@@ -69,6 +72,20 @@ class DatasetSource:
             raise ConfigError(f"{len(missing)} frame(s) have no part labels (first: {missing[0]}); "
                               "run `rgtools project` first, or pass --scenes/--cameras to leave them out")
         return sorted(frames)
+
+    def stamp(self, frame: FrameId) -> list:
+        """What identifies the current inputs of one frame, for the shards' fingerprints.
+
+        The frame-label file's settings hash, size and modification time, and the size and modification
+        time of the root's rgb, depth, label and meta files: re-running ``rgtools project`` with other
+        settings (or re-synthesising the root) changes it, so the export rewrites the shards that hold
+        the frame instead of keeping stale ones.
+        """
+        s, c, a = frame.scene_id, frame.camera, frame.ann_id
+        labels = self.ws.frame(s, c, a)
+        files = [labels, *(graspnet.frame_path(self.root, s, c, kind, a) for kind in _STAMPED_KINDS)]
+        stats = [(f.stat().st_size, f.stat().st_mtime_ns) if f.is_file() else None for f in files]
+        return [frame_settings_hash(labels), *stats]
 
     def load(self, frame: FrameId) -> LabelledFrame:
         """Read one frame's images, camera, poses and part labels."""

@@ -54,6 +54,9 @@ class FrameLoader(Protocol):
 
     def load(self, frame: FrameId) -> LabelledFrame: ...
 
+    # Optional: ``stamp(frame) -> JSON-able`` identifies the frame's current inputs (file sizes, times,
+    # hashes); when present it enters the shard fingerprint so that changed inputs rewrite the shard.
+
 
 @dataclass(frozen=True)
 class ShardJob:
@@ -81,9 +84,18 @@ class ShardJob:
             "catalog": {str(k): [v[0], list(v[1])] for k, v in sorted(self.catalog.items())},
             "instructions": self.instructions,
         }
+        if (stamps := input_stamps(self.source, self.plan.frames)) is not None:
+            doc["inputs"] = stamps
         digest = hashlib.sha256(encode_json(doc)).hexdigest()
         return ShardJob(self.plan, self.out_dir, self.source, self.settings, self.catalog, self.instructions,
                         self.overwrite, digest)
+
+
+def input_stamps(source: Any, frames: list[FrameId]) -> list | None:
+    """``source.stamp(frame)`` of every frame (None when the source has no ``stamp``): in a fingerprint,
+    it makes changed inputs (re-projected frames, a re-synthesised root) rewrite the shard."""
+    stamp = getattr(source, "stamp", None)
+    return None if stamp is None else [stamp(f) for f in frames]
 
 
 def record_path(out_dir: Path, name: str) -> Path:
