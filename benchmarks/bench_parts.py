@@ -5,7 +5,8 @@
    Target ≤ 1 s.
 2. **The default synthetic dataset** (``--dataset``): ``rgtools synth`` defaults → import the ground-truth
    parts as ``auto`` → ``assign`` → ``project --workers 2``. Target ≤ 2 min for assign + project on 2 cores.
-   ``--rect-rule`` picks the project stage's rect rule; the per-part target share is printed too.
+   ``--rect-rule`` / ``--rect-fallback`` pick the project stage's rect rule and fallback (``--scenes`` a
+   subset); the per-part target share is printed too.
 3. **Per-part grasp-point sampling** (``--sampling``): label-time cost per object of the per-part floor and
    top-up (``min_part_points`` default) against whole-surface points only (``min_part_points=0``), one thread,
    with the grasp points and force-closure, collision-free grasps each part gets.
@@ -201,7 +202,8 @@ def bench_sampling(obj_ids: list[int]) -> None:
               f"{cells[1]}")
 
 
-def bench_dataset(workers: int, existing_root: Path | None, rect_rule: str = "cone") -> None:
+def bench_dataset(workers: int, existing_root: Path | None, rect_rule: str = "cone", rect_fallback: str = "topdown",
+                  scenes: list[int] | None = None) -> None:
     """The default ``rgtools synth`` dataset, end to end (synthesis itself is not counted).
 
     With ``existing_root`` (a root written by ``rgtools synth`` with default options) synthesis is
@@ -229,7 +231,8 @@ def bench_dataset(workers: int, existing_root: Path | None, rect_rule: str = "co
         t_assign, c_assign = time.perf_counter() - t0, _cpu_seconds() - c0
         t0, c0 = time.perf_counter(), _cpu_seconds()
         report = project.run_project(project.ProjectConfig(root=root, workspace=ws.path, workers=workers,
-                                                           rect_rule=rect_rule))
+                                                           rect_rule=rect_rule, rect_fallback=rect_fallback,
+                                                           scenes=scenes))
         t_project, c_project = time.perf_counter() - t0, _cpu_seconds() - c0
         print(f"default synthetic dataset ({report.frames_written} frames, {len(report.objects_with_parts)} objects "
               f"with parts), {workers} workers, load average {load:.1f} at start: synth {t_synth:.1f} s "
@@ -237,10 +240,10 @@ def bench_dataset(workers: int, existing_root: Path | None, rect_rule: str = "co
         print(f"  assign {t_assign:.1f} s wall ({c_assign:.1f} s CPU), project {t_project:.1f} s wall "
               f"({c_project:.1f} s CPU, {1000 * c_project / max(1, report.frames_written):.0f} ms CPU per frame); "
               f"assign + project {t_assign + t_project:.1f} s wall, {(c_assign + c_project) / workers:.1f} s "
-              f"CPU / {workers} cores (target <= 120 s), rect rule {rect_rule}")
+              f"CPU / {workers} cores (target <= 120 s), rect rule {rect_rule}, fallback {rect_fallback}")
         t0 = time.perf_counter()
         project.run_project(project.ProjectConfig(root=root, workspace=ws.path, workers=workers,
-                                                  rect_rule=rect_rule))
+                                                  rect_rule=rect_rule, rect_fallback=rect_fallback, scenes=scenes))
         print(f"  resume with nothing to do: {time.perf_counter() - t0:.2f} s")
         from rgtools.stats import compute_stats
 
@@ -260,6 +263,8 @@ def main() -> None:
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--root", type=Path, help="Use this default synthetic root instead of synthesising one.")
     parser.add_argument("--rect-rule", default="cone", help="The project stage's rect rule (cone, graspnet).")
+    parser.add_argument("--rect-fallback", default="topdown", help="The project stage's fallback (topdown, none).")
+    parser.add_argument("--scenes", help="Scene ids to project (e.g. 0-3; default all).")
     parser.add_argument("--sampling", action="store_true", help="Per-part grasp-point sampling cost per object.")
     parser.add_argument("--objects", default="0,2,3,4,6,11", help="Library object ids for --sampling.")
     args = parser.parse_args()
@@ -269,7 +274,10 @@ def main() -> None:
     if args.sampling:
         bench_sampling([int(i) for i in args.objects.split(",")])
     if args.dataset:
-        bench_dataset(args.workers, args.root, args.rect_rule)
+        from rgtools.ids import parse_ids
+
+        bench_dataset(args.workers, args.root, args.rect_rule, args.rect_fallback,
+                      parse_ids(args.scenes) if args.scenes else None)
 
 
 if __name__ == "__main__":
