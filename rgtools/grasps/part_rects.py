@@ -39,8 +39,8 @@ A fallback for the parts a rule leaves without a rect (``rgtools project --rect-
     through the same contact centre c (so the same contact pair, and the same μ). The executed gripper is
     checked against the frame's depth image: no observed point may lie in the column swept by either
     finger (|u| ∈ [w/2, w/2 + finger width], |v| ≤ height/2, higher than the fingertips by more than
-    ``clearance``) or under the palm (|u| ≤ w/2 + finger width, higher than the tips by more than the
-    grasp depth + 0.02 m), u along the horizontal closing axis, v across it. Its rect is the image of that
+    ``clearance``; every other depth pixel is used) or under the palm (|u| ≤ w/2 + finger width, higher
+    than the tips by more than :data:`PALM_HEIGHT`, 0.06 m: GraspNet's longest fingers), u along the horizontal closing axis, v across it. Its rect is the image of that
     execution: centre π(c), opening towards π(c − w/2·b̂), b̂ the closing axis made horizontal, and the
     finger height at the centre's depth. Only grasps whose closing axis is within ``closing_tilt_deg`` of
     horizontal are used, and at most ``topdown_max`` rects per part and frame are kept (the best μ
@@ -81,6 +81,10 @@ FINGER_WIDTH = 0.01
 #: Default tolerance (m) of the ``topdown`` check: observed points at most this much above the fingertips
 #: do not count as a collision (depth noise; the jaws close a little above the contact line).
 TOPDOWN_CLEARANCE = 0.001
+#: Height (m) of the palm above the fingertips in the ``topdown`` check: GraspNet's deepest grasp (0.04 m)
+#: plus its 0.02 m base, i.e. its longest fingers (a robot executing a rect descends to the contact height
+#: whatever the label's depth was).
+PALM_HEIGHT = 0.04 + DEPTH_BASE
 #: ``topdown`` grasps checked per part and frame at the most (a seeded random subset of the candidates).
 TOPDOWN_CANDIDATES = 512
 #: Default ``topdown`` rects kept per part and frame.
@@ -292,7 +296,7 @@ def topdown_rects(grasps: np.ndarray, K: np.ndarray, table_from_cam: np.ndarray,
         half = g[i, WIDTH] / 2
         band = (v <= GRASP_HEIGHT / 2) & (u <= half + FINGER_WIDTH)
         finger = band & (u >= half) & (h > clearance)
-        palm = band & (h > g[i, DEPTH] + DEPTH_BASE)
+        palm = band & (h > PALM_HEIGHT)
         if not (finger | palm).any():
             chosen.append(int(i))
             if len(chosen) == max_rects:
