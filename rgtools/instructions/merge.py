@@ -89,6 +89,17 @@ def token_jaccard(a: str, b: str) -> float:
     return len(sa & sb) / len(sa | sb) if sa | sb else 1.0
 
 
+def _resolve(rec_id: str, reviews: list[InstructionRecord], attr: str, wins: str, otherwise: str,
+             conflicts: list[dict]) -> str:
+    """``wins`` if any review has it for ``attr``, else ``otherwise`` (rules 2 and 3); a disagreement is listed."""
+    values = {getattr(r, attr) for r in reviews}
+    resolved = wins if wins in values else otherwise
+    if len(values) > 1:
+        conflicts.append({"id": rec_id, "resolved": resolved,
+                          "reviews": sorted(f"{r.reviewer or '?'}:{getattr(r, attr)}" for r in reviews)})
+    return resolved
+
+
 def merge_records(sources: Sequence[Source], near_jaccard: float = 0.8, near_ratio: float = 0.9,
                   drop_near_duplicates: bool = False, find_near_duplicates: bool = True) -> MergeResult:
     """Merge review files, each given as ``(path, [(line number, record), ...])`` (see module docstring).
@@ -118,20 +129,10 @@ def merge_records(sources: Sequence[Source], near_jaccard: float = 0.8, near_rat
         if not reviews:
             result.drafts.append(rec_id)
             continue
-        statuses = {r.status for r in reviews}
-        status = "rejected" if "rejected" in statuses else "approved"
-        if len(statuses) > 1:
-            result.status_conflicts.append({
-                "id": rec_id, "resolved": status,
-                "reviews": sorted(f"{r.reviewer or '?'}:{r.status}" for r in reviews)})
+        status = _resolve(rec_id, reviews, "status", "rejected", "approved", result.status_conflicts)
+        split = _resolve(rec_id, reviews, "split", "test", "train", result.split_conflicts)
         deciding = sorted((r for r in reviews if r.status == status),
                           key=lambda r: (time_key(r.time), r.time, r.reviewer, r.text))
-        splits = {r.split for r in reviews}
-        split = "test" if "test" in splits else "train"
-        if len(splits) > 1:
-            result.split_conflicts.append({
-                "id": rec_id, "resolved": split,
-                "reviews": sorted(f"{r.reviewer or '?'}:{r.split}" for r in reviews)})
         merged = deciding[-1].with_(
             status=status, split=split,
             reviewer=",".join(sorted({r.reviewer for r in deciding if r.reviewer})),
