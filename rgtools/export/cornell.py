@@ -64,7 +64,7 @@ from rgtools.errors import ConfigError, DataError
 from rgtools.export.encode import encode_json, encode_png
 from rgtools.export.sample import LabelledFrame, frame_targets
 from rgtools.export.units import SPLITS, FrameId, ShardPlan
-from rgtools.export.writer import input_stamps, no_space_error
+from rgtools.export.writer import fingerprint_or_kept, input_stamps, no_space_error, record_path
 from rgtools.grasps.camera import inpaint_depth
 
 log = logging.getLogger(__name__)
@@ -73,7 +73,6 @@ log = logging.getLogger(__name__)
 CORNELL_FORMAT_VERSION = 2
 #: Cornell's image size, which GR-ConvNet's loader assumes (``_get_crop_attrs``, ``get_depth``, ``get_rgb``).
 CORNELL_SIZE: tuple[int, int] = (640, 480)
-PARTS_DIR = "_parts"
 MANIFEST = "manifest.json"
 INDEX = "index.jsonl"
 LEVELS = ("object", "part")
@@ -259,10 +258,6 @@ class CornellJob:
                           hashlib.sha256(encode_json(doc)).hexdigest())
 
 
-def record_path(out_dir: Path, name: str) -> Path:
-    return Path(out_dir) / PARTS_DIR / f"{name}.json"
-
-
 def _files_digest(files: list[dict[str, Any]]) -> str:
     return hashlib.sha256("".join(f"{f['path']} {f['sha256']}\n" for f in files).encode()).hexdigest()
 
@@ -379,13 +374,9 @@ def run_cornell_job(job: CornellJob) -> dict[str, Any]:
     ``bytes``, ``sha256`` of each file, relative to the output folder), ``bytes``, ``sha256`` (over the
     file list), ``rows`` (index rows), ``targets_skipped`` and ``skipped`` (True when kept from a run before).
     """
-    if not job.fingerprint:
-        job = job.with_fingerprint()
-    if not job.overwrite:
-        done = completed_record(job)
-        if done is not None:
-            done["skipped"] = True
-            return done
+    job, done = fingerprint_or_kept(job, completed_record)
+    if done is not None:
+        return done
     slugs = part_slugs(job.catalog)
     out_dir = Path(job.out_dir)
     files: list[dict[str, Any]] = []

@@ -22,9 +22,10 @@ import json
 import logging
 import os
 import secrets
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Protocol
+from typing import Any, Protocol, TypeVar
 
 from rgtools import fileio
 from rgtools.errors import RgtoolsError
@@ -102,6 +103,30 @@ def record_path(out_dir: Path, name: str) -> Path:
     return Path(out_dir) / PARTS_DIR / f"{name}.json"
 
 
+class ResumableJob(Protocol):
+    """A job (:class:`ShardJob`, ``CornellJob``) whose output can be verified and kept on a rerun."""
+
+    overwrite: bool
+    fingerprint: str
+
+    def with_fingerprint(self) -> Any: ...
+
+
+JobT = TypeVar("JobT", bound=ResumableJob)
+
+
+def fingerprint_or_kept(job: JobT, completed: Callable[[JobT], dict[str, Any] | None]
+                        ) -> tuple[JobT, dict[str, Any] | None]:
+    """``(job with its fingerprint, record)``: the record (marked ``skipped``) when ``completed`` finds the
+    job's output complete and matching and ``overwrite`` is off, else None (the job must run)."""
+    if not job.fingerprint:
+        job = job.with_fingerprint()
+    done = None if job.overwrite else completed(job)
+    if done is not None:
+        done["skipped"] = True
+    return job, done
+
+
 def completed_record(job: ShardJob) -> dict[str, Any] | None:
     """The record of an already complete, matching shard of ``job``, or None."""
     path = record_path(job.out_dir, job.plan.name)
@@ -133,13 +158,9 @@ def run_shard_job(job: ShardJob) -> dict[str, Any]:
     ``last_key``, ``fingerprint``, ``skipped`` (True when an existing shard was kept), and the index rows
     ``samples`` and ``targets``.
     """
-    if not job.fingerprint:
-        job = job.with_fingerprint()
-    if not job.overwrite:
-        done = completed_record(job)
-        if done is not None:
-            done["skipped"] = True
-            return done
+    job, done = fingerprint_or_kept(job, completed_record)
+    if done is not None:
+        return done
     out_dir = Path(job.out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     final = out_dir / job.plan.name
