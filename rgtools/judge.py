@@ -54,7 +54,6 @@ import re
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
-from datetime import UTC, datetime
 from pathlib import Path
 
 from rgtools import progress
@@ -64,7 +63,7 @@ from rgtools.instructions.client import (
     ChatFn,
     EndpointError,
     ResponseCache,
-    cache_key,
+    cached_response,
     openai_chat,
     parse_answer,
 )
@@ -262,15 +261,7 @@ def with_retries(call: Callable[[], str], what: str, *, max_attempts: int, backo
 def cached_text(cache: ResponseCache, request: dict, model: str, params: dict, produce: Callable[[], str],
                 what: str) -> str:
     """A free-text response from the cache, else from ``produce()`` (then cached at once)."""
-    key, prompt_sha = cache_key([request], model, params, None)
-    entry = cache.get(key)
-    if entry is None:
-        text = produce()
-        entry = {"key": key, "prompt": what, "prompt_sha256": prompt_sha, "model": model, "params": params,
-                 "response_format": None, "attempt": 0, "response": text,
-                 "time": datetime.now(UTC).isoformat(timespec="seconds")}
-        cache.add(entry)
-    return entry["response"]
+    return cached_response(cache, [request], model, params, None, produce, prompt=what)["response"]
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -394,23 +385,19 @@ def ask_judge(chat: ChatFn | None, cache: ResponseCache, messages: list[dict], m
     fmt = {"type": "json_object"}
     error = ""
     for attempt in range(max_attempts):
-        key, prompt_sha = cache_key(messages, model, params, fmt)
-        entry = cache.get(key)
-        if entry is None:
+        def ask(messages: list[dict] = messages) -> str:
             if chat is None:
                 raise JudgeError(f"{what}: no cached judgement and no endpoint to ask")
-            try:
-                text = chat(messages, model, params, fmt)
-            except EndpointError as exc:
-                error = str(exc)
-                log.warning("%s: judge attempt %d of %d failed (%s)", what, attempt + 1, max_attempts, error)
-                if attempt + 1 < max_attempts:
-                    sleep(backoff * 2 ** attempt)
-                continue
-            entry = {"key": key, "prompt": "judge", "prompt_sha256": prompt_sha, "model": model, "params": params,
-                     "response_format": fmt, "attempt": attempt, "response": text,
-                     "time": datetime.now(UTC).isoformat(timespec="seconds")}
-            cache.add(entry)
+            return chat(messages, model, params, fmt)
+
+        try:
+            entry = cached_response(cache, messages, model, params, fmt, ask, prompt="judge", attempt=attempt)
+        except EndpointError as exc:
+            error = str(exc)
+            log.warning("%s: judge attempt %d of %d failed (%s)", what, attempt + 1, max_attempts, error)
+            if attempt + 1 < max_attempts:
+                sleep(backoff * 2 ** attempt)
+            continue
         try:
             return parse_answer(entry["response"], JUDGE_SCHEMA)
         except ValueError as exc:

@@ -108,6 +108,23 @@ def cache_key(messages: list[dict], model: str, params: dict, response_format: d
                     "response_format": response_format}), prompt_sha
 
 
+def cached_response(cache: ResponseCache, messages: list[dict], model: str, params: dict, fmt: dict | None,
+                    produce: Callable[[], str], *, prompt: str, attempt: int = 0, **extra: str) -> dict:
+    """The cache entry of one request: the stored one, else a new one with ``produce()``'s text, stored at once.
+
+    An entry: ``key``, ``prompt`` (what was asked), ``prompt_sha256``, ``model``, ``params``,
+    ``response_format``, ``attempt``, ``response``, ``time``, plus ``extra``.
+    """
+    key, prompt_sha = cache_key(messages, model, params, fmt)
+    entry = cache.get(key)
+    if entry is None:
+        entry = {"key": key, "prompt": prompt, **extra, "prompt_sha256": prompt_sha, "model": model,
+                 "params": params, "response_format": fmt, "attempt": attempt, "response": produce(),
+                 "time": datetime.now(UTC).isoformat(timespec="seconds")}
+        cache.add(entry)
+    return entry
+
+
 def openai_chat(base_url: str, api_key: str | None = None, timeout_s: float = 120.0,
                 http_client=None) -> ChatFn:
     """A :data:`ChatFn` backed by ``openai.OpenAI`` (the ``llm`` extra); errors become one-line messages."""
@@ -181,17 +198,13 @@ def ask_json(chat: ChatFn | None, cache: ResponseCache, prompt: PromptTemplate, 
     entries: list[dict] = []
     error = ""
     for attempt in range(max_attempts):
-        key, prompt_sha = cache_key(messages, model, params, fmt)
-        entry = cache.get(key)
-        if entry is None:
+        def ask(messages: list[dict] = messages) -> str:
             if chat is None:
                 raise EndpointError(f"no cached response for {prompt.ref} and no endpoint to ask")
-            text = chat(messages, model, params, fmt)
-            entry = {"key": key, "prompt": prompt.ref, "prompt_file_sha256": prompt.sha256,
-                     "prompt_sha256": prompt_sha, "model": model, "params": params, "response_format": fmt,
-                     "attempt": attempt, "response": text,
-                     "time": datetime.now(UTC).isoformat(timespec="seconds")}
-            cache.add(entry)
+            return chat(messages, model, params, fmt)
+
+        entry = cached_response(cache, messages, model, params, fmt, ask, prompt=prompt.ref, attempt=attempt,
+                                prompt_file_sha256=prompt.sha256)
         entries.append(entry)
         try:
             return Exchange(parse_answer(entry["response"], prompt.response_schema), entries)
