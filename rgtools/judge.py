@@ -63,6 +63,7 @@ from rgtools.instructions.client import (
     ChatFn,
     EndpointError,
     ResponseCache,
+    cached_chat,
     cached_response,
     openai_chat,
     parse_answer,
@@ -385,13 +386,9 @@ def ask_judge(chat: ChatFn | None, cache: ResponseCache, messages: list[dict], m
     fmt = {"type": "json_object"}
     error = ""
     for attempt in range(max_attempts):
-        def ask(messages: list[dict] = messages) -> str:
-            if chat is None:
-                raise JudgeError(f"{what}: no cached judgement and no endpoint to ask")
-            return chat(messages, model, params, fmt)
-
         try:
-            entry = cached_response(cache, messages, model, params, fmt, ask, prompt="judge", attempt=attempt)
+            entry = cached_chat(cache, chat, messages, model, params, fmt, prompt="judge", attempt=attempt,
+                                offline=JudgeError(f"{what}: no cached judgement and no endpoint to ask"))
         except EndpointError as exc:
             error = str(exc)
             log.warning("%s: judge attempt %d of %d failed (%s)", what, attempt + 1, max_attempts, error)

@@ -1,6 +1,6 @@
 """Where the export reads frames from: a dataset root (``rgtools.graspnet``) plus its workspace ([parts]).
 
-:class:`DatasetSource` is a small picklable value (two paths), so the same object travels to worker
+:class:`DatasetSource` is a small picklable value (a :class:`Workspace`: two paths), so the same object travels to worker
 processes and Ray tasks; each worker reads the files it needs itself.
 """
 
@@ -25,19 +25,17 @@ _STAMPED_KINDS = ("rgb", "depth", "label", "meta")
 class DatasetSource:
     """Frames of a GraspNet-layout root with the per-frame part labels of its workspace."""
 
-    root: Path
-    workspace: Path
+    ws: Workspace
 
     @classmethod
     def for_root(cls, root: str | Path, workspace: str | Path | None = None) -> DatasetSource:
-        ws = Workspace.for_root(root, workspace)
         if not graspnet.scenes_dir(root).is_dir():
             raise ConfigError(f"--root {root}: no scenes/ folder (not a GraspNet-layout dataset root)")
-        return cls(Path(root), ws.path)
+        return cls(Workspace.for_root(root, workspace))
 
     @property
-    def ws(self) -> Workspace:
-        return Workspace.for_root(self.root, self.workspace)
+    def root(self) -> Path:
+        return self.ws.root
 
     def catalog(self) -> dict[int, tuple[str, list[str]]]:
         """``{obj_id: (name, parts)}`` of the root's catalog."""

@@ -125,6 +125,17 @@ def cached_response(cache: ResponseCache, messages: list[dict], model: str, para
     return entry
 
 
+def cached_chat(cache: ResponseCache, chat: ChatFn | None, messages: list[dict], model: str, params: dict,
+                fmt: dict | None, *, prompt: str, attempt: int, offline: RgtoolsError, **extra: str) -> dict:
+    """:func:`cached_response` of a chat request; ``offline`` is raised when it is not cached and ``chat`` is None."""
+    def ask() -> str:
+        if chat is None:
+            raise offline
+        return chat(messages, model, params, fmt)
+
+    return cached_response(cache, messages, model, params, fmt, ask, prompt=prompt, attempt=attempt, **extra)
+
+
 def openai_chat(base_url: str, api_key: str | None = None, timeout_s: float = 120.0,
                 http_client=None) -> ChatFn:
     """A :data:`ChatFn` backed by ``openai.OpenAI`` (the ``llm`` extra); errors become one-line messages."""
@@ -198,13 +209,9 @@ def ask_json(chat: ChatFn | None, cache: ResponseCache, prompt: PromptTemplate, 
     entries: list[dict] = []
     error = ""
     for attempt in range(max_attempts):
-        def ask(messages: list[dict] = messages) -> str:
-            if chat is None:
-                raise EndpointError(f"no cached response for {prompt.ref} and no endpoint to ask")
-            return chat(messages, model, params, fmt)
-
-        entry = cached_response(cache, messages, model, params, fmt, ask, prompt=prompt.ref, attempt=attempt,
-                                prompt_file_sha256=prompt.sha256)
+        entry = cached_chat(cache, chat, messages, model, params, fmt, prompt=prompt.ref, attempt=attempt,
+                            offline=EndpointError(f"no cached response for {prompt.ref} and no endpoint to ask"),
+                            prompt_file_sha256=prompt.sha256)
         entries.append(entry)
         try:
             return Exchange(parse_answer(entry["response"], prompt.response_schema), entries)
