@@ -137,6 +137,32 @@ def test_describe_writes_descriptions(tmp_path):
     assert json.loads((tmp_path / "d.json").read_text()) == out
 
 
+def test_generate_and_describe_commands_build_their_configs(tmp_path, monkeypatch):
+    """Both commands take GenerateConfig's options; describe uses the description prompt and its own --out."""
+    from rgtools.cli import main
+
+    monkeypatch.chdir(tmp_path)
+
+    def reply(messages, body):
+        if "description" in json.dumps(body.get("response_format")):
+            return json.dumps({"description": "A thing used for testing descriptions.",
+                               "parts": {"handle": "The loop on the side."}})
+        return good_answer(messages)
+
+    with FakeServer(reply) as server:  # main() exits 1 on any error
+        main(["-q", "instructions", "describe", "--base-url", server.base_url, "--model", "m", "--targets", "mug"])
+        main(["-q", "instructions", "generate", "--base-url", server.base_url, "--model", "m",
+              "--targets", "mug,0/handle", "--timeout", "30", "--seed", "7", "-o", "d.jsonl"])
+    descriptions = json.loads((tmp_path / "descriptions.json").read_text())
+    assert descriptions["0"]["parts"] == {"handle": "The loop on the side."}
+    described = json.loads((tmp_path / "descriptions.config.json").read_text())
+    assert described["prompt"] == str(DEFAULT_DESCRIPTION_PROMPT) and described["seed"] is None
+    generated = json.loads((tmp_path / "d.config.json").read_text())
+    assert generated["targets"] == ["mug", "0/handle"] and generated["timeout_s"] == 30.0
+    assert generated["seed"] == 7 and generated["params"]["seed"] == 7
+    assert {(r.object_id, r.part) for r in read_records(tmp_path / "d.jsonl")} == {(0, None), (0, "handle")}
+
+
 def test_parse_answer_checks_the_schema():
     schema = load_prompt(DEFAULT_DESCRIPTION_PROMPT).response_schema
     with pytest.raises(ValueError, match="description"):

@@ -10,28 +10,12 @@ import typer
 
 from rgtools.cli.options import config_command, examples
 from rgtools.instructions.assemble import AssembleConfig
+from rgtools.instructions.client import DescribeConfig, GenerateConfig
 from rgtools.instructions.merge import MergeConfig
 from rgtools.instructions.validate import ReviewConfig
 
-DatasetOpt = Annotated[str, typer.Option("--dataset", help="Catalog and lexicon to use: synthetic or graspnet.")]
 CatalogOpt = Annotated[Path | None, typer.Option(
     "--catalog", help="Catalog JSON (default: manifests/<dataset>/catalog.json).")]
-BaseUrlOpt = Annotated[str, typer.Option(
-    "--base-url", help="OpenAI-compatible endpoint, e.g. http://127.0.0.1:8000/v1 (vLLM), :8080/v1 (llama.cpp), "
-    ":11434/v1 (Ollama).")]
-ModelOpt = Annotated[str, typer.Option("--model", help="Model name as the endpoint knows it.")]
-TargetsOpt = Annotated[list[str] | None, typer.Option(
-    "--targets", help="Targets as ID, ID/part, name or name/part; repeat the option. Default: all.")]
-CacheOpt = Annotated[Path | None, typer.Option(
-    "--cache", help="Response cache JSONL (default: <out>.cache.jsonl); re-runs replay it.")]
-ApiKeyOpt = Annotated[str | None, typer.Option(
-    "--api-key", help="API key (default: $OPENAI_API_KEY, else EMPTY for local servers).")]
-FormatOpt = Annotated[str, typer.Option(
-    "--response-format", help="json_schema (structured output), json_object, or none.")]
-AttemptsOpt = Annotated[int, typer.Option("--max-attempts", help="Requests per target before it is reported.")]
-TimeoutOpt = Annotated[float, typer.Option("--timeout", help="Per-request timeout in seconds.")]
-TempOpt = Annotated[float | None, typer.Option("--temperature", help="Override the prompt's temperature.")]
-SeedOpt = Annotated[int | None, typer.Option("--seed", help="Override the prompt's seed.")]
 
 
 def register(app: typer.Typer) -> None:
@@ -101,56 +85,23 @@ def _report_generation(result, out: Path) -> None:
         raise SystemExit(1)
 
 
-def generate(
-    base_url: BaseUrlOpt,
-    model: ModelOpt,
-    dataset: DatasetOpt = "synthetic",
-    targets: TargetsOpt = None,
-    out: Annotated[Path, typer.Option("--out", "-o", help="Draft JSONL to write.")] = Path(
-        "instructions.draft.jsonl"),
-    cache: CacheOpt = None,
-    prompt: Annotated[Path | None, typer.Option(
-        "--prompt", help="Prompt YAML (default: prompts/generation/instructions.v1.yaml).")] = None,
-    catalog: CatalogOpt = None,
-    api_key: ApiKeyOpt = None,
-    temperature: TempOpt = None,
-    seed: SeedOpt = None,
-    response_format: FormatOpt = "json_schema",
-    max_attempts: AttemptsOpt = 3,
-    timeout: TimeoutOpt = 120.0,
-) -> None:
-    from rgtools.instructions.client import GenerateConfig, generate_instructions
-    from rgtools.instructions.prompts import DEFAULT_GENERATION_PROMPT
-
-    cfg = GenerateConfig(base_url=base_url, model=model, dataset=dataset, targets=tuple(targets or ()), out=out,
-                         cache=cache, prompt=prompt or DEFAULT_GENERATION_PROMPT, catalog=catalog, api_key=api_key,
-                         temperature=temperature, seed=seed, response_format=response_format,
-                         max_attempts=max_attempts, timeout_s=timeout)
-    _report_generation(generate_instructions(cfg), out)
+# generate and describe share GenerateConfig's options; describe's prompt is fixed, with its own parameters
+_ENDPOINT_FLAGS = {"out": "--out -o", "timeout_s": "--timeout"}
 
 
-def describe(
-    base_url: BaseUrlOpt,
-    model: ModelOpt,
-    dataset: DatasetOpt = "synthetic",
-    targets: TargetsOpt = None,
-    out: Annotated[Path, typer.Option("--out", "-o", help="Descriptions JSON to write.")] = Path(
-        "descriptions.json"),
-    cache: CacheOpt = None,
-    catalog: CatalogOpt = None,
-    api_key: ApiKeyOpt = None,
-    response_format: FormatOpt = "json_schema",
-    max_attempts: AttemptsOpt = 3,
-    timeout: TimeoutOpt = 120.0,
-) -> None:
-    from rgtools.instructions.client import GenerateConfig, generate_descriptions
-    from rgtools.instructions.prompts import DEFAULT_DESCRIPTION_PROMPT
+@config_command(GenerateConfig, flags=_ENDPOINT_FLAGS)
+def generate(cfg: GenerateConfig) -> None:
+    from rgtools.instructions.client import generate_instructions
 
-    cfg = GenerateConfig(base_url=base_url, model=model, dataset=dataset, targets=tuple(targets or ()), out=out,
-                         cache=cache, prompt=DEFAULT_DESCRIPTION_PROMPT, catalog=catalog, api_key=api_key,
-                         response_format=response_format, max_attempts=max_attempts, timeout_s=timeout)
+    _report_generation(generate_instructions(cfg), cfg.out)
+
+
+@config_command(DescribeConfig, flags=_ENDPOINT_FLAGS, exclude=("prompt", "temperature", "seed"))
+def describe(cfg: DescribeConfig) -> None:
+    from rgtools.instructions.client import generate_descriptions
+
     result = generate_descriptions(cfg)
-    typer.echo(f"wrote descriptions of {len(result)} objects to {out}")
+    typer.echo(f"wrote descriptions of {len(result)} objects to {cfg.out}")
 
 
 @config_command(AssembleConfig, arguments=("texts",), required=("out",), flags={"out": "--out -o"})

@@ -32,6 +32,7 @@ from rgtools.errors import ConfigError, DataError, RgtoolsError
 from rgtools.fileio import write_json, write_text
 from rgtools.instructions.lexicon import TermMatcher
 from rgtools.instructions.prompts import (
+    DEFAULT_DESCRIPTION_PROMPT,
     DEFAULT_GENERATION_PROMPT,
     PromptTemplate,
     load_prompt,
@@ -229,23 +230,23 @@ class GenerateConfig:
     """Options of ``rgtools instructions generate``."""
 
     base_url: str
-    """OpenAI-compatible endpoint, e.g. ``http://127.0.0.1:8000/v1``."""
+    """OpenAI-compatible endpoint, e.g. http://127.0.0.1:8000/v1 (vLLM), :8080/v1 (llama.cpp), :11434/v1 (Ollama)."""
     model: str
     """Model name as the endpoint knows it."""
     dataset: str = "synthetic"
-    """Which bundled catalog and lexicon to use: synthetic or graspnet."""
+    """Catalog and lexicon to use: synthetic or graspnet."""
     targets: tuple[str, ...] = ()
-    """Targets as ``ID`` / ``ID/part`` or ``name`` / ``name/part``; empty: every object and part."""
+    """Targets as ID, ID/part, name or name/part; repeat the option or separate them by commas. Default: all."""
     out: Path = Path("instructions.draft.jsonl")
-    """Draft records (status draft) to write."""
+    """Draft JSONL (records with status draft) to write."""
     cache: Path | None = None
-    """Response cache (default: ``<out>.cache.jsonl``)."""
+    """Response cache JSONL (default: OUT.cache.jsonl); re-runs replay it."""
     prompt: Path = DEFAULT_GENERATION_PROMPT
-    """Prompt file (YAML + Jinja2, with its response schema)."""
+    """Prompt YAML (Jinja2 messages and the answer's response schema)."""
     catalog: Path | None = None
-    """Catalog with descriptions (default: the bundled one of ``dataset``)."""
+    """Catalog JSON with the descriptions (default: the bundled one of the dataset)."""
     api_key: str | None = None
-    """API key (default: ``$OPENAI_API_KEY``, else ``EMPTY`` for local servers)."""
+    """API key (default: $OPENAI_API_KEY, else EMPTY for local servers)."""
     temperature: float | None = None
     """Override the prompt's temperature."""
     seed: int | None = None
@@ -297,6 +298,16 @@ class GenerateConfig:
         if self.seed is not None:
             params["seed"] = self.seed
         return params
+
+
+@dataclass(frozen=True)
+class DescribeConfig(GenerateConfig):
+    """Options of ``rgtools instructions describe``: the description prompt, written as one JSON file."""
+
+    out: Path = Path("descriptions.json")
+    """Descriptions JSON to write."""
+    prompt: Path = DEFAULT_DESCRIPTION_PROMPT
+    """Prompt YAML (Jinja2 messages and the answer's response schema)."""
 
 
 @dataclass
