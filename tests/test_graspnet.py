@@ -36,6 +36,18 @@ def assert_one_line(exc: DataError, path) -> None:
 # --- paths and splits ---------------------------------------------------------------------------------
 
 
+def test_package_re_exports_each_modules_public_names():
+    import importlib
+
+    for name in ("check", "files", "frames", "layout", "objects", "sdf"):
+        module = importlib.import_module(f"rgtools.graspnet.{name}")
+        assert module.__all__ and len(set(module.__all__)) == len(module.__all__)
+        for public in module.__all__:
+            assert getattr(g, public) is getattr(module, public), (name, public)
+    assert g.load_frame is g.frames.load_frame and g.frame_path is g.layout.frame_path
+    assert g.parse_scene_ids("test_seen") == list(range(100, 130))
+
+
 def test_paths_use_graspnet_names_and_padding(tmp_path):
     assert g.frame_path(tmp_path, 3, "kinect", "rgb", 7) == tmp_path / "scenes/scene_0003/kinect/rgb/0007.png"
     assert g.frame_path(tmp_path, 120, "realsense", "meta", 255).as_posix().endswith(

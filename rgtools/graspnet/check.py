@@ -74,6 +74,14 @@ from rgtools.graspnet.objects import (
     read_part_ground_truth,
 )
 
+__all__ = [  # the public names, re-exported by rgtools.graspnet
+    "CheckConfig",
+    "CheckReport",
+    "Problem",
+    "Severity",
+    "check_root",
+]
+
 log = logging.getLogger(__name__)
 
 # rgtools check: what is present, missing or malformed under a root

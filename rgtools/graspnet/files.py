@@ -19,6 +19,13 @@ from rgtools import fileio
 from rgtools.errors import DataError
 from rgtools.graspnet.layout import _PNG_IEND, _PNG_SIGNATURE, PathLike
 
+__all__ = [  # the public names, re-exported by rgtools.graspnet
+    "npy_header",
+    "npz_headers",
+    "png_header",
+    "verify_npz",
+]
+
 log = logging.getLogger(__name__)
 
 # Low-level helpers: existence, npy/npz headers, PNG headers

@@ -28,6 +28,38 @@ from rgtools.graspnet.files import (
 from rgtools.graspnet.layout import FACTOR_DEPTH, PathLike, camera_file, frame_path
 from rgtools.validate import MAX_METRES, iter_text_lines, require_finite, require_poses, require_range
 
+__all__ = [  # the public names, re-exported by rgtools.graspnet
+    "Frame",
+    "Meta",
+    "check_frame_arrays",
+    "load_frame",
+    "matrix_to_quat_wxyz",
+    "quat_wxyz_to_matrix",
+    "read_annotation",
+    "read_annotation_objects",
+    "read_cam0_wrt_table",
+    "read_camera_poses",
+    "read_camK",
+    "read_depth",
+    "read_label",
+    "read_meta",
+    "read_object_id_list",
+    "read_rect_labels",
+    "read_rgb",
+    "read_rs_wrt_kn",
+    "write_annotation",
+    "write_cam0_wrt_table",
+    "write_camera_poses",
+    "write_camK",
+    "write_depth",
+    "write_label",
+    "write_meta",
+    "write_object_id_list",
+    "write_rect_labels",
+    "write_rgb",
+    "write_rs_wrt_kn",
+]
+
 log = logging.getLogger(__name__)
 
 # Images

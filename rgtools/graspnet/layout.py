@@ -12,6 +12,44 @@ from typing import Literal
 from rgtools.constants import DEPTH_SCALE
 from rgtools.errors import ConfigError
 
+__all__ = [  # the public names, re-exported by rgtools.graspnet
+    "CAMERA_FILES",
+    "CAMERAS",
+    "FACTOR_DEPTH",
+    "FRAME_KINDS",
+    "GRASP_LABEL_KEYS",
+    "REQUIRED_FRAME_KINDS",
+    "SPLITS",
+    "Camera",
+    "FrameKind",
+    "PathLike",
+    "camera_dir",
+    "camera_file",
+    "catalog_path",
+    "collision_label_path",
+    "frame_path",
+    "grasp_label_path",
+    "grasp_labels_dir",
+    "list_frame_files",
+    "list_frames",
+    "list_grasp_labels",
+    "list_models",
+    "list_part_ground_truth",
+    "list_scenes",
+    "model_dir",
+    "model_mesh_path",
+    "model_obj_path",
+    "model_sdf_path",
+    "models_dir",
+    "object_id_list_path",
+    "part_ground_truth_path",
+    "parts_gt_dir",
+    "rs_wrt_kn_path",
+    "scene_dir",
+    "scenes_dir",
+    "split_scene_ids",
+]
+
 log = logging.getLogger(__name__)
 
 # ---------------------------------------------------------------------------------------------------

@@ -34,6 +34,20 @@ from rgtools.graspnet.layout import (
 from rgtools.graspnet.sdf import SignedDistanceField, write_model_sdf
 from rgtools.validate import MAX_METRES, require_range
 
+__all__ = [  # the public names, re-exported by rgtools.graspnet
+    "GraspLabel",
+    "read_collision_label",
+    "read_collision_labels",
+    "read_grasp_label",
+    "read_model_mesh",
+    "read_model_points",
+    "read_part_ground_truth",
+    "write_collision_labels",
+    "write_grasp_label",
+    "write_model",
+    "write_part_ground_truth",
+]
+
 if TYPE_CHECKING:
     import trimesh
 

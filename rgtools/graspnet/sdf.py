@@ -25,6 +25,14 @@ from rgtools.errors import DataError
 from rgtools.graspnet.files import _read_bytes
 from rgtools.graspnet.layout import PathLike, model_sdf_path
 
+__all__ = [  # the public names, re-exported by rgtools.graspnet
+    "SignedDistanceField",
+    "read_model_sdf",
+    "read_sdf",
+    "write_model_sdf",
+    "write_sdf",
+]
+
 
 @dataclass(frozen=True)
 class SignedDistanceField:
