@@ -8,10 +8,14 @@ Uses the system browser (Debian ``chromium`` at ``/usr/bin/chromium``) through P
 
 from __future__ import annotations
 
+import contextlib
 import logging
+import re
+import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Iterator
 from pathlib import Path
 
 from rgtools.browser import CHROMIUM, CHROMIUM_ARGS, chromium_page  # noqa: F401  (re-exported for tests)
@@ -28,6 +32,29 @@ def wait_for(predicate, timeout_s: float = 30.0, interval_s: float = 0.05, what:
             return value
         time.sleep(interval_s)
     raise TimeoutError(f"timed out after {timeout_s:.0f} s waiting for {what}")
+
+
+@contextlib.contextmanager
+def annotate_server(root: str | Path, log_path: str | Path, *args: str, what: str = "the server to start"
+                    ) -> Iterator[tuple[subprocess.Popen, int]]:
+    """``rgtools annotate --root ROOT --port 0 ARGS`` in its own process, output to ``log_path``.
+
+    Yields ``(process, port)`` once it listens; the process is killed on exit if it still runs.
+    """
+    log_path = Path(log_path)
+    with open(log_path, "w") as log_file:
+        server = subprocess.Popen(
+            [sys.executable, "-c", "import sys; from rgtools.cli import main; main(sys.argv[1:])",
+             "annotate", "--root", str(root), "--port", "0", *args],
+            stdout=log_file, stderr=subprocess.STDOUT)
+    try:
+        port = wait_for(lambda: (m := re.search(r"annotator on http://127\.0\.0\.1:(\d+)", log_path.read_text()))
+                        and int(m.group(1)), 60, what=what)
+        yield server, port
+    finally:
+        if server.poll() is None:
+            server.kill()
+            server.wait()
 
 
 def gesture_until(gesture, predicate, what: str, *, tries: int = 3, timeout_s: float = 15.0, reset=None):

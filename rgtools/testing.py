@@ -1,4 +1,4 @@
-"""Offline stand-ins for tests and benchmarks: a loopback OpenAI-compatible server and a tiny random LLaVA.
+"""Offline stand-ins for tests and benchmarks: a loopback OpenAI-compatible server, a tiny random LLaVA, and\n:func:`run_cli` (the exit code of an in-process ``rgtools`` run).
 
 Nothing here downloads: the server answers on 127.0.0.1 with whatever ``reply`` returns, and the LLaVA is
 built from configs with a word-level tokenizer, so the clients, the judge and the LLaVA backend run end
@@ -108,3 +108,14 @@ def tiny_llava(path: str | Path, words: Iterable[str], *, layers: int = 2, hidde
     transformers.LlavaForConditionalGeneration(cfg).save_pretrained(path)
     tok.save_pretrained(path)
     return path
+
+
+def run_cli(argv: Iterable[str | Path]) -> int:
+    """Exit code of ``rgtools ARGV`` run in-process (the entry point exits even on success; a message is 1)."""
+    from rgtools.cli import main
+
+    try:
+        main([str(a) for a in argv])
+    except SystemExit as exc:
+        return exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
+    return 0

@@ -16,6 +16,24 @@ settings.register_profile("rgtools", deadline=None, suppress_health_check=[Healt
 settings.load_profile("rgtools")
 
 
+@pytest.fixture(scope="module")
+def sample_root(tmp_path_factory, request):
+    """The annotator's sample dataset root (mug, ball, ...), written once per test module; a module's
+    ``SAMPLE_BALL_SIZE`` sets the ball's size (default 2000)."""
+    from rgtools.annotator.sample_data import make_sample_root
+
+    size = getattr(request.module, "SAMPLE_BALL_SIZE", 2000)
+    return make_sample_root(tmp_path_factory.mktemp("sample") / "root", ball_size=size)
+
+
+@pytest.fixture
+def ws(sample_root, tmp_path):
+    """A fresh workspace of :func:`sample_root` for each test."""
+    from rgtools.workspace import Workspace
+
+    return Workspace.for_root(sample_root, tmp_path / "ws")
+
+
 @pytest.fixture(scope="session")
 def tiny_graspnet_root(tmp_path_factory):
     """A tiny GraspNet-1Billion root written with rgtools.graspnet's writers (treat as read-only; copy it

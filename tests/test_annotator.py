@@ -12,7 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from rgtools.annotator import assists
 from rgtools.annotator import selection as sel
-from rgtools.annotator.sample_data import make_sample_root, mug_mesh
+from rgtools.annotator.sample_data import mug_mesh
 from rgtools.annotator.session import AnnotationSession, ReadOnlyError
 
 from rgtools import parts
@@ -27,9 +27,7 @@ def sphere(n, radius=1.0, seed=0):
     return (v / np.linalg.norm(v, axis=1, keepdims=True) * radius).astype(np.float32)
 
 
-@pytest.fixture(scope="module")
-def sample_root(tmp_path_factory):
-    return make_sample_root(tmp_path_factory.mktemp("ann") / "root", ball_size=3000)
+SAMPLE_BALL_SIZE = 3000  # of the conftest's sample_root
 
 
 @pytest.fixture

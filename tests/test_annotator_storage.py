@@ -17,15 +17,7 @@ from rgtools import parts
 from rgtools.errors import ConfigError, DataError
 from rgtools.workspace import Workspace
 
-
-@pytest.fixture(scope="module")
-def sample_root(tmp_path_factory):
-    return make_sample_root(tmp_path_factory.mktemp("store") / "root", ball_size=1500)
-
-
-@pytest.fixture
-def ws(sample_root, tmp_path):
-    return Workspace.for_root(sample_root, tmp_path / "ws")
+SAMPLE_BALL_SIZE = 1500  # of the conftest's sample_root
 
 
 # ------------------------------------------------------------------------------------------ face labels

@@ -10,8 +10,8 @@ import pytest
 
 from rgtools import fileio
 from rgtools import graspnet as g
-from rgtools.cli import main
 from rgtools.errors import ConfigError
+from rgtools.testing import run_cli
 
 
 @pytest.fixture
@@ -29,13 +29,6 @@ def check(root, **kw) -> g.CheckReport:
 def problems_at(report: g.CheckReport, rel: str, severity: str = "error") -> list[str]:
     return [p.message for p in report.problems if p.path == rel and p.severity == severity]
 
-
-def run_cli(argv: list[str]) -> int:
-    try:
-        main(argv)
-    except SystemExit as exc:
-        return int(exc.code or 0)
-    return 0
 
 
 def test_clean_root_passes_with_counts(tiny_graspnet_root):

@@ -6,8 +6,8 @@ import pytest
 from typer.testing import CliRunner
 
 from rgtools import catalog, fileio
-from rgtools.cli import main
 from rgtools.errors import DataError
+from rgtools.testing import run_cli
 
 
 def test_atomic_write_replaces_and_leaves_no_temp(tmp_path):
@@ -61,10 +61,7 @@ def test_malformed_catalog_is_one_line_error(tmp_path):
 
 
 def test_cli_version(capsys):
-    try:
-        main(["--version"])
-    except SystemExit as exc:
-        assert exc.code in (0, None)
+    assert run_cli(["--version"]) == 0
     assert "rgtools" in capsys.readouterr().out
 
 

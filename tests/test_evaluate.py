@@ -21,6 +21,7 @@ from rgtools.evaluate import (
 from rgtools.grasps import rect_from_center_angle
 from rgtools.models import ModelConfig
 from rgtools.predict import PredictConfig, predict, rects_from_crop
+from rgtools.testing import run_cli
 from rgtools.train import TrainConfig, train
 
 
@@ -232,27 +233,17 @@ def test_predict_image_with_depth_and_camera(tiny_ckpt, tmp_path):
     assert np.allclose(back, result.rects, atol=1e-3)
 
 
-def _cli(args):
-    """Run the rgtools CLI in-process; the exit code (typer's standalone mode exits even on success)."""
-    from rgtools.cli import main
-
-    try:
-        main(args)
-    except SystemExit as exc:
-        return exc.code or 0
-    return 0
-
 
 def test_cli_eval_and_predict(tiny_shards, tiny_ckpt, tmp_path, capsys):
-    assert _cli(["eval", "--ckpt", str(tiny_ckpt), "--data", str(tiny_shards.path), "--out", str(tmp_path / "e"),
+    assert run_cli(["eval", "--ckpt", str(tiny_ckpt), "--data", str(tiny_shards.path), "--out", str(tmp_path / "e"),
                  "--overlays", "0", "--json"]) == 0
     rows = json.loads(capsys.readouterr().out)
     assert rows[0]["samples"] > 0
     cv2.imwrite(str(tmp_path / "x.png"), np.zeros((40, 40, 3), np.uint8))
-    assert _cli(["predict", "--ckpt", str(tiny_ckpt), "--rgb", str(tmp_path / "x.png"), "--instruction", "grab it",
+    assert run_cli(["predict", "--ckpt", str(tiny_ckpt), "--rgb", str(tmp_path / "x.png"), "--instruction", "grab it",
                  "--out", str(tmp_path / "p")]) == 0
     assert "overlay" in capsys.readouterr().out
-    assert _cli(["eval", "--data", str(tiny_shards.path)]) == 1  # neither --ckpt nor --predictions
+    assert run_cli(["eval", "--data", str(tiny_shards.path)]) == 1  # neither --ckpt nor --predictions
     assert "--ckpt" in capsys.readouterr().err
 
 

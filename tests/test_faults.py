@@ -33,7 +33,7 @@ import scipy.io
 
 from rgtools import fileio
 from rgtools import graspnet as g
-from rgtools.cli import main
+from rgtools.testing import run_cli
 
 # ---------------------------------------------------------------------------------------------------
 # The world every case starts from
@@ -550,13 +550,9 @@ def _snapshot(base: Path) -> dict[str, str]:
     return out
 
 
-def run_cli(argv: list, capsys) -> tuple[int, str, str]:
+def run_cli_output(argv: list, capsys) -> tuple[int, str, str]:
     capsys.readouterr()
-    try:
-        main(["-q", *[str(a) for a in argv]])
-        code = 0
-    except SystemExit as exc:
-        code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
+    code = run_cli(["-q", *argv])
     captured = capsys.readouterr()
     return code, captured.out, captured.err
 
@@ -579,7 +575,7 @@ def test_malformed_input(case: Case, base_world: World, tmp_path, capsys, monkey
     if case.patch is not None:
         case.patch(w, monkeypatch)
     try:
-        code, out, err = run_cli(case.argv(w), capsys)
+        code, out, err = run_cli_output(case.argv(w), capsys)
     finally:
         while _HELD:
             _HELD.pop().__exit__(None, None, None)

@@ -9,7 +9,7 @@ import pytest
 
 from rgtools.errors import ConfigError, DataError
 from rgtools.judge import JudgeConfig, JudgeError, read_items, run_judge
-from rgtools.testing import FakeChatServer
+from rgtools.testing import FakeChatServer, run_cli
 
 pytest.importorskip("openai")
 pytest.importorskip("jsonschema")
@@ -174,14 +174,9 @@ def tiny_llava(tmp_path_factory):
 
 
 def test_cli_judge(tmp_path, items, capsys):
-    from rgtools.cli import main
-
     with FakeServer(reply_ok) as server:
-        try:
-            main(["judge", "--items", str(items), "--model-a", "openai:a", "--model-b", "openai:b",
-                  "--answer-base-url", server.url, "--judge-base-url", server.url, "--out", str(tmp_path / "o"),
-                  "--max-items", "1"])
-        except SystemExit as exc:  # typer's standalone mode may exit even on success
-            assert (exc.code or 0) == 0
+        assert run_cli(["judge", "--items", items, "--model-a", "openai:a", "--model-b", "openai:b",
+                        "--answer-base-url", server.url, "--judge-base-url", server.url, "--out", tmp_path / "o",
+                        "--max-items", "1"]) == 0
     out = capsys.readouterr().out
     assert "75.0 %" in out and "1 items" in out

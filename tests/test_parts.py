@@ -4,21 +4,12 @@ import json
 
 import numpy as np
 import pytest
-from rgtools.annotator.sample_data import MUG_PARTS, make_sample_root, mug_mesh
+from rgtools.annotator.sample_data import MUG_PARTS, mug_mesh
 
 from rgtools import parts
 from rgtools.errors import ConfigError, DataError
+from rgtools.testing import run_cli
 from rgtools.workspace import Workspace
-
-
-@pytest.fixture(scope="module")
-def sample_root(tmp_path_factory):
-    return make_sample_root(tmp_path_factory.mktemp("parts") / "root", ball_size=2000)
-
-
-@pytest.fixture
-def ws(sample_root, tmp_path):
-    return Workspace.for_root(sample_root, tmp_path / "ws")
 
 
 def test_new_mesh_object_keeps_face_index(sample_root):
@@ -219,42 +210,36 @@ def test_workspace_stats(sample_root, ws):
 # ------------------------------------------------------------------------------------------ CLI
 
 
-def run_cli(args, capsys):
-    from rgtools.cli import main
-
-    try:
-        main(args)
-        code = 0
-    except SystemExit as exc:
-        code = exc.code or 0
+def run_cli_output(args, capsys):
+    code = run_cli(args)
     out = capsys.readouterr()
     return code, out.out, out.err
 
 
 def test_cli_import_stats_export_status(sample_root, tmp_path, capsys):
     ws = str(tmp_path / "ws")
-    code, out, _ = run_cli(["parts", "import-gt", "--root", str(sample_root), "--workspace", ws,
-                            "--num-points", "800"], capsys)
+    code, out, _ = run_cli_output(["parts", "import-gt", "--root", str(sample_root), "--workspace", ws,
+                                   "--num-points", "800"], capsys)
     assert code == 0 and "1 object(s): 000" in out
-    code, out, _ = run_cli(["parts", "stats", "--root", str(sample_root), "--workspace", ws, "--json"], capsys)
+    code, out, _ = run_cli_output(["parts", "stats", "--root", str(sample_root), "--workspace", ws, "--json"], capsys)
     rows = json.loads(out)
     assert [r["status"] for r in rows] == ["auto", "todo"] and sum(rows[0]["parts"].values()) == 800
-    code, out, _ = run_cli(["parts", "export-ply", "--root", str(sample_root), "--workspace", ws,
-                            "--out", str(tmp_path / "ply")], capsys)
+    code, out, _ = run_cli_output(["parts", "export-ply", "--root", str(sample_root), "--workspace", ws,
+                                   "--out", str(tmp_path / "ply")], capsys)
     assert code == 0 and (tmp_path / "ply" / "000.ply").is_file()
-    code, out, _ = run_cli(["parts", "set-status", "--root", str(sample_root), "--workspace", ws,
-                            "--objects", "0", "--status", "rejected"], capsys)
+    code, out, _ = run_cli_output(["parts", "set-status", "--root", str(sample_root), "--workspace", ws,
+                                   "--objects", "0", "--status", "rejected"], capsys)
     assert code == 1 and "comment" in out + _
-    code, out, _ = run_cli(["parts", "set-status", "--root", str(sample_root), "--workspace", ws,
-                            "--objects", "0", "--status", "approved", "--user", "lead"], capsys)
+    code, out, _ = run_cli_output(["parts", "set-status", "--root", str(sample_root), "--workspace", ws,
+                                   "--objects", "0", "--status", "approved", "--user", "lead"], capsys)
     assert code == 0
     assert parts.load_object_parts(Workspace.for_root(sample_root, ws), 0).manifest["review"]["reviewer"] == "lead"
 
 
 def test_cli_errors_are_one_line(tmp_path, capsys):
-    code, out, err = run_cli(["annotate", "--root", str(tmp_path / "missing")], capsys)
+    code, out, err = run_cli_output(["annotate", "--root", str(tmp_path / "missing")], capsys)
     assert code == 1 and "--root" in err and len(err.strip().splitlines()) == 1
-    code, out, err = run_cli(["parts", "import-gt", "--root", str(tmp_path), "--objects", "1-x"], capsys)
+    code, out, err = run_cli_output(["parts", "import-gt", "--root", str(tmp_path), "--objects", "1-x"], capsys)
     assert code == 1 and "--objects" in err and len(err.strip().splitlines()) == 1
 
 

@@ -10,18 +10,8 @@ import pytest
 import trimesh
 
 from rgtools import formats, project
-from rgtools.cli import main
 from rgtools.project import PartModel, ProjectFilters
-
-
-def run_cli(*args: str) -> int:
-    """Exit code of ``rgtools ARGS`` (the entry point may exit even on success)."""
-    try:
-        main(list(args))
-    except SystemExit as exc:
-        return int(exc.code or 0)
-    return 0
-
+from rgtools.testing import run_cli
 
 # A two-box object: part 1 is the box x in [-0.04, 0], part 2 the box x in [0, 0.04] (model frame, metres),
 # 0.06 tall in y and 0.04 deep in z. It sits 0.5 m in front of a camera that looks straight at it, so the
@@ -429,22 +419,22 @@ def test_cli_runs_the_pipeline(mini_root, tmp_path, capsys):
 
     root, wsp = mini_root.root, tmp_path / "ws"
     parts.import_ground_truth(root, Workspace.for_root(root, wsp))
-    assert run_cli("assign", "--root", str(root), "--workspace", str(wsp)) == 0
+    assert run_cli(["assign", "--root", str(root), "--workspace", str(wsp)]) == 0
     out = capsys.readouterr().out
     assert "twobox" in out and "without usable part labels" in out and "2" in out.splitlines()[-1]
     assert "up to date" not in out
-    assert run_cli("assign", "--root", str(root), "--workspace", str(wsp)) == 0
+    assert run_cli(["assign", "--root", str(root), "--workspace", str(wsp)]) == 0
     assert capsys.readouterr().out.count("(up to date)") == 2
     report = json.loads((wsp / "assign" / "report.json").read_text())
     assert report["objects_without_parts"] == [2] and report["settings"]["margin"] == 0.005
-    assert run_cli("project", "--root", str(root), "--workspace", str(wsp), "--workers", "2",
-                   "--drop-objects", "2") == 0
+    assert run_cli(["project", "--root", str(root), "--workspace", str(wsp), "--workers", "2",
+                   "--drop-objects", "2"]) == 0
     assert "3 frame(s) written" in capsys.readouterr().out
     fl = project.load_frame_labels(Workspace.for_root(root, wsp).frame(0, "kinect", 0))
     assert 2 not in fl.obj_ids and 2 in fl.dropped_obj_ids
-    assert run_cli("stats", "--root", str(root), "--workspace", str(wsp)) == 0
+    assert run_cli(["stats", "--root", str(root), "--workspace", str(wsp)]) == 0
     assert "Num. samples: 3" in capsys.readouterr().out
-    assert run_cli("project", "--root", str(root), "--workspace", str(wsp), "--drop-objects", "x") == 1
+    assert run_cli(["project", "--root", str(root), "--workspace", str(wsp), "--drop-objects", "x"]) == 1
     assert "--drop-objects" in capsys.readouterr().err
 
 

@@ -9,19 +9,10 @@ import numpy as np
 import pytest
 
 from rgtools import fileio, stats
-from rgtools.cli import main
 from rgtools.errors import DataError
 from rgtools.project import FrameLabels, save_frame_labels
+from rgtools.testing import run_cli
 from rgtools.workspace import Workspace
-
-
-def run_cli(*args: str) -> int:
-    """Exit code of ``rgtools ARGS`` (the entry point may exit even on success)."""
-    try:
-        main(list(args))
-    except SystemExit as exc:
-        return int(exc.code or 0)
-    return 0
 
 
 def frame(scene_id, ann_id, objs, parts_rows):
@@ -123,7 +114,7 @@ def test_instruction_counts(projected, tmp_path):
 
 def test_run_stats_writes_tables_and_plots(projected):
     root, ws = projected
-    assert run_cli("stats", "--root", str(root)) == 0
+    assert run_cli(["stats", "--root", str(root)]) == 0
     out = ws.stats_dir
     for name in ("objects", "parts", "dataset"):
         assert (out / f"{name}.md").read_text().count("|") > 6

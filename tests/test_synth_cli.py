@@ -10,21 +10,13 @@ import trimesh
 
 from rgtools import graspnet
 from rgtools.catalog import catalog_for_root
-from rgtools.cli import main
 from rgtools.errors import ConfigError
 from rgtools.synth import SynthConfig, synthesize
+from rgtools.testing import run_cli
 
 #: scipy.io.savemat writes "Created on: <date>" into the first 116 bytes of every .mat header.
 MAT_TEXT_HEADER = 116
 
-
-def _cli(args: list[str]) -> int:
-    """Run ``rgtools ARGS`` in-process; its exit code (typer may or may not raise SystemExit on success)."""
-    try:
-        main(args)
-    except SystemExit as exc:
-        return int(exc.code or 0)
-    return 0
 
 
 def _tree(root):
@@ -63,7 +55,7 @@ def _write_meshes(folder):
 def test_cli_builds_a_dataset_from_user_meshes(tmp_path, capsys):
     _write_meshes(tmp_path / "meshes")
     out = tmp_path / "mine"
-    assert _cli(["-q", "synth", "--out", str(out), "--objects", str(tmp_path / "meshes" / "*"), "--scenes", "1",
+    assert run_cli(["-q", "synth", "--out", str(out), "--objects", str(tmp_path / "meshes" / "*"), "--scenes", "1",
                  "--frames", "2", "--cameras", "kinect", "--grasp-points", "4", "--min-objects", "2"]) == 0
     assert "wrote" in capsys.readouterr().out
     catalog = catalog_for_root(out)
@@ -84,7 +76,7 @@ def test_cli_reports_a_bad_mesh_in_one_line_and_writes_nothing(tmp_path, capsys)
     box = trimesh.creation.box((0.04, 0.06, 0.09))
     trimesh.Trimesh(box.vertices, box.faces[:-1], process=False).export(folder / "broken.ply")
     out = tmp_path / "mine"
-    assert _cli(["synth", "--out", str(out), "--objects", str(folder / "*"), "--scenes", "1", "--frames", "1"]) == 1
+    assert run_cli(["synth", "--out", str(out), "--objects", str(folder / "*"), "--scenes", "1", "--frames", "1"]) == 1
     err = capsys.readouterr().err.strip()
     assert "broken.ply" in err and "watertight" in err and len(err.splitlines()) == 1
     assert not out.exists() and not any(p.name.startswith(".mine") for p in tmp_path.iterdir())
@@ -97,7 +89,7 @@ def test_cli_reports_a_bad_mesh_in_one_line_and_writes_nothing(tmp_path, capsys)
     (["--min-objects", "5", "--max-objects", "3"], "objects per scene"),
 ])
 def test_cli_rejects_bad_options(tmp_path, capsys, args, option):
-    assert _cli(["synth", "--out", str(tmp_path / "x"), *args]) == 1
+    assert run_cli(["synth", "--out", str(tmp_path / "x"), *args]) == 1
     assert option in capsys.readouterr().err
     assert not (tmp_path / "x").exists()
 
@@ -112,5 +104,5 @@ def test_existing_output_needs_overwrite(tmp_path):
 
 
 def test_help_lists_examples(capsys):
-    assert _cli(["synth", "--help"]) == 0
+    assert run_cli(["synth", "--help"]) == 0
     assert "rgtools synth --out" in capsys.readouterr().out

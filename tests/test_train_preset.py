@@ -6,16 +6,12 @@ import pytest
 
 from rgtools.errors import ConfigError
 from rgtools.models import ModelConfig
+from rgtools.testing import run_cli
 from rgtools.train import TrainConfig, apply_preset
 
 
 def _run(args, capsys):
-    from rgtools.cli import main
-
-    try:
-        main(args)
-    except SystemExit as exc:
-        assert (exc.code or 0) == 0, capsys.readouterr().err
+    assert run_cli(args) == 0, capsys.readouterr().err
     return json.loads(capsys.readouterr().out)
 
 
