@@ -166,22 +166,13 @@ def test_rect_commit_undo_redo_save(app):
 def test_sigkill_server_after_browser_commit(tmp_path):
     """``rgtools annotate`` in its own process, a commit from the browser, then SIGKILL: nothing is lost."""
     import os
-    import re
     import signal
-    import subprocess
-    import sys
+
+    from rgtools.annotator.browser import annotate_server
 
     root = make_sample_root(tmp_path / "root", ball_size=500)
     ws = Workspace.for_root(root)
-    log_path = tmp_path / "server.log"
-    with open(log_path, "w") as log_file:
-        server = subprocess.Popen(
-            [sys.executable, "-c", "import sys; from rgtools.cli import main; main(sys.argv[1:])",
-             "annotate", "--root", str(root), "--port", "0", "--num-points", "6000"],
-            stdout=log_file, stderr=subprocess.STDOUT)
-    try:
-        port = wait_for(lambda: (m := re.search(r"annotator on http://127\.0\.0\.1:(\d+)", log_path.read_text()))
-                        and int(m.group(1)), 60, what="the server to start")
+    with annotate_server(root, tmp_path / "server.log", "--num-points", "6000") as (server, port):
         with chromium_page(900, 650) as page:
             page.goto(f"http://127.0.0.1:{port}/")
             wait_for(lambda: any(e["op"] == "create" for e in parts.read_events(ws, 0)), 60, what="the object")
@@ -198,10 +189,6 @@ def test_sigkill_server_after_browser_commit(tmp_path):
                               what="the commit")
             os.kill(server.pid, signal.SIGKILL)  # right after the commit's event line was written
             server.wait(timeout=10)
-    finally:
-        if server.poll() is None:
-            server.kill()
-            server.wait()
     stored = parts.load_object_parts(ws, 0)  # manifest and arrays intact, nothing committed lost
     assert commit["n_points"] > 0
     assert int((stored.point_labels == commit["part"]).sum()) == commit["n_points"]

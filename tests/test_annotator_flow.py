@@ -7,11 +7,8 @@ a loaded software-GL client can drop are repeated with ``gesture_until``.
 """
 
 import os
-import re
 import shutil
 import signal
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -176,19 +173,15 @@ def test_reviewer_mode_is_read_only_with_hotkeys(tmp_path):
 
 
 def test_edit_lock_across_two_server_processes(tmp_path):
+    from rgtools.annotator.browser import annotate_server
+
     root = make_sample_root(tmp_path / "root", ball_size=500)
     ws = Workspace.for_root(root)
-    log_path = tmp_path / "bob.log"
-    with open(log_path, "w") as log_file:
-        bob = subprocess.Popen(
-            [sys.executable, "-c", "import sys; from rgtools.cli import main; main(sys.argv[1:])",
-             "annotate", "--root", str(root), "--port", "0", "--num-points", "6000", "--user", "bob"],
-            stdout=log_file, stderr=subprocess.STDOUT)
     app = None
     try:
-        port = wait_for(lambda: (m := re.search(r"annotator on http://127\.0\.0\.1:(\d+)", log_path.read_text()))
-                        and int(m.group(1)), 60, what="bob's server")
-        with chromium_page(900, 650) as page:
+        with (annotate_server(root, tmp_path / "bob.log", "--num-points", "6000", "--user", "bob",
+                              what="bob's server") as (bob, port),
+              chromium_page(900, 650) as page):
             page.goto(f"http://127.0.0.1:{port}/")
             lock_file = ws.parts(0) / "edit.lock"
             wait_for(lambda: lock_file.is_file() and '"bob"' in lock_file.read_text(), 60, what="bob's lock file")
@@ -208,8 +201,5 @@ def test_edit_lock_across_two_server_processes(tmp_path):
             state.session.commit(1)
             assert (parts.load_object_parts(ws, 0).point_labels == 1).sum() == 100
     finally:
-        if bob.poll() is None:
-            bob.kill()
-            bob.wait()
         if app is not None:
             app.stop()
