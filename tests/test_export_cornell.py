@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from test_export_support import CATALOG, FakeSource, write_instruction_file
+from test_export_support import CATALOG, FakeSource, export_config, export_tree
 
 from rgtools.errors import ConfigError, RgtoolsError
 from rgtools.export import ExportConfig, export, read_manifest, verify_shards
@@ -256,20 +256,7 @@ def test_names_are_unique_and_stable(tmp_path):
 
 
 def _config(tmp_path: Path, out: str, **kw) -> ExportConfig:
-    root = tmp_path / "root"
-    root.mkdir(exist_ok=True)
-    if not (tmp_path / "instructions.jsonl").exists():
-        write_instruction_file(tmp_path)
-    kw.setdefault("frames_per_shard", 2)
-    kw.setdefault("executor", "serial")
-    return ExportConfig(root=root, out=tmp_path / out, instructions=[tmp_path / "instructions.jsonl"],
-                        format="cornell", **kw)
-
-
-def _tree(out: Path) -> dict[str, bytes]:
-    """Every file of an export but config.json (which records the executor)."""
-    return {str(p.relative_to(out)): p.read_bytes() for p in sorted(out.rglob("*"))
-            if p.is_file() and p.name != "config.json"}
+    return export_config(tmp_path, out, format="cornell", **kw)
 
 
 def test_serial_and_process_give_identical_bytes(tmp_path):
@@ -277,14 +264,14 @@ def test_serial_and_process_give_identical_bytes(tmp_path):
     process = export(_config(tmp_path, "process", cornell_level="part", executor="process", workers=2),
                      source=FakeSource())
     assert serial == process
-    a, b = _tree(tmp_path / "serial"), _tree(tmp_path / "process")
+    a, b = export_tree(tmp_path / "serial"), export_tree(tmp_path / "process")
     assert a == b and len(a) > 100
     assert serial["counts"]["train"]["groups"] == 5 and serial["counts"]["test"]["images"] == 6
 
 
 def test_interrupted_export_resumes_to_identical_bytes(tmp_path):
     export(_config(tmp_path, "ref"), source=FakeSource())
-    reference = _tree(tmp_path / "ref")
+    reference = export_tree(tmp_path / "ref")
     with pytest.raises(RgtoolsError, match="truncated PNG"):  # dies in the third group of frames
         export(_config(tmp_path, "out"), source=FakeSource(fail_key="s0001_kinect_0002"))
     out = tmp_path / "out"
@@ -296,7 +283,7 @@ def test_interrupted_export_resumes_to_identical_bytes(tmp_path):
     damaged.write_bytes(damaged.read_bytes()[:-10])
     time.sleep(0.01)
     manifest = export(_config(tmp_path, "out"), source=FakeSource())
-    assert _tree(out) == reference and verify_shards(out) == []
+    assert export_tree(out) == reference and verify_shards(out) == []
     assert kept.stat().st_mtime_ns == stamp  # its group was verified and kept
     assert manifest == read_manifest(tmp_path / "ref")
 
@@ -307,9 +294,9 @@ def test_verify_reports_damaged_files_and_changed_settings_rewrite(tmp_path):
     victim = next((out / "test").glob("*/pcd*_cpos.txt"))
     victim.write_text("0 0\n0 0\n0 0\n0 0\n")
     assert verify_shards(out) == [str(victim.relative_to(out))]
-    before = _tree(out)
+    before = export_tree(out)
     export(_config(tmp_path, "out", cornell_size=(320, 240)), source=FakeSource())
-    after = _tree(out)
+    after = export_tree(out)
     r_png = [k for k in before if k.endswith("_r.png")]
     assert r_png and all(before[k] != after[k] for k in r_png)
     assert decode_image(after[r_png[0]]).shape[:2] == (240, 320)

@@ -16,33 +16,18 @@ import time
 from pathlib import Path
 
 import pytest
-from test_export_support import FakeSource, write_instruction_file
+from test_export_support import FakeSource, export_config, export_tree
 
 from rgtools.errors import RgtoolsError
-from rgtools.export import ExportConfig, export, read_manifest, verify_shards
+from rgtools.export import export, read_manifest, verify_shards
 
 TESTS_DIR = Path(__file__).resolve().parent
 
 
-def _config(tmp_path: Path, out: str, **kw) -> ExportConfig:
-    root = tmp_path / "root"
-    root.mkdir(exist_ok=True)
-    if not (tmp_path / "instructions.jsonl").exists():
-        write_instruction_file(tmp_path)
-    kw.setdefault("frames_per_shard", 2)
-    kw.setdefault("executor", "serial")
-    return ExportConfig(root=root, out=tmp_path / out, instructions=[tmp_path / "instructions.jsonl"], **kw)
-
-
-def _tree(out: Path) -> dict[str, bytes]:
-    return {str(p.relative_to(out)): p.read_bytes() for p in sorted(out.rglob("*"))
-            if p.is_file() and p.name != "config.json"}
-
-
 @pytest.fixture
 def reference(tmp_path):
-    export(_config(tmp_path, "ref"), source=FakeSource())
-    return _tree(tmp_path / "ref")
+    export(export_config(tmp_path, "ref"), source=FakeSource())
+    return export_tree(tmp_path / "ref")
 
 
 def test_full_disk_mid_shard_stops_with_one_line_and_resumes(tmp_path, reference, monkeypatch):
@@ -61,17 +46,17 @@ def test_full_disk_mid_shard_stops_with_one_line_and_resumes(tmp_path, reference
     monkeypatch.setattr(writer, "write_tar", filling_disk)
     out = tmp_path / "out"
     with pytest.raises(RgtoolsError) as exc:
-        export(_config(tmp_path, "out"), source=FakeSource())
+        export(export_config(tmp_path, "out"), source=FakeSource())
     message = str(exc.value)
     assert "\n" not in message and message.startswith(str(out / "train-000002.tar") + ": No space left on device")
     assert "rerun" in message
     assert not list(out.glob("*.tmp")) and not (out / "manifest.json").exists()
-    written = _tree(out)
+    written = export_tree(out)
     assert {k for k in written if k.endswith(".tar")} == {"train-000000.tar", "train-000001.tar"}
     assert all(written[k] == reference[k] for k in written if k.endswith(".tar"))
     monkeypatch.setattr(writer, "write_tar", real_write_tar)
-    export(_config(tmp_path, "out"), source=FakeSource())
-    assert _tree(out) == reference and verify_shards(out) == []
+    export(export_config(tmp_path, "out"), source=FakeSource())
+    assert export_tree(out) == reference and verify_shards(out) == []
 
 
 def _kill_marked(mark: str) -> None:
@@ -109,7 +94,7 @@ def test_file_size_limit_in_worker_processes_is_one_line_and_resumable(tmp_path,
     """A real kernel refusal (RLIMIT_FSIZE → EFBIG) inside the process pool's workers."""
     limit = 8192
     assert min(len(v) for k, v in reference.items() if k.endswith(".tar")) > limit
-    config = _config(tmp_path, "out")
+    config = export_config(tmp_path, "out")
     script = _LIMITED.format(tests=str(TESTS_DIR), limit=limit, root=str(config.root), out=str(config.out),
                              instr=str(config.instructions[0]))
     mark = f"rgtools-test-{os.getpid()}-{time.monotonic_ns()}"
@@ -128,11 +113,11 @@ def test_file_size_limit_in_worker_processes_is_one_line_and_resumable(tmp_path,
     assert len(lines) == 1 and "File too large while writing" in lines[0] and ".tar" in lines[0], proc.stdout[-2000:]
     assert not list(config.out.glob("*.tar")) and not list(config.out.glob("*.tmp"))
     export(config, source=FakeSource())
-    assert _tree(config.out) == reference
+    assert export_tree(config.out) == reference
 
 
 def test_truncated_shards_records_and_temporaries_are_repaired(tmp_path, reference):
-    config = _config(tmp_path, "out")
+    config = export_config(tmp_path, "out")
     export(config, source=FakeSource())
     out = config.out
     shard = out / "train-000001.tar"
@@ -144,7 +129,7 @@ def test_truncated_shards_records_and_temporaries_are_repaired(tmp_path, referen
     kept = out / "train-000000.tar"
     stamp = kept.stat().st_mtime_ns
     manifest = export(config, source=FakeSource())
-    assert _tree(out) == reference and verify_shards(out) == []
+    assert export_tree(out) == reference and verify_shards(out) == []
     assert kept.stat().st_mtime_ns == stamp
     assert json.loads(record.read_text())["sha256"] == next(s["sha256"] for s in manifest["shards"]
                                                            if s["name"] == "train-000003.tar")
@@ -163,6 +148,6 @@ def test_cornell_full_disk_is_one_line(tmp_path, monkeypatch):
 
     monkeypatch.setattr(fileio, "write_bytes", full)
     with pytest.raises(RgtoolsError, match=r"_d\.tiff: No space left on device while writing") as exc:
-        export(_config(tmp_path, "out", format="cornell"), source=FakeSource())
+        export(export_config(tmp_path, "out", format="cornell"), source=FakeSource())
     assert "\n" not in str(exc.value)
     assert not (tmp_path / "out" / "manifest.json").exists() and not list((tmp_path / "out" / "_parts").glob("*"))

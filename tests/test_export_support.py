@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from rgtools import graspnet as g
+from rgtools.export import ExportConfig
 from rgtools.export.sample import LabelledFrame
 from rgtools.export.units import FrameId
 from rgtools.formats import FrameLabels
@@ -107,3 +108,21 @@ def write_instruction_file(folder: Path) -> Path:
     path = Path(folder) / "instructions.jsonl"
     write_records(path, instruction_records())
     return path
+
+
+def export_config(tmp_path: Path, out: str, **kw) -> ExportConfig:
+    """An export of ``tmp_path/out`` for :class:`FakeSource`: an empty root, :func:`write_instruction_file`'s
+    records, 2 frames per shard, serial (``kw`` overrides)."""
+    root = tmp_path / "root"
+    root.mkdir(exist_ok=True)
+    if not (tmp_path / "instructions.jsonl").exists():
+        write_instruction_file(tmp_path)
+    kw.setdefault("frames_per_shard", 2)
+    kw.setdefault("executor", "serial")
+    return ExportConfig(root=root, out=tmp_path / out, instructions=[tmp_path / "instructions.jsonl"], **kw)
+
+
+def export_tree(out: Path) -> dict[str, bytes]:
+    """Every file of an export but config.json (which records the executor)."""
+    return {str(p.relative_to(out)): p.read_bytes() for p in sorted(out.rglob("*"))
+            if p.is_file() and p.name != "config.json"}
