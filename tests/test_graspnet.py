@@ -503,18 +503,15 @@ def test_truncated_and_malformed_xml(tmp_path):
     with pytest.raises(DataError, match="malformed XML") as info:
         g.read_annotation(tmp_path / "cut.xml")
     assert_one_line(info.value, tmp_path / "cut.xml")
-    (tmp_path / "four.xml").write_text("<scene><obj><a>1</a><b/><c/><d>0 0 0</d></obj></scene>")
-    with pytest.raises(DataError, match="object 0 has 4 children"):
-        g.read_annotation(tmp_path / "four.xml")
-    (tmp_path / "nan.xml").write_text("<scene><obj><a>x</a><b/><c/><d>0 0 0</d><e>1 0 0 0</e></obj></scene>")
-    with pytest.raises(DataError, match="object 0: malformed"):
-        g.read_annotation(tmp_path / "nan.xml")
-    (tmp_path / "zero.xml").write_text("<scene><obj><a>1</a><b/><c/><d>0 0 0</d><e>0 0 0 0</e></obj></scene>")
-    with pytest.raises(DataError, match="zero quaternion"):
-        g.read_annotation(tmp_path / "zero.xml")
-    (tmp_path / "nan2.xml").write_text("<scene><obj><a>1</a><b/><c/><d>0 nan 0</d><e>1 0 0 0</e></obj></scene>")
-    with pytest.raises(DataError, match="NaN"):
-        g.read_annotation(tmp_path / "nan2.xml")
+    for name, obj, message in [  # one <obj>: id, 2 unused, translation, quaternion
+        ("four.xml", "<a>1</a><b/><c/><d>0 0 0</d>", "object 0 has 4 children"),
+        ("nan.xml", "<a>x</a><b/><c/><d>0 0 0</d><e>1 0 0 0</e>", "object 0: malformed"),
+        ("zero.xml", "<a>1</a><b/><c/><d>0 0 0</d><e>0 0 0 0</e>", "zero quaternion"),
+        ("nan2.xml", "<a>1</a><b/><c/><d>0 nan 0</d><e>1 0 0 0</e>", "NaN"),
+    ]:
+        (tmp_path / name).write_text(f"<scene><obj>{obj}</obj></scene>")
+        with pytest.raises(DataError, match=message):
+            g.read_annotation(tmp_path / name)
 
 
 def test_bad_meta(tmp_path):
