@@ -9,7 +9,7 @@ from typing import Annotated, Literal
 import typer
 from typer.testing import CliRunner
 
-from rgtools.cli.options import config_command, field_docs
+from rgtools.cli.options import add_commands, command, config_command, field_docs
 
 
 @dataclass
@@ -98,3 +98,29 @@ def test_every_train_option_is_declared_once():
     assert names - fields == {"as_json", "preset", "print_config"} and fields <= names
     lora = next(p for p in command.params if p.name == "model_lora_alpha")
     assert lora.default == ModelConfig().lora_alpha
+
+
+@command("say-hello", examples=("rgtools say-hello --name ana",))
+def _say_hello(name: str = "you") -> None:
+    """Print a greeting: one line,
+    wrapped in the source only.
+
+    A second paragraph."""
+    typer.echo(f"hello {name}")
+
+
+@command("say-bye")
+def _say_bye() -> None:
+    """Print a farewell."""
+    typer.echo("bye")
+
+
+def test_declared_commands_get_their_docstring_as_help_and_their_examples():
+    app = typer.Typer(rich_markup_mode="markdown")
+    add_commands(app, __name__)
+    commands = typer.main.get_command(app).commands
+    assert list(commands) == ["say-hello", "say-bye"]  # definition order, the order --help lists
+    hello = commands["say-hello"]
+    assert hello.help == "Print a greeting: one line, wrapped in the source only.\n\nA second paragraph."
+    assert hello.epilog == "**Examples**\n\n    $ rgtools say-hello --name ana"
+    assert CliRunner().invoke(app, ["say-hello", "--name", "ana"]).output == "hello ana\n"

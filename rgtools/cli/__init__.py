@@ -1,6 +1,6 @@
 """The ``rgtools`` command: one typer app (:mod:`rgtools.cli.root`), one module per pipeline stage.
 
-Each stage module in this package defines ``register(app)``, which adds that stage's commands; the
+Each stage module in this package declares its commands with :func:`rgtools.cli.options.command`; the
 modules only parse options and call library functions that Python users can call too. Options are
 generated from the stages' config dataclasses (:mod:`rgtools.cli.options`). User errors
 (:class:`rgtools.errors.RgtoolsError`) print one line and exit 1; ``--debug`` shows the traceback.

@@ -3,37 +3,28 @@
 from __future__ import annotations
 
 import json
-from pathlib import Path
 from typing import Annotated
 
 import typer
 
-from rgtools.cli.options import config_command, examples
+from rgtools.cli.options import command, config_command
 from rgtools.graspnet.check import CheckConfig
 
-RootOpt = Annotated[Path, typer.Option("--root", help="Dataset root (holds scenes/, models/, grasp_label/, ...).")]
 
-
-def register(app: typer.Typer) -> None:
-    app.command(
-        "check",
-        help="Report what is present, missing or malformed in a GraspNet-1Billion dataset root: one line per "
-        "problem naming the file, summary counts, exit code 1 if any error. Fast by default (headers, and the "
-        "small meta/XML/camera files decoded: NaN, non-rigid poses, zero focal lengths); --deep decodes everything.",
-        epilog=examples(
-            "rgtools check --root data/graspnet",
-            "rgtools check --root data/synth --deep --poses",
-            "rgtools check --root data/graspnet --scenes 0-9,100 --json > report.json",
-            "rgtools check --root data/graspnet --scenes test_seen",
-        ),
-    )(check)
-
-
+@command("check", examples=(
+    "rgtools check --root data/graspnet",
+    "rgtools check --root data/synth --deep --poses",
+    "rgtools check --root data/graspnet --scenes 0-9,100 --json > report.json",
+    "rgtools check --root data/graspnet --scenes test_seen",
+))
 @config_command(CheckConfig, required=("root",))
 def check(
     cfg: CheckConfig,
     as_json: Annotated[bool, typer.Option("--json", help="Print the report as JSON on stdout.")] = False,
 ) -> None:
+    """Report what is present, missing or malformed in a GraspNet-1Billion dataset root: one line per problem
+    naming the file, summary counts, exit code 1 if any error. Fast by default (headers, and the small
+    meta/XML/camera files decoded: NaN, non-rigid poses, zero focal lengths); --deep decodes everything."""
     from rgtools.graspnet import check_root
 
     report = check_root(cfg)

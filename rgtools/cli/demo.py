@@ -6,26 +6,20 @@ from pathlib import Path
 
 import typer
 
-from rgtools.cli.options import config_command, examples
+from rgtools.cli.options import command, config_command
 from rgtools.demo import DemoConfig
 
 
-def register(app: typer.Typer) -> None:
-    app.command(
-        "demo",
-        help="Run every stage on the embedded synthetic dataset (or on a GraspNet-1Billion-layout root): "
-        "synth → import ground-truth parts → assign → project → instructions → stats → export → train → "
-        "eval → HTML report. Resumable: a second run reuses what is done.",
-        epilog=examples(
-            "rgtools demo",
-            "rgtools demo --out data/demo --epochs 2 --model grconvnet --model reasoning-grconvnet",
-            "rgtools demo --root /data/graspnet --out runs/graspnet-demo --depth",
-        ),
-    )(demo)
-
-
+@command("demo", examples=(
+    "rgtools demo",
+    "rgtools demo --out data/demo --epochs 2 --model grconvnet --model reasoning-grconvnet",
+    "rgtools demo --root /data/graspnet --out runs/graspnet-demo --depth",
+))
 @config_command(DemoConfig, flags={"models": "--model", "max_steps_per_epoch": "--steps-per-epoch"})
 def demo(cfg: DemoConfig) -> None:
+    """Run every stage on the embedded synthetic dataset (or on a GraspNet-1Billion-layout root): synth →
+    import ground-truth parts → assign → project → instructions → stats → export → train → eval → HTML report.
+    Resumable: a second run reuses what is done."""
     from rgtools.demo import run_demo
 
     result = run_demo(cfg)

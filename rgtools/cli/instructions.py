@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from rgtools.cli.options import config_command, examples
+from rgtools.cli.options import add_commands, command, config_command
 from rgtools.instructions.assemble import AssembleConfig
 from rgtools.instructions.client import DescribeConfig, GenerateConfig
 from rgtools.instructions.merge import MergeConfig
@@ -24,55 +24,7 @@ def register(app: typer.Typer) -> None:
         help="Reasoning instructions: generate drafts with an LLM, assemble reviewed files, merge reviews, validate.",
         context_settings={"help_option_names": ["-h", "--help"], "max_content_width": 120},
         rich_markup_mode="markdown")
-    group.command(
-        "generate",
-        help="Generate draft implicit instructions (5 questions + 5 instructions per target) with any "
-        "OpenAI-compatible endpoint; responses are cached, answers checked against the prompt's schema.",
-        epilog=examples(
-            "rgtools instructions generate --base-url http://127.0.0.1:8000/v1 --model Qwen/Qwen2.5-7B-Instruct",
-            "rgtools instructions generate --base-url http://127.0.0.1:11434/v1 --model llama3.1 "
-            "--targets mug --targets mug/handle --out drafts/mug.jsonl",
-            "rgtools instructions generate --base-url https://api.openai.com/v1 --model gpt-4o --dataset graspnet",
-        ))(generate)
-    group.command(
-        "describe",
-        help="Ask an OpenAI-compatible endpoint for object and part descriptions (function, attributes, uses), "
-        "written as JSON for review before they go into a catalog.",
-        epilog=examples(
-            "rgtools instructions describe --base-url http://127.0.0.1:8000/v1 --model M --out descriptions.json",
-        ))(describe)
-    group.command(
-        "assemble",
-        help="Turn a hand-written texts YAML into a reviewed instruction file: approved implicit records, "
-        "explicit ones from the templates, and a deterministic held-out test split.",
-        epilog=examples(
-            "rgtools instructions assemble manifests/synthetic/texts.yaml -o manifests/synthetic/instructions.jsonl",
-        ))(assemble)
-    group.command(
-        "merge",
-        help="Merge reviewed files deterministically: any rejection wins, conflicts and duplicates are reported, "
-        "only approved records are written.",
-        epilog=examples(
-            "rgtools instructions merge reviews/ann.jsonl reviews/bob.jsonl -o merged.jsonl",
-            "rgtools instructions merge reviews/*.jsonl -o merged.jsonl --drop-near-duplicates",
-        ))(merge)
-    group.command(
-        "review",
-        help="First review pass over drafts: reject every record that fails a check (reason in its note) and, "
-        "with --approve-valid, approve the rest; write the result as one reviewer's file for merge.",
-        epilog=examples(
-            "rgtools instructions review drafts/batch1.jsonl --reviewer ann -o reviews/ann.jsonl",
-            "rgtools instructions review drafts/batch1.jsonl --reviewer auto --approve-valid -o reviews/auto.jsonl",
-        ))(review)
-    group.command(
-        "validate",
-        help="Check instruction files: known targets, no name leaks in implicit texts, names in explicit ones, "
-        "coverage (>= 5 approved implicit questions and instructions per object and part). Exit 1 on errors.",
-        epilog=examples(
-            "rgtools instructions validate manifests/synthetic/instructions.jsonl",
-            "rgtools instructions validate merged.jsonl --no-coverage --strict",
-            "rgtools instructions validate --bundled graspnet",
-        ))(validate)
+    add_commands(group, __name__)
     app.add_typer(group)
 
 
@@ -89,26 +41,44 @@ def _report_generation(result, out: Path) -> None:
 _ENDPOINT_FLAGS = {"out": "--out -o", "timeout_s": "--timeout"}
 
 
+@command("generate", examples=(
+    "rgtools instructions generate --base-url http://127.0.0.1:8000/v1 --model Qwen/Qwen2.5-7B-Instruct",
+    "rgtools instructions generate --base-url http://127.0.0.1:11434/v1 --model llama3.1 --targets mug "
+    "--targets mug/handle --out drafts/mug.jsonl",
+    "rgtools instructions generate --base-url https://api.openai.com/v1 --model gpt-4o --dataset graspnet",
+))
 @config_command(GenerateConfig, flags=_ENDPOINT_FLAGS)
 def generate(cfg: GenerateConfig) -> None:
+    """Generate draft implicit instructions (5 questions + 5 instructions per target) with any
+    OpenAI-compatible endpoint; responses are cached, answers checked against the prompt's schema."""
     from rgtools.instructions.client import generate_instructions
 
     _report_generation(generate_instructions(cfg), cfg.out)
 
 
+@command("describe", examples=(
+    "rgtools instructions describe --base-url http://127.0.0.1:8000/v1 --model M --out descriptions.json",
+))
 @config_command(DescribeConfig, flags=_ENDPOINT_FLAGS, exclude=("prompt", "temperature", "seed"))
 def describe(cfg: DescribeConfig) -> None:
+    """Ask an OpenAI-compatible endpoint for object and part descriptions (function, attributes, uses),
+    written as JSON for review before they go into a catalog."""
     from rgtools.instructions.client import generate_descriptions
 
     result = generate_descriptions(cfg)
     typer.echo(f"wrote descriptions of {len(result)} objects to {cfg.out}")
 
 
+@command("assemble", examples=(
+    "rgtools instructions assemble manifests/synthetic/texts.yaml -o manifests/synthetic/instructions.jsonl",
+))
 @config_command(AssembleConfig, arguments=("texts",), required=("out",), flags={"out": "--out -o"})
 def assemble(
     cfg: AssembleConfig,
     no_explicit: Annotated[bool, typer.Option("--no-explicit", help="Write implicit records only.")] = False,
 ) -> None:
+    """Turn a hand-written texts YAML into a reviewed instruction file: approved implicit records, explicit
+    ones from the templates, and a deterministic held-out test split."""
     from rgtools.instructions.assemble import assemble as run
 
     out = cfg.out
@@ -119,8 +89,14 @@ def assemble(
     typer.echo(f"wrote {len(records)} records ({num_test} held out for test) to {out}")
 
 
+@command("merge", examples=(
+    "rgtools instructions merge reviews/ann.jsonl reviews/bob.jsonl -o merged.jsonl",
+    "rgtools instructions merge reviews/*.jsonl -o merged.jsonl --drop-near-duplicates",
+))
 @config_command(MergeConfig, arguments=("inputs",), required=("out",), flags={"out": "--out -o"})
 def merge(cfg: MergeConfig) -> None:
+    """Merge reviewed files deterministically: any rejection wins, conflicts and duplicates are reported, only
+    approved records are written."""
     from rgtools.instructions.merge import merge_files
 
     out = cfg.out
@@ -134,8 +110,14 @@ def merge(cfg: MergeConfig) -> None:
         typer.echo(f"conflict: {conflict['id']} -> {conflict['resolved']} ({', '.join(conflict['reviews'])})")
 
 
+@command("review", examples=(
+    "rgtools instructions review drafts/batch1.jsonl --reviewer ann -o reviews/ann.jsonl",
+    "rgtools instructions review drafts/batch1.jsonl --reviewer auto --approve-valid -o reviews/auto.jsonl",
+))
 @config_command(ReviewConfig, arguments=("drafts",), required=("out", "reviewer"), flags={"out": "--out -o"})
 def review(cfg: ReviewConfig) -> None:
+    """First review pass over drafts: reject every record that fails a check (reason in its note) and, with
+    --approve-valid, approve the rest; write the result as one reviewer's file for merge."""
     from collections import Counter
 
     from rgtools.instructions.validate import auto_review
@@ -146,6 +128,11 @@ def review(cfg: ReviewConfig) -> None:
                f"{counts['draft']} left as drafts")
 
 
+@command("validate", examples=(
+    "rgtools instructions validate manifests/synthetic/instructions.jsonl",
+    "rgtools instructions validate merged.jsonl --no-coverage --strict",
+    "rgtools instructions validate --bundled graspnet",
+))
 def validate(
     files: Annotated[list[Path] | None, typer.Argument(help="Instruction files, checked together.")] = None,
     bundled: Annotated[str | None, typer.Option(
@@ -159,6 +146,8 @@ def validate(
     strict: Annotated[bool, typer.Option("--strict", help="Fail on warnings too.")] = False,
     quiet_warnings: Annotated[bool, typer.Option("--no-warnings", help="Do not print warnings.")] = False,
 ) -> None:
+    """Check instruction files: known targets, no name leaks in implicit texts, names in explicit ones,
+    coverage (>= 5 approved implicit questions and instructions per object and part). Exit 1 on errors."""
     from rgtools.errors import ConfigError
     from rgtools.instructions.records import bundled_instruction_files
     from rgtools.instructions.validate import ValidateConfig, run_validation

@@ -22,7 +22,7 @@ import re
 import textwrap
 import types
 import typing
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
@@ -32,10 +32,37 @@ from rgtools import ids as id_ranges
 from rgtools.errors import ConfigError
 
 
-def examples(*lines: str) -> str:
+def examples_block(*lines: str) -> str:
     """An ``Examples`` block for a command's ``--help`` epilog."""
     body = "\n\n".join(f"    $ {line}" for line in lines)
     return f"**Examples**\n\n{body}"
+
+
+#: ``{module name: [command functions, in definition order]}``, filled by :func:`command`
+_COMMANDS: dict[str, list[Callable[..., Any]]] = {}
+
+
+def command(name: str, *, examples: Sequence[str] = ()) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
+    """Declare a function as the command ``name``: its docstring is the ``--help`` text, ``examples`` the
+    command lines shown under it. :func:`add_commands` adds a module's commands to an app."""
+    epilog = examples_block(*examples)
+
+    def declare(fn: Callable[..., Any]) -> Callable[..., Any]:
+        fn.__command__ = (name, epilog)  # type: ignore[attr-defined]
+        _COMMANDS.setdefault(fn.__module__, []).append(fn)
+        return fn
+
+    return declare
+
+
+def add_commands(app: typer.Typer, module: str) -> None:
+    """Add the commands that ``module`` (a module name) declares with :func:`command` to ``app``, in the order
+    they are defined (the order ``--help`` lists them in)."""
+    for fn in _COMMANDS.get(module, []):
+        name, epilog = fn.__command__  # type: ignore[attr-defined]
+        # a docstring's line breaks are only layout: one paragraph per blank-line-separated block
+        paragraphs = [" ".join(p.split()) for p in inspect.getdoc(fn).split("\n\n")]  # type: ignore[union-attr]
+        app.command(name, help="\n\n".join(paragraphs), epilog=epilog)(fn)
 
 
 @functools.cache

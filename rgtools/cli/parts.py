@@ -8,25 +8,24 @@ from typing import Annotated
 
 import typer
 
-from rgtools.cli.options import config_command, examples
+from rgtools.cli.options import add_commands, command, config_command
 from rgtools.parts.commands import ExportConfig, ImportConfig, StatusConfig
 
 RootOpt = Annotated[Path, typer.Option("--root", help="Dataset root (holds models/, parts_gt/, catalog.json).")]
 WorkspaceOpt = Annotated[Path | None, typer.Option(
     "--workspace", help="Workspace folder; default `<root parent>/<root name>.rgtools`.")]
-ObjectsOpt = Annotated[str | None, typer.Option("--objects", help="Object ids and ranges, e.g. 0,3,5-7; default all.")]
-
-parts_app = typer.Typer(
-    name="parts", no_args_is_help=True,
-    help="Part annotations in `<workspace>/parts/%03d/`: import ground truth, export PLY, statistics, review status.",
-)
 
 
 def register(app: typer.Typer) -> None:
-    app.add_typer(parts_app, name="parts")
+    group = typer.Typer(
+        name="parts", no_args_is_help=True,
+        help="Part annotations in `<workspace>/parts/%03d/`: import ground truth, export PLY, statistics, review "
+        "status.")
+    add_commands(group, __name__)
+    app.add_typer(group, name="parts")
 
 
-@parts_app.command("import-gt", epilog=examples(
+@command("import-gt", examples=(
     "rgtools parts import-gt --root data/synth",
     "rgtools parts import-gt --root data/synth --objects 0-3 --num-points 50000 --overwrite",
 ))
@@ -39,7 +38,7 @@ def import_gt(cfg: ImportConfig) -> None:
     typer.echo(f"imported part ground truth for {len(done)} object(s): {', '.join(f'{i:03d}' for i in done)}")
 
 
-@parts_app.command("export-ply", epilog=examples(
+@command("export-ply", examples=(
     "rgtools parts export-ply --root data/synth --out labels_ply",
     "rgtools parts export-ply --root data/synth --out labels_ply --objects 2 --usable-only",
 ))
@@ -52,7 +51,7 @@ def export_ply(cfg: ExportConfig) -> None:
     typer.echo(f"wrote {len(written)} PLY file(s) to {cfg.out}")
 
 
-@parts_app.command("stats", epilog=examples(
+@command("stats", examples=(
     "rgtools parts stats --root data/synth",
     "rgtools parts stats --root data/synth --json > parts_stats.json",
 ))
@@ -80,7 +79,7 @@ def stats(
     typer.echo(f"{len(rows)} object(s): " + ", ".join(f"{v} {k}" for k, v in sorted(counts.items())))
 
 
-@parts_app.command("set-status", epilog=examples(
+@command("set-status", examples=(
     "rgtools parts set-status --root data/synth --objects 0-23 --status approved --user lead",
     'rgtools parts set-status --root data/synth --objects 4 --status rejected --comment "blade too short"',
 ))

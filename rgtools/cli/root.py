@@ -1,6 +1,6 @@
 """The root ``rgtools`` command: the typer app, global options, the stage modules' commands, one-line user errors.
 
-Each stage module in this package defines ``register(app)``, which adds that stage's commands; the
+Each stage module in this package declares its commands with :func:`rgtools.cli.options.command`; the
 modules only parse options and call library functions that Python users can call too. User errors
 (:class:`rgtools.errors.RgtoolsError`) print one line and exit 1; ``--debug`` shows the traceback.
 """
@@ -16,6 +16,7 @@ from rich.console import Console
 
 from rgtools import __version__, progress
 from rgtools.cli import annotate, check, demo, export, instructions, model, parts, pipeline, synth
+from rgtools.cli.options import add_commands
 from rgtools.errors import RgtoolsError
 
 app = typer.Typer(
@@ -51,10 +52,14 @@ def _root(
     _state["debug"] = debug or bool(os.environ.get("RGTOOLS_DEBUG"))
 
 
-# Stage modules in pipeline order; each adds its commands to the app.
+# Stage modules in pipeline order: their @command functions become commands; a module with a group of
+# sub-commands (`rgtools parts ...`, `rgtools instructions ...`) adds that group itself in register(app).
 STAGES = (check, synth, annotate, parts, pipeline, instructions, export, model, demo)
 for _stage in STAGES:
-    _stage.register(app)
+    if hasattr(_stage, "register"):
+        _stage.register(app)
+    else:
+        add_commands(app, _stage.__name__)
 
 
 def main(argv: list[str] | None = None) -> None:

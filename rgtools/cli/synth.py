@@ -4,28 +4,22 @@ from __future__ import annotations
 
 import typer
 
-from rgtools.cli.options import config_command, examples
+from rgtools.cli.options import command, config_command
 from rgtools.synth.dataset import SynthConfig
 
 
-def register(app: typer.Typer) -> None:
-    app.command(
-        "synth",
-        help="Build a complete GraspNet-1Billion-layout dataset (models, 6D grasp labels, cluttered scenes "
-        "rendered for the kinect and realsense cameras, collision and rect labels, part ground truth) from "
-        "the built-in part-aware object library or from your own meshes. The same seed gives "
-        "byte-identical files for any number of workers.",
-        epilog=examples(
-            "rgtools synth --out data/synth",
-            "rgtools synth --out data/small --scenes 2 --frames 4 --grasp-points 16 --workers 2",
-            "rgtools synth --out data/mine --objects 'meshes/*.obj' --cameras realsense",
-            "rgtools check --root data/synth --poses",
-        ),
-    )(synth)
-
-
+@command("synth", examples=(
+    "rgtools synth --out data/synth",
+    "rgtools synth --out data/small --scenes 2 --frames 4 --grasp-points 16 --workers 2",
+    "rgtools synth --out data/mine --objects 'meshes/*.obj' --cameras realsense",
+    "rgtools check --root data/synth --poses",
+))
 @config_command(SynthConfig, required=("out",), flags={"object_ids": "--object-ids"})
 def synth(cfg: SynthConfig) -> None:
+    """Build a complete GraspNet-1Billion-layout dataset (models, 6D grasp labels, cluttered scenes rendered
+    for the kinect and realsense cameras, collision and rect labels, part ground truth) from the built-in
+    part-aware object library or from your own meshes. The same seed gives byte-identical files for any number
+    of workers."""
     from rgtools.synth import synthesize
 
     result = synthesize(cfg)
