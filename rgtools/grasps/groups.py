@@ -35,6 +35,11 @@ from rgtools.grasps.columns import (
 from rgtools.grasps.nms import nms_grasps
 
 
+def _column(index: int | slice, doc: str) -> property:
+    """A read-only property: the view ``array[:, index]`` (one column or a block of columns)."""
+    return property(lambda self: self.array[:, index], doc=doc)
+
+
 class _ArrayGroup:
     """Shared behaviour: a float (N, columns) array, indexing that returns the same type, npy files."""
 
@@ -121,30 +126,15 @@ class GraspGroup(_ArrayGroup):
     score_column = SCORE
     __slots__ = ()
 
-    @property
-    def widths(self) -> np.ndarray:
-        """(N,) jaw opening, metres."""
-        return self.array[:, WIDTH]
-
-    @property
-    def heights(self) -> np.ndarray:
-        """(N,) finger height, metres."""
-        return self.array[:, HEIGHT]
-
-    @property
-    def depths(self) -> np.ndarray:
-        """(N,) approach depth, metres."""
-        return self.array[:, DEPTH]
+    widths = _column(WIDTH, "(N,) jaw opening, metres.")
+    heights = _column(HEIGHT, "(N,) finger height, metres.")
+    depths = _column(DEPTH, "(N,) approach depth, metres.")
+    translations = _column(TRANSLATION, "(N, 3) view: grasp points, metres.")
 
     @property
     def rotations(self) -> np.ndarray:
         """(N, 3, 3) view: columns are the approach, closing and height axes."""
         return self.array[:, ROTATION].reshape(-1, 3, 3)
-
-    @property
-    def translations(self) -> np.ndarray:
-        """(N, 3) view: grasp points, metres."""
-        return self.array[:, TRANSLATION]
 
     def transform(self, T: ArrayLike) -> GraspGroup:
         """Grasps moved by a 4×4 transform: ``t ← R_T·t + t_T``, ``R ← R_T·R``."""
@@ -186,20 +176,9 @@ class RectGraspGroup(_ArrayGroup):
     score_column = RECT_SCORE
     __slots__ = ()
 
-    @property
-    def centers(self) -> np.ndarray:
-        """(N, 2) view, pixels (x = column, y = row)."""
-        return self.array[:, RECT_CENTER]
-
-    @property
-    def opens(self) -> np.ndarray:
-        """(N, 2) view, pixels: where one jaw sits."""
-        return self.array[:, RECT_OPEN]
-
-    @property
-    def heights(self) -> np.ndarray:
-        """(N,) thickness, pixels."""
-        return self.array[:, RECT_HEIGHT]
+    centers = _column(RECT_CENTER, "(N, 2) view, pixels (x = column, y = row).")
+    opens = _column(RECT_OPEN, "(N, 2) view, pixels: where one jaw sits.")
+    heights = _column(RECT_HEIGHT, "(N,) thickness, pixels.")
 
     @property
     def widths(self) -> np.ndarray:
