@@ -442,6 +442,14 @@ def _write_npy(path: PathLike, arr: np.ndarray) -> None:
     fileio.write_with(path, lambda f: np.save(f, arr, allow_pickle=False))
 
 
+def _write_matrix_npy(path: PathLike, arr: np.ndarray, shape: tuple[int, int], name: str) -> None:
+    """Write one float64 matrix of ``shape``; a wrong shape is a ValueError naming ``name``."""
+    arr = np.asarray(arr, dtype=np.float64)
+    if arr.shape != shape:
+        raise ValueError(f"{name} must be {shape}, got {arr.shape}")
+    _write_npy(path, arr)
+
+
 def read_camK(path: PathLike) -> np.ndarray:
     """Read ``camK.npy`` -> (3, 3) float64 ``[[fx, 0, cx], [0, fy, cy], [0, 0, 1]]``."""
     return _read_matrix_npy(Path(path), (3, 3), "camera matrix")
@@ -449,10 +457,7 @@ def read_camK(path: PathLike) -> np.ndarray:
 
 def write_camK(path: PathLike, K: np.ndarray) -> None:
     """Write ``camK.npy``: (3, 3) float64."""
-    K = np.asarray(K, dtype=np.float64)
-    if K.shape != (3, 3):
-        raise ValueError(f"K must be (3, 3), got {K.shape}")
-    _write_npy(path, K)
+    _write_matrix_npy(path, K, (3, 3), "K")
 
 
 def read_camera_poses(path: PathLike) -> np.ndarray:
@@ -472,10 +477,7 @@ def read_cam0_wrt_table(path: PathLike) -> np.ndarray:
 
 def write_cam0_wrt_table(path: PathLike, pose: np.ndarray) -> None:
     """Write ``cam0_wrt_table.npy``: (4, 4) float64, ``T_table<-cam0``."""
-    pose = np.asarray(pose, dtype=np.float64)
-    if pose.shape != (4, 4):
-        raise ValueError(f"pose must be (4, 4), got {pose.shape}")
-    _write_npy(path, pose)
+    _write_matrix_npy(path, pose, (4, 4), "pose")
 
 
 def read_rs_wrt_kn(path: PathLike) -> np.ndarray:
