@@ -40,33 +40,14 @@ from rgtools.testing import run_cli
 # ---------------------------------------------------------------------------------------------------
 
 
-@dataclass
 class World:
-    base: Path
+    """The files of one fault case, all under ``base``."""
 
-    @property
-    def root(self) -> Path:
-        return self.base / "root"
-
-    @property
-    def ws(self) -> Path:
-        return self.base / "root.rgtools"
-
-    @property
-    def shards(self) -> Path:
-        return self.base / "shards"
-
-    @property
-    def run(self) -> Path:
-        return self.base / "run"
-
-    @property
-    def instr(self) -> Path:
-        return self.base / "instr.jsonl"
-
-    @property
-    def preds(self) -> Path:
-        return self.base / "preds.jsonl"
+    def __init__(self, base: Path):
+        self.base = base
+        self.root, self.ws = base / "root", base / "root.rgtools"
+        self.shards, self.run = base / "shards", base / "run"
+        self.instr, self.preds = base / "instr.jsonl", base / "preds.jsonl"
 
     def frame(self, kind: str, scene: int = 0, camera: str = "kinect", ann: int = 1) -> Path:
         return g.frame_path(self.root, scene, camera, kind, ann)
