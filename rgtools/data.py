@@ -221,13 +221,14 @@ def check_shards(folder: Path, manifest: dict[str, Any], split: str | None = Non
 TARGET_KEYS = ("split", "key", "part", "obj_id", "target_name", "instruction_ids")
 
 
-def index_rows(path: Path, required: Sequence[str]) -> list[dict[str, Any]]:
+def index_rows(path: Path, required: Sequence[str], what: str = "an export index (JSONL)",
+               row_name: str = "index row") -> list[dict[str, Any]]:
     """The JSON objects of an export index file; DataError ``file:line`` for a line that is not one with
     the ``required`` keys (strict UTF-8)."""
     from rgtools.validate import iter_text_lines
 
     rows = []
-    for n, line in iter_text_lines(path, "an export index (JSONL)"):
+    for n, line in iter_text_lines(path, what):
         if not line.strip():
             continue
         try:
@@ -235,7 +236,7 @@ def index_rows(path: Path, required: Sequence[str]) -> list[dict[str, Any]]:
         except ValueError:
             row = None
         if not isinstance(row, dict) or not set(required) <= row.keys():
-            raise DataError(f"{path}:{n}", f"malformed index row (expected JSON with {', '.join(required)}); "
+            raise DataError(f"{path}:{n}", f"malformed {row_name} (expected JSON with {', '.join(required)}); "
                                            "run `rgtools export` again")
         rows.append(row)
     return rows
@@ -268,22 +269,8 @@ def _instruction_rows(instructions: Any, folder: Path | None, dataset: str | Non
         path = folder / "index" / "instructions.jsonl"
         if not path.is_file():
             raise DataError(path, "no instruction index beside the shards")
-        from rgtools.validate import iter_text_lines
-
-        rows = []
-        for n, line in iter_text_lines(path, "the export's instruction index"):
-            if not line.strip():
-                continue
-            try:
-                row = json.loads(line)
-                ok = isinstance(row, dict) and {"id", "object_id", "part", "text", "split"} <= row.keys()
-            except ValueError:
-                ok = False
-            if not ok:
-                raise DataError(f"{path}:{n}", "malformed instruction row (expected JSON with id, object_id, "
-                                               "part, text, split); run `rgtools export` again")
-            rows.append(row)
-        return rows, False
+        return index_rows(path, ("id", "object_id", "part", "text", "split"), "the export's instruction index",
+                          "instruction row"), False
     if isinstance(instructions, (str, Path)) or (
             isinstance(instructions, Sequence) and instructions and isinstance(instructions[0], (str, Path))):
         from rgtools.instructions.merge import load_approved
