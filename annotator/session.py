@@ -315,25 +315,21 @@ class AnnotationSession:
             return 0 if edit is None else int(edit.indices.size)
 
     def undo(self) -> Edit | None:
-        with self._lock:
-            self._check_writable()
-            if not self.undo_stack:
-                return None
-            edit = self.undo_stack.pop()
-            self._do(edit, reverse=True)
-            self.redo_stack.append(edit)
-            self._after_edit("undo", of=edit.op, n_points=int(edit.indices.size))
-            return edit
+        return self._replay("undo", self.undo_stack, self.redo_stack, reverse=True)
 
     def redo(self) -> Edit | None:
+        return self._replay("redo", self.redo_stack, self.undo_stack, reverse=False)
+
+    def _replay(self, op: str, source: list[Edit], target: list[Edit], reverse: bool) -> Edit | None:
+        """Move the last edit of ``source`` to ``target``, undoing (``reverse``) or redoing it."""
         with self._lock:
             self._check_writable()
-            if not self.redo_stack:
+            if not source:
                 return None
-            edit = self.redo_stack.pop()
-            self._do(edit)
-            self.undo_stack.append(edit)
-            self._after_edit("redo", of=edit.op, n_points=int(edit.indices.size))
+            edit = source.pop()
+            self._do(edit, reverse=reverse)
+            target.append(edit)
+            self._after_edit(op, of=edit.op, n_points=int(edit.indices.size))
             return edit
 
     # ---------------------------------------------------------------- parts
