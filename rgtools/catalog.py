@@ -15,12 +15,15 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Generic, TypeVar
 
 from rgtools.errors import DataError
 from rgtools.resources import manifests_dir
 
 #: The bundled ``manifests/`` folder (catalogs, lexicons, instruction files); see :mod:`rgtools.resources`.
 MANIFESTS_DIR = manifests_dir()
+
+T = TypeVar("T")
 
 
 @dataclass(frozen=True)
@@ -42,15 +45,21 @@ class CatalogObject:
 
 
 @dataclass(frozen=True)
-class Catalog:
-    dataset: str
-    objects: dict[int, CatalogObject]
+class ByObjectId(Generic[T]):
+    """One dataset's entries per object id (a :class:`Catalog`'s objects, a lexicon's terms)."""
 
-    def __getitem__(self, obj_id: int) -> CatalogObject:
+    dataset: str
+    objects: dict[int, T]
+
+    def __getitem__(self, obj_id: int) -> T:
         return self.objects[obj_id]
 
     def __contains__(self, obj_id: int) -> bool:
         return obj_id in self.objects
+
+
+class Catalog(ByObjectId[CatalogObject]):
+    """A dataset's objects (names, categories, parts) by object id; iterates in id order."""
 
     def __iter__(self):
         return iter(self.objects[k] for k in sorted(self.objects))

@@ -25,7 +25,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from rgtools.catalog import Catalog
+from rgtools.catalog import ByObjectId, Catalog
 from rgtools.errors import DataError
 
 _IRREGULAR = {"knife": "knives", "leaf": "leaves", "shelf": "shelves", "foot": "feet", "tooth": "teeth",
@@ -97,16 +97,8 @@ class ObjectTerms:
         return {part, *self.parts.get(part, ())}
 
 
-@dataclass(frozen=True)
-class Lexicon:
-    dataset: str
-    objects: dict[int, ObjectTerms]
-
-    def __getitem__(self, obj_id: int) -> ObjectTerms:
-        return self.objects[obj_id]
-
-    def __contains__(self, obj_id: int) -> bool:
-        return obj_id in self.objects
+class Lexicon(ByObjectId[ObjectTerms]):
+    """The naming terms of one dataset's objects, by object id."""
 
 
 class TermMatcher:
