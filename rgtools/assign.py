@@ -43,6 +43,7 @@ from rgtools.formats import (  # noqa: F401  (the format lives in rgtools.format
     save_assignment,
 )
 from rgtools.progress import track
+from rgtools.validate import require_dataset_root
 from rgtools.workspace import Workspace
 
 log = logging.getLogger(__name__)
@@ -167,8 +168,7 @@ class AssignConfig:
     """Recompute objects whose assignment is up to date."""
 
     def validate(self) -> None:
-        if not Path(self.root).is_dir():
-            raise ConfigError(f"--root {self.root}: expected a dataset folder, found none")
+        require_dataset_root(self.root)
         if not (0 <= self.margin < 1):
             raise ConfigError(f"--margin {self.margin}: expected metres in [0, 1)")
         if self.workers == 0 or self.workers < -1:

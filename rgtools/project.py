@@ -64,6 +64,7 @@ from rgtools.part_masks import (  # noqa: F401  (re-exported: the stage's geomet
     render_part_mask,
 )
 from rgtools.progress import bar
+from rgtools.validate import require_dataset_root
 from rgtools.workspace import Workspace
 
 log = logging.getLogger(__name__)
@@ -282,8 +283,7 @@ class ProjectConfig:
     """Re-run frames that are up to date."""
 
     def validate(self) -> None:
-        if not Path(self.root).is_dir():
-            raise ConfigError(f"--root {self.root}: expected a dataset folder, found none")
+        require_dataset_root(self.root)
         if not (0 < self.fric_thresh <= 10):
             raise ConfigError(f"--fric-thresh {self.fric_thresh}: expected a friction coefficient in (0, 10]")
         if self.min_mask_area < 0 or self.min_part_area < 0:

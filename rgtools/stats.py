@@ -37,6 +37,7 @@ from rgtools.catalog import catalog_for_root
 from rgtools.errors import ConfigError, DataError
 from rgtools.formats import FRAME_FORMAT_VERSION, load_versioned
 from rgtools.progress import track
+from rgtools.validate import require_dataset_root
 from rgtools.workspace import Workspace
 
 log = logging.getLogger(__name__)
@@ -342,8 +343,7 @@ class StatsConfig:
     """Write PNG plots."""
 
     def validate(self) -> None:
-        if not Path(self.root).is_dir():
-            raise ConfigError(f"--root {self.root}: expected a dataset folder, found none")
+        require_dataset_root(self.root)
         if self.instructions is not None and not Path(self.instructions).is_file():
             raise ConfigError(f"--instructions {self.instructions}: expected a JSONL file, found none")
 

@@ -164,6 +164,12 @@ def _inside(child: Path, parent: Path) -> bool:
     return True
 
 
+def require_dataset_root(root: str | Path) -> None:
+    """A stage's ``--root`` must be an existing folder (ConfigError naming it otherwise)."""
+    if not Path(root).is_dir():
+        raise ConfigError(f"--root {root}: expected a dataset folder, found none")
+
+
 def guard_output_dir(out: str | Path, *, option: str, stage: str, inputs: Sequence[str | Path] = (),
                      owns: Sequence[str] = (), overwrite: bool = False) -> Path:
     """Refuse an output folder that would destroy or corrupt something else; returns ``out`` as a Path.
