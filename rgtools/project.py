@@ -224,7 +224,8 @@ def _fallback_rects(rects: np.ndarray, rect_parts: np.ndarray, part_obj: np.ndar
         if not mine.any():
             continue
         r, _ = topdown_rects(np.asarray(g)[mine], K, table_from_cam, depth_m, rule.closing_tilt_deg,
-                             rule.topdown_clearance, rule.topdown_max, (seed, obj_id, part))
+                             rule.topdown_clearance, rule.topdown_max, (seed, obj_id, part),
+                             centre_mask=label == obj_id + 1)
         r = r[rects_inside(r, label.shape)]
         p = rect_parts_from_grasps(r, np.full(len(r), part, np.int16), label, visible)
         out_rects.append(r[p > 0])

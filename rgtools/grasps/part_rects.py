@@ -219,7 +219,8 @@ def frame_rects(grasps: np.ndarray, K: np.ndarray, rule: RectRule | None = None)
 
 def topdown_rects(grasps: np.ndarray, K: np.ndarray, table_from_cam: np.ndarray, depth_m: np.ndarray,
                   closing_tilt_deg: float = CLOSING_TILT_DEG, clearance: float = TOPDOWN_CLEARANCE,
-                  max_rects: int = TOPDOWN_MAX, seed: int | tuple[int, ...] = 0) -> tuple[np.ndarray, np.ndarray]:
+                  max_rects: int = TOPDOWN_MAX, seed: int | tuple[int, ...] = 0,
+                  centre_mask: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Rects of the ``topdown`` fallback for one part's grasps (module docstring).
 
     Parameters
@@ -236,6 +237,9 @@ def topdown_rects(grasps: np.ndarray, K: np.ndarray, table_from_cam: np.ndarray,
         Largest tilt of the closing axis out of the horizontal (degrees), tolerance (m), rects kept.
     seed : int or tuple of ints
         Seeds the choice of the :data:`TOPDOWN_CANDIDATES` grasps checked when there are more.
+    centre_mask : (H, W) bool, optional
+        Only grasps whose centre pixel is True here are candidates (the object's visible pixels: a
+        rect whose centre shows an occluder would not be the object's).
 
     Returns
     -------
@@ -262,6 +266,8 @@ def topdown_rects(grasps: np.ndarray, K: np.ndarray, table_from_cam: np.ndarray,
     ok = ((np.abs(b_t[:, 2]) <= np.sin(np.deg2rad(closing_tilt_deg))) & (b_norm > 1e-6) & (c_t[:, 2] > 0)
           & (c[:, 2] > 0) & (u_px >= 0) & (u_px <= W - 1) & (v_px >= 0) & (v_px <= H - 1))
     cand = np.flatnonzero(ok)
+    if centre_mask is not None:
+        cand = cand[np.asarray(centre_mask)[np.rint(v_px[cand]).astype(np.int64), np.rint(u_px[cand]).astype(np.int64)]]
     if len(cand) > TOPDOWN_CANDIDATES:
         cand = np.sort(np.random.default_rng(seed).choice(cand, TOPDOWN_CANDIDATES, replace=False))
     cand = cand[np.argsort(-g[cand, SCORE], kind="stable")]  # best μ first
