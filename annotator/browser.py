@@ -14,9 +14,13 @@ import re
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from collections.abc import Iterator
+from dataclasses import dataclass, field
 from pathlib import Path
+
+import numpy as np
 
 from rgtools.browser import CHROMIUM, CHROMIUM_ARGS, chromium_page  # noqa: F401  (re-exported for tests)
 
@@ -203,6 +207,295 @@ def screenshot(folder: str | Path, width: int = 1280, height: int = 800) -> list
         finally:
             app.stop()
     return out
+
+
+# ------------------------------------------------------------------ the scripted proposal flow
+
+
+def naming_plan(segments: np.ndarray, truth: np.ndarray) -> tuple[list[tuple[int, int]], int]:
+    """The naming script of the proposal flow: ``([(region, part), ...], last)``.
+
+    Each region is named after the true part most of its points carry (the user's eye); the regions of
+    the part with the most points are left for last, for *k + F* (label the rest), so they cost two key
+    presses in all instead of one each. Regions whose points are mostly unlabelled in the truth are skipped.
+    """
+    from rgtools.annotator.proposals import best_assignment_accuracy
+
+    naming = best_assignment_accuracy(segments, truth)[1]
+    by_part: dict[int, list[int]] = {}
+    for r, p in naming.items():
+        by_part.setdefault(p, []).append(r)
+    last = max((p for p in by_part if p), key=lambda p: sum(int((segments == r).sum()) for r in by_part[p]))
+    plan = [(r, p) for p, regs in by_part.items() if p not in (0, last) for r in regs]
+    return plan, last
+
+
+def oracle_plane(s, truth: np.ndarray, part: int) -> tuple[np.ndarray, float, np.ndarray] | None:
+    """The plane cut that best carves the true ``part`` out of the proposal region holding most of it,
+    picked by looking at the truth (the user's eye): ``(normal (3,), offset, scope (N,) bool)``; the cut takes
+    the scope's points with ``points @ normal > offset``. None when no plane gains anything."""
+    pts = s.obj.points.astype(np.float64)
+    mine = truth == part
+    if not mine.any():
+        return None
+    seg = s.segments
+    scope = seg == np.bincount(seg[mine]).argmax()
+    best: tuple[int, tuple[np.ndarray, float] | None] = (0, None)
+    centred = pts[mine] - pts[mine].mean(axis=0)
+    axes = [np.eye(3)[i] for i in range(3)] + list(np.linalg.svd(centred, full_matrices=False)[2])
+    for axis in axes:
+        for sign in (1.0, -1.0):
+            n = sign * axis
+            proj = pts[scope] @ n
+            for q in np.linspace(0.02, 0.98, 49):
+                offset = float(np.quantile(proj, q))
+                take = proj > offset
+                gain = int((mine[scope] & take).sum() - (~mine[scope] & take).sum())
+                if gain > best[0]:
+                    best = (gain, (n, offset))
+    if best[1] is None:
+        return None
+    return best[1][0], best[1][1], scope
+
+
+def plane_actions(normal: np.ndarray) -> int:
+    """Actions of one plane cut after *Place*: drag the gizmo, a rotation drag unless the plane is horizontal
+    (the gizmo's default), Flip if the normal points down, Select side, Shift+k; plus Place itself."""
+    horizontal = abs(abs(float(normal[2])) - 1.0) < 1e-9
+    return 4 + (0 if horizontal else 1) + (1 if normal[2] < 0 else 0)
+
+
+def _z_to(normal: np.ndarray) -> tuple[float, float, float, float]:
+    """``wxyz`` of a rotation whose z axis is ``normal`` (the plane gizmo's normal is its z axis)."""
+    from rgtools.annotator.selection import matrix_to_quat
+
+    z = np.asarray(normal, dtype=np.float64) / np.linalg.norm(normal)
+    helper = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    x = np.cross(helper, z)
+    x /= np.linalg.norm(x)
+    return tuple(float(v) for v in matrix_to_quat(np.stack([x, np.cross(z, x), z], axis=1)))
+
+
+def drain(app, state, timeout_s: float = 120.0) -> None:
+    """Wait until the tab's worker has run everything queued so far (its events are handled in order)."""
+    done = threading.Event()
+    app.enqueue(state, lambda st: done.set())
+    if not done.wait(timeout_s):
+        raise TimeoutError(f"the annotator's worker did not finish within {timeout_s:.0f} s")
+
+
+@dataclass
+class FlowResult:
+    """One object annotated through the browser by :func:`proposal_flow`."""
+
+    obj_id: int
+    wall_s: float  # page.goto → the submitted labels on disk
+    open_s: float  # page.goto → object drawn and the camera settled
+    accuracy: float  # point_labels.npy on disk against the ground truth
+    actions: int  # key presses, clicks and gizmo drags in the page (submit included; pointer moves not)
+    regions: int  # proposed regions
+    plane_cuts: int
+    missed: list[str] = field(default_factory=list)  # steps that could not be driven (see the log)
+    steps: list[tuple[str, float]] = field(default_factory=list)  # (what, seconds since page.goto)
+
+
+class _Driver:
+    """Pointer, keys and waits of one tab (``page`` + the server-side ``state`` of the same tab)."""
+
+    VIEWS = ("Front", "Top", "Side")
+
+    def __init__(self, page, app, state, t0: float):
+        self.page, self.app, self.state, self.t0 = page, app, state, t0
+        self.actions = 0
+        self.steps: list[tuple[str, float]] = []
+        self.opened_folders: set[str] = set()
+        self.view = "Front"
+
+    @property
+    def s(self):
+        return self.state.session
+
+    def mark(self, what: str) -> None:
+        self.steps.append((what, time.perf_counter() - self.t0))
+
+    def key(self, combo: str) -> None:
+        self.page.keyboard.press(combo)
+        self.actions += 1
+
+    def button(self, name: str, folder: str | None = None) -> None:
+        """Click a panel button (opening its collapsed folder first: one more click)."""
+        if folder is not None and folder not in self.opened_folders:
+            self.page.get_by_text(folder, exact=True).first.click()
+            self.opened_folders.add(folder)
+            self.actions += 1
+        self.page.get_by_role("button", name=name, exact=True).first.click()
+        self.actions += 1
+
+    def camera(self, previous=None):
+        """The settled browser camera (after a view change: once it differs from ``previous``)."""
+        if previous is not None:
+            wait_for(lambda: _camera_or_none(self.state) not in (None, previous), 30, what="the new view")
+        return settled_camera(self.state, quiet_s=0.4)
+
+    def pixel(self, camera, mask: np.ndarray, robust_px: float = 4.0) -> tuple[float, float] | None:
+        """A page pixel where the pointer picks a point of ``mask`` (N,) bool, also 4 px around it, over the
+        3D canvas (not the panel or a notification); None if ``mask`` is not visible in ``camera``."""
+        s = self.s
+        uv, _ = s.project(camera)
+        idx = np.flatnonzero(s.rect_mask(camera, (0.0, 0.0), (1.0, 1.0)) & mask)
+        if idx.size == 0:
+            return None
+        size = np.array([camera.image_width, camera.image_height], dtype=np.float64)
+        px = uv[idx].astype(np.float64) * size
+        keep = np.all((px > 12) & (px < size - 12), axis=1)
+        idx, px = idx[keep], px[keep]
+        if idx.size == 0:
+            return None
+        order = np.argsort(np.linalg.norm(px - np.median(px, axis=0), axis=1))
+        order = np.concatenate([order[:30], order[30::max(1, (len(order) - 30) // 60)]])
+        offsets = [(0, 0), (robust_px, 0), (-robust_px, 0), (0, robust_px), (0, -robust_px)]
+        for j in order:
+            picks = [s.pick(camera, (uv[idx[j]] * size + d) / size) for d in offsets]
+            if all(i is not None and mask[i] for i in picks):
+                x, y = px[j] - 0.5  # the page helper reports pixel x as (x + 0.5) / width
+                if self.page.evaluate("([x, y]) => { const e = document.elementFromPoint(x, y); "
+                                      "return !!e && e.tagName === 'CANVAS'; }", [float(x), float(y)]):
+                    return float(x), float(y)
+        return None
+
+    def point_at(self, mask: np.ndarray, what: str) -> tuple[float, float] | None:
+        """Move the pointer onto ``mask`` until the hover preview is on it, switching views (Front, Top,
+        Side buttons) when it is not visible; returns the pixel, None if no view shows it."""
+        camera = self.camera()
+        xy = None
+        for v in [self.view] + [v for v in self.VIEWS if v != self.view]:
+            if v != self.view:
+                self.button(v, folder="View")
+                self.view = v
+                camera = self.camera(previous=camera)
+            xy = self.pixel(camera, mask)
+            if xy is not None:
+                break
+        if xy is None:
+            return None
+        x, y = xy
+        jitter = iter([(6, 6), (-6, 6), (6, -6)] * 3)
+
+        def move() -> None:  # a small detour first, so the page sees a pointer move even if already there
+            dx, dy = next(jitter)
+            self.page.mouse.move(x + dx, y + dy)
+            self.page.mouse.move(x, y, steps=2)
+
+        state = self.state
+        gesture_until(move, lambda: state.last_hover is not None and mask[state.last_hover[0]],
+                      f"the hover preview on {what}", timeout_s=20)
+        return x, y
+
+
+def proposal_flow(page, app, obj_id: int, truth_faces: np.ndarray, *, max_plane_cuts: int = 3,
+                  timeout_s: float = 120.0) -> FlowResult:
+    """Annotate ``obj_id`` in ``page`` through the app the way a user does with the proposals, and submit.
+
+    The script is the one ``benchmarks/bench_annotator.py --proposals`` counts: **P**; the pointer on each
+    region of :func:`naming_plan` and **Shift+k**; **k**, **F** for the rest; while the point accuracy is
+    below 95 %, one plane cut per part (:func:`oracle_plane`): a click on the region to cut (the cut's scope),
+    *Place*, the gizmo moved onto the plane, *Flip* if the normal points down, *Select side*, **Shift+k**;
+    then **Ctrl+Enter** submits. Keys, clicks and buttons go through the page. The one thing not driven
+    through the page is the gizmo drag: the transform gizmo's pose is set on its viser handle (what a drag's
+    end sends the server) and the side preview is redrawn as after a drag. ``truth_faces`` (F,) is the part
+    per mesh face (``parts_gt``); it steers the script like a user's eye and scores the labels on disk.
+    """
+    from rgtools import parts as P
+
+    known = set(app.states)
+    app.last.set(app.cfg.user, obj_id)  # the page opens the object the user had open last
+    t0 = time.perf_counter()
+    page.goto(f"http://127.0.0.1:{app.port}/")
+    state = wait_for(lambda: next((x for c, x in app.states.items() if c not in known and x.session is not None
+                                   and x.session.obj.obj_id == obj_id and x.clouds), None),
+                     timeout_s, what=f"object {obj_id:03d} to open")
+    # the panel shows the object once the page has handled every message before it (hotkeys included),
+    # so a key pressed now is not lost to a page still building its panel
+    page.get_by_text(f"{obj_id:03d} {app.names[obj_id]}", exact=True).first.wait_for(timeout=timeout_s * 1000)
+    d = _Driver(page, app, state, t0)
+    d.camera()
+    open_s = time.perf_counter() - t0
+    d.mark("opened")
+    s = state.session
+    truth = np.asarray(truth_faces, dtype=np.int64)[s.obj.point_faces]
+    missed: list[str] = []
+
+    def press_p() -> None:
+        d.key("p")
+
+    gesture_until(press_p, lambda: s.segments_method == "proposals", "the proposals", timeout_s=timeout_s / 2)
+    drain(app, state)
+    regions = int(s.segments.max()) + 1
+    d.mark("proposed")
+    plan, last = naming_plan(s.segments, truth)
+    for r, p in plan:
+        mask = s.segments == r
+        if d.point_at(mask, f"region {r}") is None:
+            missed.append(f"region {r} ({int(mask.sum())} points, part {p}): not visible in any view, left to F")
+            continue
+        d.key(f"Shift+{p}")
+        wait_for(lambda mask=mask, p=p: (s.labels[mask] == p).all(), 30, what=f"Shift+{p} on region {r}")
+    d.key(str(last))
+    d.key("f")
+    wait_for(lambda: not (s.labels == 0).any(), 30, what="F (label the rest)")
+    drain(app, state)
+    d.mark("named")
+    cuts = 0
+    while float((s.labels == truth).mean()) < 0.95 and cuts < max_plane_cuts:
+        worst = max(range(1, len(s.obj.parts) + 1), key=lambda k: int(((truth == k) & (s.labels != k)).sum()))
+        plane = oracle_plane(s, truth, worst)
+        if plane is None:
+            break
+        normal, offset, scope = plane
+        here = d.point_at(scope, "the region to cut")
+        if here is None:
+            missed.append(f"plane cut for part {worst}: its region is not visible in any view")
+            break
+        d.actions += 1
+        gesture_until(lambda here=here: page.mouse.click(*here), lambda scope=scope: np.array_equal(s.selection, scope),
+                      "the click on the region to cut (the cut's scope)")
+        d.button("Place", folder="Plane cut")
+        wait_for(lambda: state.gizmo is not None and state.plane_scope is not None, 30, what="the plane gizmo")
+        drain(app, state)
+
+        def move_gizmo(st, normal=normal, offset=offset) -> None:  # what dragging the gizmo ends with
+            from rgtools.annotator import handlers
+
+            gizmo = st.gizmo
+            gizmo.wxyz = _z_to(normal if normal[2] >= 0 else -normal)
+            here = np.asarray(gizmo.position, dtype=np.float64)
+            gizmo.position = tuple(here + normal * (offset - here @ normal))
+            handlers.plane_preview(app, st)
+
+        app.enqueue(state, move_gizmo)
+        drain(app, state)
+        d.actions += plane_actions(normal) - 4 - (1 if normal[2] < 0 else 0)  # the drags
+        if normal[2] < 0:
+            d.button("Flip", folder="Plane cut")
+            wait_for(lambda: state.plane_sign < 0, 30, what="Flip")
+        expected = (s.obj.points.astype(np.float64) @ normal > offset) & scope
+        d.button("Select side", folder="Plane cut")
+        wait_for(lambda expected=expected: np.array_equal(s.selection, expected), 30, what="Select side")
+        d.key(f"Shift+{worst}")
+        wait_for(lambda expected=expected, worst=worst: not s.selection.any() and (s.labels[expected] == worst).all(),
+                 30, what=f"Shift+{worst} after the plane cut")
+        drain(app, state)
+        cuts += 1
+        d.mark(f"plane cut {cuts}")
+    d.key("Control+Enter")
+    wait_for(lambda: P.read_status(app.ws, obj_id)[0] == "submitted", timeout_s, what="the submitted status on disk")
+    wall_s = time.perf_counter() - t0
+    d.mark("submitted")
+    folder = app.ws.parts(obj_id)
+    stored = np.load(folder / "point_labels.npy")
+    faces = np.load(folder / "point_faces.npy")
+    accuracy = float((stored == np.asarray(truth_faces, dtype=np.int64)[faces]).mean())
+    return FlowResult(obj_id, wall_s, open_s, accuracy, d.actions, regions, cuts, missed, d.steps)
 
 
 def _camera_or_none(state):

@@ -13,6 +13,7 @@
     .venv/bin/python benchmarks/bench_annotator.py                 # everything
     .venv/bin/python benchmarks/bench_annotator.py --server        # only 1
     .venv/bin/python benchmarks/bench_annotator.py --proposals     # only 3
+    .venv/bin/python benchmarks/bench_annotator.py --browser-flow [--flow-objects all]   # the flow of 4
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ import os
 import statistics
 import tempfile
 import time
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -126,13 +128,13 @@ def bench_assists(num_points: int = 200_000) -> None:
         _timed("import ground truth", s.import_ground_truth)
 
 
-def _synthetic_parts_root(path: Path) -> tuple[Path, list]:
-    """A dataset root holding every part-annotated synthetic object (mesh + parts_gt + catalog)."""
+def _synthetic_parts_root(path: Path, ids: list[int] | None = None) -> tuple[Path, list]:
+    """A dataset root holding the part-annotated synthetic objects (all, or ``ids``): mesh + parts_gt + catalog."""
     from rgtools import fileio, graspnet
     from rgtools.catalog import bundled_catalog
     from rgtools.synth.objects import build_object
 
-    entries = [e for e in bundled_catalog("synthetic") if e.parts]
+    entries = [e for e in bundled_catalog("synthetic") if e.parts and (ids is None or e.id in ids)]
     for e in entries:
         obj = build_object(e, 0)
         graspnet.write_model(path, e.id, obj.to_trimesh())
@@ -143,40 +145,24 @@ def _synthetic_parts_root(path: Path) -> tuple[Path, list]:
 
 
 def _oracle_plane_fix(s, truth: np.ndarray, part: int) -> int:
-    """One scripted plane cut that best carves the true ``part`` out of the region holding most of it; the
-    plane is picked by looking at the truth (the user's eye). Returns the actions it took (0: none found):
-    Place, drag the gizmo, a rotation drag unless the plane is horizontal (the gizmo's default), Flip if the
-    part is below, Select side, Shift+k."""
-    pts = s.obj.points.astype(np.float64)
-    mine = truth == part
-    if not mine.any():
-        return False
-    seg = s.segments
-    scope = seg == np.bincount(seg[mine]).argmax()
-    best = (0, None)
-    centred = pts[mine] - pts[mine].mean(axis=0)
-    axes = [np.eye(3)[i] for i in range(3)] + list(np.linalg.svd(centred, full_matrices=False)[2])
-    for axis in axes:
-        for sign in (1.0, -1.0):
-            n = sign * axis
-            proj = pts[scope] @ n
-            for q in np.linspace(0.02, 0.98, 49):
-                offset = np.quantile(proj, q)
-                take = proj > offset
-                gain = int((mine[scope] & take).sum() - (~mine[scope] & take).sum())
-                if gain > best[0]:
-                    best = (gain, (n, offset))
-    if best[1] is None:
+    """One scripted plane cut that best carves the true ``part`` out of the region holding most of it
+    (:func:`rgtools.annotator.browser.oracle_plane`, placed by looking at the truth: the user's eye). Returns
+    the actions it took (0: none found): Place, drag the gizmo, a rotation drag unless the plane is horizontal
+    (the gizmo's default), Flip if the part is below, Select side, Shift+k."""
+    from rgtools.annotator.browser import oracle_plane, plane_actions
+
+    plane = oracle_plane(s, truth, part)
+    if plane is None:
         return 0
-    n, offset = best[1]
+    n, offset, scope = plane
     s.plane_select(n * offset, n, scope, "replace")
     s.commit(part)
-    horizontal = abs(abs(n[2]) - 1.0) < 1e-9
-    return 4 + (0 if horizontal else 1) + (1 if n[2] < 0 else 0)
+    return plane_actions(n)
 
 
 def bench_proposals(num_points: int = 20_000) -> None:
     """Proposal accuracy and scripted actions per part-annotated synthetic object (see the module doc)."""
+    from rgtools.annotator.browser import naming_plan
     from rgtools.annotator.proposals import best_assignment_accuracy
     from rgtools.annotator.session import AnnotationSession
 
@@ -194,21 +180,15 @@ def bench_proposals(num_points: int = 20_000) -> None:
             t = time.perf_counter()
             regions = s.propose()  # action 1: P
             t_prop = time.perf_counter() - t
-            acc0, naming = best_assignment_accuracy(s.segments, truth)
+            acc0 = best_assignment_accuracy(s.segments, truth)[0]
             actions = 1
             # name the regions: pointer on a region (it is highlighted) + Shift+k, one key press each; the
             # regions of the part with the most points are left for last: k + F labels them all (2 presses)
-            by_part: dict[int, list[int]] = {}
-            for r, p in naming.items():
-                by_part.setdefault(p, []).append(r)
-            last = max(by_part, key=lambda p: sum(int((s.segments == r).sum()) for r in by_part[p]))
-            for p, regs in by_part.items():
-                if p == last or p == 0:
-                    continue
-                for r in regs:
-                    s.set_selection(s.segments == r, "replace")
-                    s.commit(p)
-                    actions += 1
+            plan, last = naming_plan(s.segments, truth)
+            for r, p in plan:
+                s.set_selection(s.segments == r, "replace")
+                s.commit(p)
+                actions += 1
             s.active_part = last
             s.label_rest()
             actions += 2
@@ -231,6 +211,59 @@ def bench_proposals(num_points: int = 20_000) -> None:
         print(f"mean proposal accuracy {100 * np.mean([r[2] for r in rows]):.1f}%; {len(reached)} of {len(rows)} "
               f"objects reach ≥ 95% with {np.mean([r[4] for r in rows]):.1f} actions on average "
               f"(goal ≤ 6); mean propose time {np.mean([r[5] for r in rows]):.2f} s")
+
+
+#: The browser flow's representative subset (about 1 min each): every category with a hard case among the
+#: 50 — the three mugs, cup, dish, bowl, pitcher and wine glass (a rim or bowl needs a plane cut), teapot,
+#: pliers, toy car, toy dog, power drill, glue gun (4–11 actions in --proposals) — and easy one-crease ones.
+FLOW_OBJECTS = (0, 24, 25, 1, 14, 28, 30, 31, 41, 53, 13, 12, 43, 2, 7, 57)
+
+
+def bench_browser_flow(ids: list[int] | None = None, num_points: int = 20_000) -> None:
+    """The proposal flow of ``--proposals`` driven in headless Chromium, one fresh page load per object:
+    wall time from ``page.goto`` to the submitted labels on disk, and their point accuracy against parts_gt."""
+    from rgtools.annotator.app import AnnotateConfig, AnnotatorApp
+    from rgtools.annotator.browser import chromium_page, proposal_flow
+
+    from rgtools import parts
+
+    with tempfile.TemporaryDirectory() as tmp:
+        root, entries = _synthetic_parts_root(Path(tmp) / "root", None if ids is None else list(ids))
+        order = {i: k for k, i in enumerate(ids)} if ids is not None else {}
+        entries.sort(key=lambda e: order.get(e.id, e.id))
+        app = AnnotatorApp(AnnotateConfig(root=root, port=0, user="bench", num_points=num_points))
+        app.start()
+        rows = []
+        print(f"proposal flow in headless Chromium (1280×800, software WebGL), {len(entries)} objects, "
+              f"{num_points:,} points each, one page load per object:")
+        try:
+            with chromium_page(1280, 800) as first:
+                browser = first.context.browser
+                first.close()
+                for e in entries:
+                    page = browser.new_page(viewport={"width": 1280, "height": 800})
+                    try:
+                        truth = parts.read_part_ground_truth(root, e.id)[0]
+                        r = proposal_flow(page, app, e.id, truth)
+                    finally:
+                        page.close()
+                    rows.append((e, r))
+                    steps = ", ".join(f"{what} {t:.1f}" for what, t in r.steps)
+                    print(f"  {e.id:3d} {e.name:<16} {len(e.parts)} parts, {r.regions} regions, {r.plane_cuts} plane "
+                          f"cut(s), {r.actions:2d} actions: {r.wall_s:5.1f} s to the submitted labels on disk "
+                          f"(object open {r.open_s:.1f} s), accuracy {100 * r.accuracy:5.1f}%  "
+                          f"[load {os.getloadavg()[0]:.1f}; {steps} s]")
+                    for m in r.missed:
+                        print(f"      not driven: {m}")
+        finally:
+            app.stop()
+        walls = [r.wall_s for _, r in rows]
+        accs = [r.accuracy for _, r in rows]
+        print(f"browser flow: mean {np.mean(walls):.1f} s per object (max {max(walls):.1f} s; goal ≤ 60 s) "
+              f"{'OK' if np.mean(walls) <= 60 else 'MISSED'}; mean accuracy {100 * np.mean(accs):.1f}%, "
+              f"{sum(a >= 0.95 for a in accs)} of {len(rows)} ≥ 95%; {np.mean([r.actions for _, r in rows]):.1f} "
+              f"actions on average (submit and view/folder clicks included); load average "
+              f"{', '.join(f'{x:.1f}' for x in os.getloadavg())}")
 
 
 def _dense_scan_root(path: Path, faces: int = 400_000) -> Path:
@@ -305,11 +338,16 @@ def main() -> None:
     parser.add_argument("--browser", action="store_true", help="only the headless-browser first views")
     parser.add_argument("--assists", action="store_true", help="only the assist timings")
     parser.add_argument("--proposals", action="store_true", help="only the part-proposal accuracy and actions")
+    parser.add_argument("--browser-flow", action="store_true", help="only the proposal flow driven in Chromium")
+    parser.add_argument("--flow-objects", default=",".join(map(str, FLOW_OBJECTS)),
+                        help="object ids for --browser-flow, comma-separated, or 'all' (default: a subset of 16)")
     parser.add_argument("--points", type=int, default=1_000_000, help="points for the server benchmark")
     parser.add_argument("--view-points", type=int, default=200_000, help="points for the first-view benchmark")
     args = parser.parse_args()
     logging.basicConfig(level=logging.WARNING)
-    only = args.server or args.browser or args.assists or args.proposals
+    # a page closed right after its last action leaves viser a few panel updates it cannot deliver
+    warnings.filterwarnings("ignore", message="Queued a GuiUpdateMessage on a closed connection")
+    only = args.server or args.browser or args.assists or args.proposals or args.browser_flow
     if args.server or not only:
         bench_server(args.points)
     if args.assists or not only:
@@ -319,6 +357,8 @@ def main() -> None:
     if args.browser or not only:
         bench_first_view(args.view_points)
         bench_first_view(20_000, dense=True)
+    if args.browser_flow or not only:
+        bench_browser_flow(None if args.flow_objects == "all" else [int(x) for x in args.flow_objects.split(",")])
 
 
 if __name__ == "__main__":

@@ -1,0 +1,62 @@
+"""The proposal flow driven through the page ([annotator-v2] #16): P, the pointer on each proposed region
++ Shift+k, k + F, a plane cut where a part has no crease, Ctrl+Enter; the labels on disk are checked
+against the ground truth. Plus the script's pure helpers (naming plan, gizmo rotation)."""
+
+import os
+import shutil
+
+import numpy as np
+import pytest
+from rgtools.annotator.browser import _z_to, naming_plan, plane_actions
+from rgtools.annotator.selection import quat_to_matrix
+
+from rgtools import parts
+
+
+def test_naming_plan_leaves_the_largest_part_for_label_rest():
+    # regions 0, 1 are mostly part 2 (the largest), region 2 is part 1, region 3 is part 3
+    segments = np.array([0] * 50 + [1] * 30 + [2] * 15 + [3] * 5)
+    truth = np.array([2] * 48 + [1] * 2 + [2] * 30 + [1] * 15 + [3] * 5)
+    plan, last = naming_plan(segments, truth)
+    assert last == 2
+    assert sorted(plan) == [(2, 1), (3, 3)]  # one Shift+k per region of the other parts
+
+
+@pytest.mark.parametrize("normal", [(0, 0, 1), (0, 0, -1), (1, 0, 0), (0.3, -0.5, 0.8), (-0.6, 0.0, -0.8)])
+def test_gizmo_rotation_points_z_along_the_normal(normal):
+    n = np.asarray(normal, dtype=float) / np.linalg.norm(normal)
+    rotation = quat_to_matrix(np.asarray(_z_to(n)))
+    np.testing.assert_allclose(rotation[:, 2], n, atol=1e-9)
+    np.testing.assert_allclose(rotation.T @ rotation, np.eye(3), atol=1e-9)
+    # Place, drag, Select side, Shift+k; + a rotation drag unless horizontal; + Flip if it points down
+    assert plane_actions(n) == 4 + (abs(n[2]) < 1 - 1e-9) + (n[2] < 0)
+
+
+@pytest.mark.browser
+def test_proposal_flow_in_the_browser_submits_accurate_labels(tmp_path):
+    pytest.importorskip("viser")
+    pytest.importorskip("playwright")
+    if shutil.which("chromium") is None and not os.path.exists("/usr/bin/chromium"):
+        pytest.skip("Debian chromium is not installed")
+    from rgtools.annotator.app import AnnotateConfig, AnnotatorApp
+    from rgtools.annotator.browser import _drill_root, chromium_page, proposal_flow
+
+    root = _drill_root(tmp_path / "drill")  # one connected piece, four parts
+    app = AnnotatorApp(AnnotateConfig(root=root, port=0, user="flow", num_points=12_000))
+    app.start()
+    try:
+        with chromium_page(1100, 750) as page:
+            truth = parts.read_part_ground_truth(root, 0)[0]
+            result = proposal_flow(page, app, 0, truth)
+    finally:
+        app.stop()
+    assert result.accuracy >= 0.95 and not result.missed
+    stored = parts.load_object_parts(app.ws, 0)
+    assert stored.status == "submitted" and not (stored.point_labels == 0).any()
+    assert result.accuracy == pytest.approx(float((stored.point_labels == truth[stored.point_faces]).mean()))
+    events = parts.read_events(app.ws, 0)
+    ops = [e["op"] for e in events]
+    # every label came from the page's actions: named regions (Shift+k), F, then the submit
+    assert ops[0] == "create" and ops[-1] == "submit" and "fill_rest" in ops
+    assert ops.count("commit") >= 1 and {e["user"] for e in events} == {"flow"}
+    assert result.actions >= 4 and result.regions >= 2
