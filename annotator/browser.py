@@ -310,6 +310,7 @@ class _Driver:
         self.steps: list[tuple[str, float]] = []
         self.opened_folders: set[str] = set()
         self.view = "Front"
+        self._camera = None
 
     @property
     def s(self):
@@ -332,10 +333,14 @@ class _Driver:
         self.actions += 1
 
     def camera(self, previous=None):
-        """The settled browser camera (after a view change: once it differs from ``previous``)."""
+        """The settled browser camera, read once after opening and after each view change (once it differs
+        from ``previous``); nothing else moves it in this script."""
         if previous is not None:
             wait_for(lambda: _camera_or_none(self.state) not in (None, previous), 30, what="the new view")
-        return settled_camera(self.state, quiet_s=0.4)
+            self._camera = None
+        if self._camera is None:
+            self._camera = settled_camera(self.state, quiet_s=0.4)
+        return self._camera
 
     def pixel(self, camera, mask: np.ndarray, robust_px: float = 4.0) -> tuple[float, float] | None:
         """A page pixel where the pointer picks a point of ``mask`` (N,) bool, also 4 px around it, over the
@@ -405,6 +410,8 @@ def proposal_flow(page, app, obj_id: int, truth_faces: np.ndarray, *, max_plane_
     end sends the server) and the side preview is redrawn as after a drag. ``truth_faces`` (F,) is the part
     per mesh face (``parts_gt``); it steers the script like a user's eye and scores the labels on disk.
     """
+    from rgtools.annotator import handlers
+
     from rgtools import parts as P
 
     known = set(app.states)
@@ -464,8 +471,6 @@ def proposal_flow(page, app, obj_id: int, truth_faces: np.ndarray, *, max_plane_
         drain(app, state)
 
         def move_gizmo(st, normal=normal, offset=offset) -> None:  # what dragging the gizmo ends with
-            from rgtools.annotator import handlers
-
             gizmo = st.gizmo
             gizmo.wxyz = _z_to(normal if normal[2] >= 0 else -normal)
             here = np.asarray(gizmo.position, dtype=np.float64)
@@ -474,11 +479,11 @@ def proposal_flow(page, app, obj_id: int, truth_faces: np.ndarray, *, max_plane_
 
         app.enqueue(state, move_gizmo)
         drain(app, state)
-        d.actions += plane_actions(normal) - 4 - (1 if normal[2] < 0 else 0)  # the drags
+        d.actions += plane_actions(normal) - 3 - (1 if normal[2] < 0 else 0)  # the drags: a move, a rotation
         if normal[2] < 0:
             d.button("Flip", folder="Plane cut")
             wait_for(lambda: state.plane_sign < 0, 30, what="Flip")
-        expected = (s.obj.points.astype(np.float64) @ normal > offset) & scope
+        expected = handlers.plane_side_mask(state)  # what Select side takes with the gizmo's pose
         d.button("Select side", folder="Plane cut")
         wait_for(lambda expected=expected: np.array_equal(s.selection, expected), 30, what="Select side")
         d.key(f"Shift+{worst}")

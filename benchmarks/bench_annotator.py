@@ -283,6 +283,21 @@ def _dense_scan_root(path: Path, faces: int = 400_000) -> Path:
     return path
 
 
+def _milestones(app, known: set, marks: dict[str, float], start: float) -> None:
+    """Record the server-side milestones of a new page's first view in ``marks`` (seconds since ``start``)."""
+    now = time.perf_counter() - start
+    st = next((s for c, s in app.states.items() if c not in known), None)
+    if st is None:
+        return
+    marks.setdefault("websocket", now)  # the page's JS ran and connected
+    if st.session is not None:
+        marks.setdefault("loaded", now)  # labels / points read or sampled
+    if st.clouds and st.ui is not None and st.ui.status.content:
+        marks.setdefault("scene queued", now)  # clouds, proxy and panel sent
+    if st.framed:
+        marks.setdefault("framed", now)
+
+
 def bench_first_view(num_points: int = 200_000, repeats: int = 3, dense: bool = False) -> None:
     from rgtools.annotator.app import AnnotateConfig, AnnotatorApp
     from rgtools.annotator.browser import chromium_page, wait_for
@@ -305,24 +320,28 @@ def bench_first_view(num_points: int = 200_000, repeats: int = 3, dense: bool = 
                 for i in range(repeats):  # run 0 samples the mesh; later runs load the saved annotation
                     page = browser.new_page(viewport={"width": 1280, "height": 800})
                     known = set(app.states)
-                    t0 = time.perf_counter()
-                    page.goto(f"http://127.0.0.1:{app.port}/")
-                    state = wait_for(lambda known=known: next(
-                        (s for c, s in app.states.items() if c not in known and s.clouds), None), 60, what="the object")
-                    t_sent = time.perf_counter()
-                    wait_for(lambda state=state: state.framed, 60, what="the camera")
+                    marks: dict[str, float] = {}
+                    start = time.perf_counter()
+                    page.goto(f"http://127.0.0.1:{app.port}/", wait_until="commit")
+                    wait_for(lambda known=known, marks=marks, start=start: _milestones(app, known, marks, start)
+                             or {"framed", "scene queued"} <= set(marks), 120, interval_s=0.02, what="the object")
+                    t_sent = start + marks["scene queued"]
                     # poll screenshots of the 3D view (left of the panel) until the object's pixels appear
                     drawn, shots = 0.0, 0
-                    while drawn < 0.01 and time.perf_counter() - t0 < 120:
+                    while drawn < 0.01 and time.perf_counter() - start < 120:
                         png = page.screenshot(clip={"x": 320, "y": 200, "width": 520, "height": 420})
                         shots += 1
                         image = np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=np.int32)
                         drawn = float((image.sum(axis=2) < 600).mean())
                     t_frame = time.perf_counter()
-                    times.append(t_frame - t0)
-                    print(f"  run {i}{' (samples the mesh)' if i == 0 else ''}: scene sent after {t_sent - t0:.2f} s, "
-                          f"object on screen after {t_frame - t0:.2f} s ({shots} screenshot(s), "
-                          f"{100 * drawn:.1f}% object pixels, load average {os.getloadavg()[0]:.1f})")
+                    times.append(t_frame - start)
+                    nav = page.evaluate("(() => { const n = performance.getEntriesByType('navigation')[0]; "
+                                        "return [n.domContentLoadedEventEnd, n.loadEventEnd]; })()")
+                    steps = ", ".join(f"{k} {v:.2f}" for k, v in sorted(marks.items(), key=lambda kv: kv[1]))
+                    print(f"  run {i}{' (samples the mesh)' if i == 0 else ''}: scene sent after {t_sent - start:.2f} s, "
+                          f"object on screen after {t_frame - start:.2f} s ({shots} screenshot(s), "
+                          f"{100 * drawn:.1f}% object pixels, load average {os.getloadavg()[0]:.1f}); page "
+                          f"DOMContentLoaded {nav[0] / 1000:.2f} s, load {nav[1] / 1000:.2f} s; server: {steps} s")
                     page.close()
             best, median = min(times), statistics.median(times)
             what = "the dense scan" if dense else f"{num_points:,} points"

@@ -39,9 +39,10 @@ def test_proposal_flow_in_the_browser_submits_accurate_labels(tmp_path):
     if shutil.which("chromium") is None and not os.path.exists("/usr/bin/chromium"):
         pytest.skip("Debian chromium is not installed")
     from rgtools.annotator.app import AnnotateConfig, AnnotatorApp
-    from rgtools.annotator.browser import _drill_root, chromium_page, proposal_flow
+    from rgtools.annotator.browser import chromium_page, proposal_flow
+    from rgtools.annotator.sample_data import make_sample_root
 
-    root = _drill_root(tmp_path / "drill")  # one connected piece, four parts
+    root = make_sample_root(tmp_path / "root", ball_size=500)  # object 0: the mug (handle, rim, body)
     app = AnnotatorApp(AnnotateConfig(root=root, port=0, user="flow", num_points=12_000))
     app.start()
     try:
@@ -51,12 +52,14 @@ def test_proposal_flow_in_the_browser_submits_accurate_labels(tmp_path):
     finally:
         app.stop()
     assert result.accuracy >= 0.95 and not result.missed
+    # the rim meets the body without a crease, so the proposals keep them together: one plane cut (the
+    # documented limit of the proposals), driven through the Plane cut buttons
+    assert result.plane_cuts == 1 and result.regions >= 2
     stored = parts.load_object_parts(app.ws, 0)
     assert stored.status == "submitted" and not (stored.point_labels == 0).any()
     assert result.accuracy == pytest.approx(float((stored.point_labels == truth[stored.point_faces]).mean()))
     events = parts.read_events(app.ws, 0)
     ops = [e["op"] for e in events]
-    # every label came from the page's actions: named regions (Shift+k), F, then the submit
+    # every label came from the page's actions: Shift+k on regions, F, the plane cut's Shift+k, the submit
     assert ops[0] == "create" and ops[-1] == "submit" and "fill_rest" in ops
-    assert ops.count("commit") >= 1 and {e["user"] for e in events} == {"flow"}
-    assert result.actions >= 4 and result.regions >= 2
+    assert ops[ops.index("fill_rest") + 1:-1] == ["commit"] and {e["user"] for e in events} == {"flow"}
