@@ -178,6 +178,46 @@ def merge_close_vertices(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.nd
     return np.asarray(m.vertices), np.asarray(m.faces)
 
 
+def cluster_vertices(vertices: np.ndarray, faces: np.ndarray, max_faces: int) -> tuple[np.ndarray, np.ndarray]:
+    """A coarse copy of a triangle mesh with at most ``max_faces`` faces, by vertex clustering: vertices in
+    one cell of a cubic grid merge into their mean, faces that collapse are dropped, duplicates kept once.
+
+    ``vertices`` (V, 3) float, ``faces`` (F, 3) int. Returns ``(vertices (V', 3) float32, faces (F', 3) int32)``.
+    The surface moves by less than one cell (concavities stay, unlike a convex hull: a dense scan that is
+    nearly convex has a hull as dense as itself). The cell starts at the mean edge length × sqrt(F /
+    max_faces) and grows until the face count fits. Used for the invisible gesture proxy of dense scans.
+    """
+    v = np.asarray(vertices, dtype=np.float64)
+    f = np.asarray(faces, dtype=np.int64)
+    if len(f) <= max_faces:
+        return v.astype(np.float32), f.astype(np.int32)
+    sample = f[:: max(1, len(f) // 20_000)]
+    edge = float(np.linalg.norm(v[sample[:, 0]] - v[sample[:, 1]], axis=1).mean()) or 1e-6
+    cell_size = edge * np.sqrt(len(f) / max_faces)
+    lo = v.min(axis=0)
+    cell_size = max(cell_size, float((v.max(axis=0) - lo).max()) / (2**21 - 2))
+    for _ in range(12):
+        cells = np.floor((v - lo) / cell_size).astype(np.int64)  # < 2^21 per axis: one int64 key per cell
+        _, cluster = np.unique((cells[:, 0] << 42) | (cells[:, 1] << 21) | cells[:, 2], return_inverse=True)
+        num = int(cluster.max()) + 1
+        count = np.bincount(cluster, minlength=num).astype(np.float64)
+        coarse = np.stack([np.bincount(cluster, weights=v[:, j], minlength=num) for j in range(3)], axis=1)
+        coarse /= count[:, None]
+        g = cluster[f]
+        g = g[(g[:, 0] != g[:, 1]) & (g[:, 1] != g[:, 2]) & (g[:, 0] != g[:, 2])]
+        key = np.sort(g, axis=1)  # a face once, whatever its winding
+        if num < 2_000_000:  # num³ fits in an int64
+            _, first = np.unique((key[:, 0] * num + key[:, 1]) * num + key[:, 2], return_index=True)
+        else:
+            _, first = np.unique(key, axis=0, return_index=True)
+        g = g[np.sort(first)]
+        if len(g) <= max_faces:
+            used, remap = np.unique(g, return_inverse=True)
+            return coarse[used].astype(np.float32), remap.reshape(-1, 3).astype(np.int32)
+        cell_size *= np.sqrt(len(g) / max_faces) * 1.05
+    raise ValueError(f"cluster_vertices: could not reduce {len(f):,} faces to {max_faces:,}")
+
+
 def propagate_seeds(points: np.ndarray, normals: np.ndarray | None, seeds: np.ndarray, seed_labels: np.ndarray,
                     k: int = 10, crease_weight: float = 20.0, oriented: bool = False,
                     concave_weight: float = 200.0) -> np.ndarray:

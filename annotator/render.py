@@ -24,8 +24,10 @@ PALETTE = [(250, 82, 82), (34, 139, 230), (64, 192, 87), (250, 176, 5), (121, 80
 UNLABELLED = (170, 170, 170)
 SELECTED = (255, 230, 0)
 HOVER = (0, 230, 255)
-#: Meshes with more faces get their convex hull as the (invisible) gesture proxy.
+#: Meshes with more faces get a vertex-clustered copy of at most this many faces as the (invisible)
+#: gesture proxy (:func:`~rgtools.annotator.assists.cluster_vertices`).
 PROXY_MAX_FACES = 50_000
+PROXY_FACES = 20_000
 LIGHT = np.array([0.5, -0.7, 0.5]) / np.linalg.norm([0.5, -0.7, 0.5])
 
 
@@ -174,10 +176,10 @@ def add_proxy(state: ClientState, bind: Callable[[Callable], Any], on_brush: Cal
     """Transparent mesh that receives brush (Alt) and lasso (Ctrl+Alt) drags."""
     s = state.session
     mesh = s.mesh()
-    if mesh is not None and len(mesh.faces) > PROXY_MAX_FACES:
-        mesh = mesh.convex_hull  # a dense scan: sending every face for an invisible target costs seconds
     if mesh is not None:
-        vertices, faces = np.asarray(mesh.vertices, np.float32), np.asarray(mesh.faces, np.int32)
+        # a dense scan: sending every face for an invisible target costs seconds, and its convex hull (nearly
+        # convex scans) can be as dense as the scan itself; a clustered copy keeps the shape with few faces
+        vertices, faces = s.proxy_mesh(PROXY_MAX_FACES, PROXY_FACES)
     else:
         import trimesh
 

@@ -95,6 +95,7 @@ class AnnotationSession:
         self.dirty = False
         self.before_save: Callable[[], None] | None = None  # the app checks its edit lock here
         self._mesh = None
+        self._proxy: tuple[np.ndarray, np.ndarray] | None = None
         self._knn_normals: np.ndarray | None = None
         self._nbrs: np.ndarray | None = None
         self._columns: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
@@ -133,6 +134,16 @@ class AnnotationSession:
         if self._mesh is None and self.obj.is_mesh:
             self._mesh = P.read_model(self.root, self.obj.obj_id)
         return self._mesh
+
+    def proxy_mesh(self, max_faces: int, faces: int) -> tuple[np.ndarray, np.ndarray]:
+        """``(vertices float32, faces int32)`` of the mesh, or a vertex-clustered copy with at most ``faces``
+        faces when it has more than ``max_faces`` (cached: the proxy is redrawn with the object)."""
+        if self._proxy is None:
+            mesh = self.mesh()
+            v, f = np.asarray(mesh.vertices), np.asarray(mesh.faces)
+            self._proxy = assists.cluster_vertices(v, f, faces) if len(f) > max_faces else (
+                v.astype(np.float32), f.astype(np.int32))
+        return self._proxy
 
     def normals(self) -> np.ndarray:
         """(N, 3) float32 normals: stored ones (mesh faces) or PCA estimates (point clouds)."""

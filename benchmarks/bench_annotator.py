@@ -298,14 +298,15 @@ def _milestones(app, known: set, marks: dict[str, float], start: float) -> None:
         marks.setdefault("framed", now)
 
 
-def bench_first_view(num_points: int = 200_000, repeats: int = 3, dense: bool = False) -> None:
+def bench_first_view(num_points: int = 200_000, repeats: int = 3, dense: bool = False,
+                     dense_faces: int = 400_000) -> None:
     from rgtools.annotator.app import AnnotateConfig, AnnotatorApp
     from rgtools.annotator.browser import chromium_page, wait_for
     from rgtools.annotator.sample_data import make_sample_root
 
     with tempfile.TemporaryDirectory() as tmp:
         if dense:
-            root = _dense_scan_root(Path(tmp) / "root")
+            root = _dense_scan_root(Path(tmp) / "root", dense_faces)
             print(f"first view of a dense scan ({len(__import__('trimesh').load(root / 'models/000/nontextured.ply').faces):,} "
                   f"faces, {num_points:,} annotation points):")
         else:
@@ -362,6 +363,8 @@ def main() -> None:
                         help="object ids for --browser-flow, comma-separated, or 'all' (default: a subset of 16)")
     parser.add_argument("--points", type=int, default=1_000_000, help="points for the server benchmark")
     parser.add_argument("--view-points", type=int, default=200_000, help="points for the first-view benchmark")
+    parser.add_argument("--dense-faces", type=int, default=400_000,
+                        help="faces of the dense scan at most (a subdivided icosahedron: 20·4^k faces)")
     args = parser.parse_args()
     logging.basicConfig(level=logging.WARNING)
     # a page closed right after its last action leaves viser a few panel updates it cannot deliver
@@ -375,7 +378,7 @@ def main() -> None:
         bench_proposals()
     if args.browser or not only:
         bench_first_view(args.view_points)
-        bench_first_view(20_000, dense=True)
+        bench_first_view(20_000, dense=True, dense_faces=args.dense_faces)
     if args.browser_flow or not only:
         bench_browser_flow(None if args.flow_objects == "all" else [int(x) for x in args.flow_objects.split(",")])
 

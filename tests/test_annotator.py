@@ -314,6 +314,23 @@ def test_cut_preview_uses_manifold(sample_root):
     assert v.shape[1] == 3 and f.shape[1] == 3
 
 
+def test_cluster_vertices_coarsens_dense_scans_and_keeps_concavities():
+    import trimesh
+
+    sphere = trimesh.creation.icosphere(subdivisions=7, radius=0.05)  # 327,680 faces
+    v, f = assists.cluster_vertices(sphere.vertices, sphere.faces, 20_000)
+    assert 5_000 < len(f) <= 20_000 and v.dtype == np.float32 and f.dtype == np.int32
+    assert f.max() == len(v) - 1 and (f[:, 0] != f[:, 1]).all()
+    assert np.abs(np.linalg.norm(v, axis=1) - 0.05).max() < 1e-3  # on the surface, within a cell
+    # a hollow tube: a convex hull would fill the hole; the clustered copy keeps the inner wall
+    tube = trimesh.creation.annulus(0.03, 0.04, 0.1, sections=128).subdivide().subdivide().subdivide()
+    v, f = assists.cluster_vertices(tube.vertices, tube.faces, 5_000)
+    radius = np.linalg.norm(v[:, :2], axis=1)
+    assert len(f) <= 5_000 and radius.min() < 0.031 and radius.max() > 0.039
+    small_v, small_f = assists.cluster_vertices(sphere.vertices, sphere.faces, 10**6)  # fits: unchanged
+    assert len(small_f) == len(sphere.faces)
+
+
 def test_sigkill_after_commit_loses_nothing(sample_root, tmp_path):
     ws_path = tmp_path / "ws"
     script = textwrap.dedent(f"""
