@@ -228,6 +228,7 @@ class AnnotatorApp:
     def hover(self, state: ClientState, text: str) -> None:
         """A pointer position from the page; only the latest one is handled (the worker may lag behind)."""
         state.hover_text = str(text)[:64]
+        state.hover_last = state.hover_text
         if not state.hover_queued:
             state.hover_queued = True
             self.enqueue(state, lambda st: H.on_hover(self, st))

@@ -342,59 +342,99 @@ class _Driver:
             self._camera = settled_camera(self.state, quiet_s=0.4)
         return self._camera
 
-    def pixel(self, camera, mask: np.ndarray, robust_px: float = 4.0) -> tuple[float, float] | None:
-        """A page pixel where the pointer picks a point of ``mask`` (N,) bool, also 4 px around it, over the
-        3D canvas (not the panel or a notification); None if ``mask`` is not visible in ``camera``."""
+    def pixel(self, camera, mask: np.ndarray) -> tuple[float, float] | None:
+        """A page pixel over the 3D canvas (not the panel or a notification) where the pointer picks a point
+        of ``mask`` (N,) bool; preferably one where it also does 4 px around (the click and the hover round
+        the position differently), else 2 px, else just there. None if ``mask`` is not visible in ``camera``."""
         s = self.s
         uv, _ = s.project(camera)
         idx = np.flatnonzero(s.rect_mask(camera, (0.0, 0.0), (1.0, 1.0)) & mask)
         if idx.size == 0:
             return None
-        size = np.array([camera.image_width, camera.image_height], dtype=np.float64)
-        px = uv[idx].astype(np.float64) * size
-        keep = np.all((px > 12) & (px < size - 12), axis=1)
+        # page pixels from the canvas's CSS box: the camera's image size is the render resolution, which
+        # viser lowers while frames are slow (1120 × 700 for a 1280 × 800 canvas on a loaded machine)
+        left, top, width, height = self.page.evaluate(
+            "(() => { const c = [...document.querySelectorAll('canvas')].map((e) => e.getBoundingClientRect())"
+            ".sort((a, b) => b.width * b.height - a.width * a.height)[0]; "
+            "return [c.left, c.top, c.width, c.height]; })()")
+        css = np.array([width, height], dtype=np.float64)
+        px = uv[idx].astype(np.float64) * css
+        keep = np.all((px > 12) & (px < css - 12), axis=1)
         idx, px = idx[keep], px[keep]
         if idx.size == 0:
             return None
         order = np.argsort(np.linalg.norm(px - np.median(px, axis=0), axis=1))
         order = np.concatenate([order[:30], order[30::max(1, (len(order) - 30) // 60)]])
-        offsets = [(0, 0), (robust_px, 0), (-robust_px, 0), (0, robust_px), (0, -robust_px)]
-        for j in order:
-            picks = [s.pick(camera, (uv[idx[j]] * size + d) / size) for d in offsets]
-            if all(i is not None and mask[i] for i in picks):
-                x, y = px[j] - 0.5  # the page helper reports pixel x as (x + 0.5) / width
-                if self.page.evaluate("([x, y]) => { const e = document.elementFromPoint(x, y); "
-                                      "return !!e && e.tagName === 'CANVAS'; }", [float(x), float(y)]):
-                    return float(x), float(y)
+        picked = {}
+
+        def picks(j: int, d: tuple[float, float]) -> bool:
+            if (j, d) not in picked:
+                i = s.pick(camera, (uv[idx[j]] * css + d) / css)
+                picked[(j, d)] = i is not None and bool(mask[i])
+            return picked[(j, d)]
+
+        for robust in (4.0, 2.0, 0.0):
+            offsets = [(0.0, 0.0)] + ([(robust, 0.0), (-robust, 0.0), (0.0, robust), (0.0, -robust)] if robust else [])
+            for j in order:
+                if all(picks(int(j), d) for d in offsets):
+                    x, y = px[j] - 0.5 + [left, top]  # the page helper reports pixel x as (x + 0.5) / width
+                    if self.page.evaluate("([x, y]) => { const e = document.elementFromPoint(x, y); "
+                                          "return !!e && e.tagName === 'CANVAS'; }", [float(x), float(y)]):
+                        return float(x), float(y)
         return None
 
-    def point_at(self, mask: np.ndarray, what: str) -> tuple[float, float] | None:
+    def orbit_below(self) -> None:
+        """A plain drag upwards over the canvas (an orbit; plain drags never select): the camera swings
+        below the object, to reach what faces down (soles, bases)."""
+        box = self.page.evaluate("(() => { const r = document.elementFromPoint(innerWidth * 0.35, innerHeight / 2)"
+                                 ".getBoundingClientRect(); return [r.left, r.top, r.width, r.height]; })()")
+        x, y = box[0] + box[2] * 0.35, box[1] + box[3] * 0.75
+        self.page.mouse.move(x, y)
+        self.page.mouse.down()
+        self.page.mouse.move(x, y - box[3] * 0.3, steps=10)
+        self.page.mouse.up()
+        self.actions += 1
+
+    def point_at(self, mask: np.ndarray, what: str, tries: int = 3) -> tuple[float, float] | None:
         """Move the pointer onto ``mask`` until the hover preview is on it, switching views (Front, Top,
-        Side buttons) when it is not visible; returns the pixel, None if no view shows it."""
-        camera = self.camera()
-        xy = None
-        for v in [self.view] + [v for v in self.VIEWS if v != self.view]:
-            if v != self.view:
-                self.button(v, folder="View")
-                self.view = v
-                camera = self.camera(previous=camera)
-            xy = self.pixel(camera, mask)
-            if xy is not None:
-                break
-        if xy is None:
-            return None
-        x, y = xy
-        jitter = iter([(6, 6), (-6, 6), (6, -6)] * 3)
-
-        def move() -> None:  # a small detour first, so the page sees a pointer move even if already there
-            dx, dy = next(jitter)
-            self.page.mouse.move(x + dx, y + dy)
-            self.page.mouse.move(x, y, steps=2)
-
+        Side buttons) when it is not visible; returns the pixel, None if no view shows it (or the preview
+        never lands on it: each retry re-reads the camera, in case a view change was still moving it)."""
         state = self.state
-        gesture_until(move, lambda: state.last_hover is not None and mask[state.last_hover[0]],
-                      f"the hover preview on {what}", timeout_s=20)
-        return x, y
+        for attempt in range(tries):
+            if attempt:
+                self._camera = None
+            camera = self.camera()
+            xy = None
+            for v in [self.view] + [v for v in (*self.VIEWS, "below") if v != self.view]:
+                if v == "below":  # no button for it: orbit from the front view, as a user would
+                    if self.view != "Front":
+                        self.button("Front", folder="View")
+                        camera = self.camera(previous=camera)
+                    self.orbit_below()
+                    camera = self.camera(previous=camera)
+                    self.view = v
+                elif v != self.view:
+                    self.button(v, folder="View")
+                    self.view = v
+                    camera = self.camera(previous=camera)
+                xy = self.pixel(camera, mask)
+                if xy is not None:
+                    break
+            if xy is None:
+                return None
+            x, y = xy
+            self.page.mouse.move(x + 6, y + 6)  # a small detour, so the page sees a move even if already there
+            self.page.mouse.move(x, y, steps=2)
+            try:
+                wait_for(lambda: state.last_hover is not None and mask[state.last_hover[0]], 15,
+                         what=f"the hover preview on {what}")
+                return x, y
+            except TimeoutError:
+                now = _camera_or_none(state)
+                log.warning("the hover preview did not land on %s at (%.0f, %.0f) (camera %s, now %s; hover %s -> %s); "
+                            "re-reading the camera", what, x, y, camera, now, state.hover_last,
+                            None if state.last_hover is None else state.last_hover[0])
+        return None
 
 
 def proposal_flow(page, app, obj_id: int, truth_faces: np.ndarray, *, max_plane_cuts: int = 3,
@@ -443,7 +483,7 @@ def proposal_flow(page, app, obj_id: int, truth_faces: np.ndarray, *, max_plane_
     for r, p in plan:
         mask = s.segments == r
         if d.point_at(mask, f"region {r}") is None:
-            missed.append(f"region {r} ({int(mask.sum())} points, part {p}): not visible in any view, left to F")
+            missed.append(f"region {r} ({int(mask.sum())} points, part {p}): no view let the pointer pick it, left to F")
             continue
         d.key(f"Shift+{p}")
         wait_for(lambda mask=mask, p=p: (s.labels[mask] == p).all(), 30, what=f"Shift+{p} on region {r}")
@@ -461,7 +501,7 @@ def proposal_flow(page, app, obj_id: int, truth_faces: np.ndarray, *, max_plane_
         normal, offset, scope = plane
         here = d.point_at(scope, "the region to cut")
         if here is None:
-            missed.append(f"plane cut for part {worst}: its region is not visible in any view")
+            missed.append(f"plane cut for part {worst}: no view let the pointer pick its region")
             break
         d.actions += 1
         gesture_until(lambda here=here: page.mouse.click(*here), lambda scope=scope: np.array_equal(s.selection, scope),
@@ -485,7 +525,14 @@ def proposal_flow(page, app, obj_id: int, truth_faces: np.ndarray, *, max_plane_
             wait_for(lambda: state.plane_sign < 0, 30, what="Flip")
         expected = handlers.plane_side_mask(state)  # what Select side takes with the gizmo's pose
         d.button("Select side", folder="Plane cut")
-        wait_for(lambda expected=expected: np.array_equal(s.selection, expected), 30, what="Select side")
+        try:
+            wait_for(lambda expected=expected: np.array_equal(s.selection, expected), 30, what="Select side")
+        except TimeoutError:
+            now = handlers.plane_side_mask(state)
+            raise TimeoutError(f"Select side: selection {int(s.selection.sum())} (scope {int(scope.sum())}), expected "
+                               f"{int(expected.sum())}, now {int(now.sum())}, sign {state.plane_sign}, gizmo "
+                               f"{state.gizmo.position} {state.gizmo.wxyz}, mode {state.mode}, scope "
+                               f"{None if state.plane_scope is None else int(state.plane_scope.sum())}") from None
         d.key(f"Shift+{worst}")
         wait_for(lambda expected=expected, worst=worst: not s.selection.any() and (s.labels[expected] == worst).all(),
                  30, what=f"Shift+{worst} after the plane cut")

@@ -8,8 +8,9 @@ installs (once per page) these listeners:
   moves focus off any non-text control and re-sends the key to the page, so hotkeys work whatever widget was
   used last; text boxes keep their keys, and Escape leaves them.
 - **Hover.** viser has no hover events. The pointer position over the canvas (throttled to
-  :data:`HOVER_MS`) is written into a hidden GUI text field (``HOVER_LABEL``), which viser sends to the server
-  like any edit; the server highlights what a click would take there.
+  :data:`HOVER_MS`; the trailing send carries the latest position, so the server always gets where the
+  pointer came to rest) is written into a hidden GUI text field (``HOVER_LABEL``), which viser sends to the
+  server like any edit; the server highlights what a click would take there.
 - **Brush cursor.** A circle of the brush radius follows the pointer while Alt is held or the click tool is
   the point brush; red in subtract mode.
 - **Help overlay.** ``?`` toggles a panel listing every shortcut (:func:`help_html` builds it).
@@ -60,7 +61,7 @@ _SCRIPT = r"""
   window.rgToggleHelp = toggleHelp;
   document.addEventListener("keydown", (ev) => { if (ev.key === "Escape") toggleHelp(false); });
   // 3. hover position -> hidden text field; 4. brush cursor
-  let hoverInput = null, last = 0, pending = null, altDown = false, seq = 0;
+  let hoverInput = null, last = 0, pending = null, latest = "out", altDown = false, seq = 0;
   const setter = Object.getOwnPropertyDescriptor(HTMLInputElement.prototype, "value").set;
   function findHover() {
     if (hoverInput && document.body.contains(hoverInput)) return hoverInput;
@@ -101,12 +102,13 @@ _SCRIPT = r"""
     const x = over ? ev.clientX - r.left : 0, y = over ? ev.clientY - r.top : 0;
     drawRing(ev, over);
     if (ev.buttons) return;  // dragging: orbit or a gesture, no hover
-    const text = over ? ((x + 0.5) / r.width).toFixed(5) + "," + ((y + 0.5) / r.height).toFixed(5) : "out";
+    latest = over ? ((x + 0.5) / r.width).toFixed(5) + "," + ((y + 0.5) / r.height).toFixed(5) : "out";
     const now = performance.now();
-    if (now - last >= HOVER_MS) { last = now; pending = null; send(text + "," + (++seq)); }
+    // throttled, and the trailing send carries the *latest* position: where the pointer came to rest
+    if (now - last >= HOVER_MS && !pending) { last = now; send(latest + "," + (++seq)); }
     else if (!pending) {
-      pending = setTimeout(() => { last = performance.now(); pending = null; send(text + "," + (++seq)); },
-                           HOVER_MS - (now - last));
+      pending = setTimeout(() => { last = performance.now(); pending = null; send(latest + "," + (++seq)); },
+                           Math.max(0, HOVER_MS - (now - last)));
     }
   }, {passive: true});
 })();

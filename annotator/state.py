@@ -128,6 +128,7 @@ class ClientState:
     last_hover: tuple[int, np.ndarray] | None = None  # (point index, mask a click there takes)
     hover_text: str | None = None  # latest position from the page, handled by the worker
     hover_queued: bool = False
+    hover_last: str | None = None  # the last position the page sent (tests)
     plane_sign: float = 1.0
     plane_scope: np.ndarray | None = None
     suppress_dropdown: bool = False

@@ -81,9 +81,9 @@ def bench_server(num_points: int = 1_000_000, repeats: int = 5) -> None:
 
 
 def _timed(label: str, func, *args, **kwargs):
-    t = time.perf_counter()
+    t, c = time.perf_counter(), time.process_time()
     out = func(*args, **kwargs)
-    print(f"  {label:<34} {time.perf_counter() - t:7.3f} s")
+    print(f"  {label:<34} {time.perf_counter() - t:7.3f} s wall {time.process_time() - c:7.3f} s CPU")
     return out
 
 
@@ -233,7 +233,7 @@ def bench_browser_flow(ids: list[int] | None = None, num_points: int = 20_000) -
         entries.sort(key=lambda e: order.get(e.id, e.id))
         app = AnnotatorApp(AnnotateConfig(root=root, port=0, user="bench", num_points=num_points))
         app.start()
-        rows = []
+        rows, failed = [], []
         print(f"proposal flow in headless Chromium (1280×800, software WebGL), {len(entries)} objects, "
               f"{num_points:,} points each, one page load per object:")
         try:
@@ -245,6 +245,11 @@ def bench_browser_flow(ids: list[int] | None = None, num_points: int = 20_000) -
                     try:
                         truth = parts.read_part_ground_truth(root, e.id)[0]
                         r = proposal_flow(page, app, e.id, truth)
+                    except Exception as exc:  # report it and go on with the next object
+                        print(f"  {e.id:3d} {e.name:<16} FAILED: {type(exc).__name__}: {exc} "
+                              f"[load {os.getloadavg()[0]:.1f}]")
+                        failed.append(e.id)
+                        continue
                     finally:
                         page.close()
                     rows.append((e, r))
@@ -260,9 +265,10 @@ def bench_browser_flow(ids: list[int] | None = None, num_points: int = 20_000) -
         walls = [r.wall_s for _, r in rows]
         accs = [r.accuracy for _, r in rows]
         print(f"browser flow: mean {np.mean(walls):.1f} s per object (max {max(walls):.1f} s; goal ≤ 60 s) "
-              f"{'OK' if np.mean(walls) <= 60 else 'MISSED'}; mean accuracy {100 * np.mean(accs):.1f}%, "
+              f"{'OK' if max(walls) <= 60 else 'MISSED'}; mean accuracy {100 * np.mean(accs):.1f}%, "
               f"{sum(a >= 0.95 for a in accs)} of {len(rows)} ≥ 95%; {np.mean([r.actions for _, r in rows]):.1f} "
-              f"actions on average (submit and view/folder clicks included); load average "
+              f"actions on average (submit and view/folder clicks included); "
+              f"{len(failed)} failed{(' (' + ', '.join(map(str, failed)) + ')') if failed else ''}; load average "
               f"{', '.join(f'{x:.1f}' for x in os.getloadavg())}")
 
 

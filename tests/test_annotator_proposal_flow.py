@@ -32,12 +32,42 @@ def test_gizmo_rotation_points_z_along_the_normal(normal):
     assert plane_actions(n) == 4 + (abs(n[2]) < 1 - 1e-9) + (n[2] < 0)
 
 
-@pytest.mark.browser
-def test_proposal_flow_in_the_browser_submits_accurate_labels(tmp_path):
+def _need_browser():
     pytest.importorskip("viser")
     pytest.importorskip("playwright")
     if shutil.which("chromium") is None and not os.path.exists("/usr/bin/chromium"):
         pytest.skip("Debian chromium is not installed")
+
+
+@pytest.mark.browser
+def test_hover_reports_where_the_pointer_came_to_rest(tmp_path):
+    """The page helper throttles pointer positions; its trailing send must carry the latest one (it used to
+    send the first position of a burst, so the highlight was a few pixels behind a pointer at rest)."""
+    _need_browser()
+    from rgtools.annotator.app import AnnotateConfig, AnnotatorApp
+    from rgtools.annotator.browser import chromium_page, open_app, settled_camera, wait_for
+    from rgtools.annotator.sample_data import make_sample_root
+
+    app = AnnotatorApp(AnnotateConfig(root=make_sample_root(tmp_path / "root", ball_size=500), port=0,
+                                      user="hover", num_points=6000))
+    app.start()
+    try:
+        with chromium_page(1100, 750) as page:
+            state = open_app(page, app)
+            cam = settled_camera(state)
+            for x, y in [(420, 300), (560, 430), (480, 360)]:  # left of the panel, over the 3D canvas
+                page.mouse.move(x - 40, y - 30)
+                page.mouse.move(x, y, steps=3)  # a burst of moves well inside the 90 ms throttle
+                want = f"{(x + 0.5) / cam.image_width:.5f},{(y + 0.5) / cam.image_height:.5f}"
+                wait_for(lambda want=want: (state.hover_last or "").rsplit(",", 1)[0] == want, 10,
+                         what=f"the hover position {want} (last sent: {state.hover_last})")
+    finally:
+        app.stop()
+
+
+@pytest.mark.browser
+def test_proposal_flow_in_the_browser_submits_accurate_labels(tmp_path):
+    _need_browser()
     from rgtools.annotator.app import AnnotateConfig, AnnotatorApp
     from rgtools.annotator.browser import chromium_page, proposal_flow
     from rgtools.annotator.sample_data import make_sample_root
