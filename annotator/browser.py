@@ -551,10 +551,11 @@ def proposal_flow(page, app, obj_id: int, truth_faces: np.ndarray, *, max_plane_
 
 
 def _camera_or_none(state):
-    from rgtools.annotator.selection import Camera
+    """The camera the server's handlers use (image size in CSS pixels once the page sent it), or None."""
+    from rgtools.annotator.handlers import _camera
 
     try:
-        return Camera.from_viser(state.client.camera)
+        return _camera(state)
     except Exception:  # viser asserts until the first camera message arrived
         return None
 

@@ -10,7 +10,10 @@ installs (once per page) these listeners:
 - **Hover.** viser has no hover events. The pointer position over the canvas (throttled to
   :data:`HOVER_MS`; the trailing send carries the latest position, so the server always gets where the
   pointer came to rest) is written into a hidden GUI text field (``HOVER_LABEL``), which viser sends to the
-  server like any edit; the server highlights what a click would take there.
+  server like any edit; the server highlights what a click would take there. Every message ends with the
+  canvas's CSS size (also sent once at start and on resize): viser's camera reports the drawing-buffer size,
+  CSS pixels × a device pixel ratio that viser changes, and the brush radius and pick radius are CSS pixels.
+  Format: ``"u,v,seq,width,height"`` or ``"out,seq,width,height"``.
 - **Brush cursor.** A circle of the brush radius follows the pointer while Alt is held or the click tool is
   the point brush; red in subtract mode.
 - **Help overlay.** ``?`` toggles a panel listing every shortcut (:func:`help_html` builds it).
@@ -73,9 +76,20 @@ _SCRIPT = r"""
   }
   function send(text) {
     const input = findHover();
-    if (!input) return;
-    setter.call(input, text); input.dispatchEvent(new Event("input", {bubbles: true}));
+    if (!input) return false;
+    setter.call(input, text + "," + canvasSize()); input.dispatchEvent(new Event("input", {bubbles: true}));
+    return true;
   }
+  // the canvas's CSS size: viser reports its drawing-buffer size, which is CSS pixels × the device pixel
+  // ratio, and that ratio changes (2 on a HiDPI screen, lowered by viser while frames are slow)
+  function canvasSize() {
+    const boxes = [...document.querySelectorAll("canvas")].map((c) => c.getBoundingClientRect());
+    const b = boxes.sort((p, q) => q.width * q.height - p.width * p.height)[0];
+    return b ? b.width.toFixed(1) + "," + b.height.toFixed(1) : "0,0";
+  }
+  let tries = 0;
+  const hello = setInterval(() => { if (send("out," + (++seq)) || ++tries > 60) clearInterval(hello); }, 250);
+  window.addEventListener("resize", () => send("out," + (++seq)));
   const ring = document.createElement("div");
   ring.id = "rg-brush";
   ring.style.cssText = "position:fixed;pointer-events:none;border:2px solid #fff;border-radius:50%;" +

@@ -9,6 +9,7 @@ refresh the panel (:mod:`~rgtools.annotator.panel`). Actions arrive as the ``Lit
 
 from __future__ import annotations
 
+import dataclasses
 from typing import TYPE_CHECKING, Any, NoReturn
 
 import numpy as np
@@ -56,7 +57,26 @@ def check_choice(kind: str, value: Any, allowed: tuple[str, ...]) -> str:
 
 
 def _camera(state: ClientState) -> sel.Camera:
-    return sel.Camera.from_viser(state.client.camera)
+    """The browser camera with the canvas's CSS size as its image size (when the page helper sent it).
+
+    viser reports the drawing-buffer size (CSS pixels × the device pixel ratio, which viser lowers while
+    frames are slow, and which is 2 on HiDPI screens); screen positions are normalised either way, but radii
+    in pixels (brush, pick) must be the CSS pixels the user sees (the brush circle is drawn in them)."""
+    cam = sel.Camera.from_viser(state.client.camera)
+    if state.css_size is not None:
+        w, h = state.css_size
+        if abs(w / h - cam.aspect) < 0.02 * cam.aspect:  # the same canvas (not mid-resize)
+            cam = dataclasses.replace(cam, image_width=int(round(w)), image_height=int(round(h)))
+    return cam
+
+
+def css_size(text: str) -> tuple[float, float] | None:
+    """The canvas's CSS ``(width, height)`` at the end of a page-helper message, or None."""
+    try:
+        w, h = (float(x) for x in text.split(",")[-2:])
+    except ValueError:
+        return None
+    return (w, h) if 0 < w < 1e5 and 0 < h < 1e5 else None
 
 
 def _writable(state: ClientState) -> bool:
@@ -172,9 +192,13 @@ def on_hover(app: AnnotatorApp, state: ClientState) -> None:
     """Highlight what a click at the pointer (sent by the page helper) would take."""
     text, state.hover_text, state.hover_queued = state.hover_text, None, False
     s = state.session
-    if text is None or s is None:
+    if text is None:
         return
     parts = text.split(",")
+    if len(parts) >= 4:
+        state.css_size = css_size(text) or state.css_size
+    if s is None:
+        return
     if s.read_only or parts[0] == "out" or len(parts) < 2 or state.click_tool == "point":
         state.last_hover = None
         render.draw_hover(state, None)

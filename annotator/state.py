@@ -129,6 +129,7 @@ class ClientState:
     hover_text: str | None = None  # latest position from the page, handled by the worker
     hover_queued: bool = False
     hover_last: str | None = None  # the last position the page sent (tests)
+    css_size: tuple[float, float] | None = None  # the canvas's CSS (width, height), from the page helper
     plane_sign: float = 1.0
     plane_scope: np.ndarray | None = None
     suppress_dropdown: bool = False

@@ -42,7 +42,8 @@ def _need_browser():
 @pytest.mark.browser
 def test_hover_reports_where_the_pointer_came_to_rest(tmp_path):
     """The page helper throttles pointer positions; its trailing send must carry the latest one (it used to
-    send the first position of a burst, so the highlight was a few pixels behind a pointer at rest)."""
+    send the first position of a burst, so the highlight was a few pixels behind a pointer at rest). Pixel
+    sizes are CSS pixels whatever the device pixel ratio."""
     _need_browser()
     from rgtools.annotator.app import AnnotateConfig, AnnotatorApp
     from rgtools.annotator.browser import chromium_page, open_app, settled_camera, wait_for
@@ -52,14 +53,20 @@ def test_hover_reports_where_the_pointer_came_to_rest(tmp_path):
                                       user="hover", num_points=6000))
     app.start()
     try:
-        with chromium_page(1100, 750) as page:
+        with chromium_page(1100, 750) as first:
+            # a HiDPI page: viser's camera reports the drawing buffer (CSS pixels × 2, or less while viser
+            # lowers the resolution), the handlers must use the CSS pixels the brush circle is drawn in
+            page = first.context.browser.new_page(viewport={"width": 1100, "height": 750}, device_scale_factor=2)
             state = open_app(page, app)
+            wait_for(lambda: state.css_size is not None, 20, what="the canvas size from the page helper")
             cam = settled_camera(state)
+            assert (cam.image_width, cam.image_height) == (1100, 750)
+            assert state.client.camera.image_width != 1100  # what viser reports: device pixels
             for x, y in [(420, 300), (560, 430), (480, 360)]:  # left of the panel, over the 3D canvas
                 page.mouse.move(x - 40, y - 30)
                 page.mouse.move(x, y, steps=3)  # a burst of moves well inside the 90 ms throttle
-                want = f"{(x + 0.5) / cam.image_width:.5f},{(y + 0.5) / cam.image_height:.5f}"
-                wait_for(lambda want=want: (state.hover_last or "").rsplit(",", 1)[0] == want, 10,
+                want = f"{(x + 0.5) / 1100:.5f},{(y + 0.5) / 750:.5f}"
+                wait_for(lambda want=want: ",".join((state.hover_last or "").split(",")[:2]) == want, 10,
                          what=f"the hover position {want} (last sent: {state.hover_last})")
     finally:
         app.stop()
