@@ -24,8 +24,10 @@ import os
 import shutil
 import subprocess
 import time
-from dataclasses import asdict, dataclass, field
+from collections.abc import Collection
+from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
+from typing import Any, Literal
 
 import numpy as np
 
@@ -59,6 +61,22 @@ RECT_FRIC_COEF_THRESH = 1.0
 _LABEL_STREAM, _SCENE_STREAM, _CAMERA_STREAM, _CLOUD_STREAM, _TABLE_STREAM, _DEPTH_STREAM = 2, 3, 4, 5, 6, 7
 #: Object appearance uses stream 8 (rgtools.synth.objects.APPEARANCE_STREAM); scene lighting this one.
 _LIGHT_STREAM, _CHOICE_STREAM = 9, 10
+
+#: ``--preset graspnet-size``: GraspNet-1Billion's dimensions where they drive the cost of the later stages
+#: (docs/synthetic.md, "Presets"). GraspNet's object 000 has 3,459 grasp points (GRASPNET_FORMAT.md §3.1),
+#: its scanned models tens of thousands to ~100k vertices, its scenes ~9 objects and 256 frames per camera.
+GRASPNET_SIZE: dict[str, Any] = {
+    "grasp_points": 3500,  # × 300 views × 12 angles × 4 depths = 50.4M labels per object
+    "model_max_edge": 0.002,  # 9k–128k vertices per library model (5 mm: 2k–24k)
+    "max_model_faces": 2_000_000,
+    "frames": 256,
+    "cameras": ("kinect", "realsense"),
+    "min_objects": 9,
+    "max_objects": 9,
+    "compress_labels": False,  # 850 MB per object in memory: stored, so every stage memory-maps them
+}
+#: Field values of each ``--preset`` (``default`` changes nothing).
+PRESETS: dict[str, dict[str, Any]] = {"default": {}, "graspnet-size": GRASPNET_SIZE}
 
 
 @dataclass(frozen=True)
@@ -105,8 +123,33 @@ class SynthConfig:
     """Processes (1 = run in this process); output is identical for any value."""
     overwrite: bool = False
     """Replace ``out`` if it is an existing dataset written by ``rgtools synth``."""
+    compress_labels: bool = True
+    """Deflate ``grasp_label/%03d_labels.npz`` (off: stored, 3× larger, memory-mapped by every reader)."""
+    preset: Literal["default", "graspnet-size"] = "default"
+    """Sizes to start from: graspnet-size = GraspNet-1Billion's (3,500 grasp points per object, 9k–128k-vertex
+    models, 9 objects per scene, 256 frames per camera, both cameras, stored labels); options you give win.
+
+    See ``GRASPNET_SIZE``; the preset sets fields the user did not give (:meth:`resolved`)."""
+    _resolved: bool = field(default=False, init=False, repr=False, compare=False)
+
+    def resolved(self, explicit: Collection[str] | None = None) -> SynthConfig:
+        """This config with its preset applied: each field the preset sets takes the preset's value, except
+        the fields in ``explicit`` (the options the user gave; None = the fields whose value differs from
+        the dataclass default, which is all that a Python caller's config can tell). A resolved config is
+        returned unchanged, so :func:`synthesize` may call this again."""
+        if self._resolved:
+            return self
+        values = PRESETS[self.preset]
+        if explicit is None:
+            defaults = {f.name: f.default for f in fields(self)}
+            explicit = {k for k in values if getattr(self, k) != defaults[k]}
+        out = replace(self, **{k: v for k, v in values.items() if k not in explicit})
+        object.__setattr__(out, "_resolved", True)
+        return out
 
     def validate(self) -> None:
+        if self.preset not in PRESETS:
+            raise ConfigError(f"--preset {self.preset}: expected one of {', '.join(PRESETS)}")
         if self.scenes < 1:
             raise ConfigError(f"--scenes must be ≥ 1, got {self.scenes}")
         if self.frames < 1:
@@ -170,6 +213,10 @@ class SynthConfig:
         doc["object_ids"] = None if self.object_ids is None else list(self.object_ids)
         doc.pop("workers")  # never changes the output
         doc.pop("overwrite")
+        doc.pop("_resolved")
+        for key, default in (("compress_labels", True), ("preset", "default")):
+            if doc[key] == default:  # a default root's config.json stays as it was before these options
+                doc.pop(key)
         return doc
 
 
@@ -241,7 +288,8 @@ def _object_task(cfg: SynthConfig, root: Path, obj_id: int) -> tuple[int, float]
     # the SDF from the source mesh: the same surface as the dense one, far fewer triangles to query
     sdf = remesh.signed_distance_field(source.vertices, source.faces, nthreads=_nthreads(cfg)) if cfg.sdf else None
     graspnet.write_model(root, obj_id, obj.to_trimesh(), sdf=sdf)
-    graspnet.write_grasp_label(root, obj_id, labels.points, labels.offsets, labels.scores, labels.collision)
+    graspnet.write_grasp_label(root, obj_id, labels.points, labels.offsets, labels.scores, labels.collision,
+                               compress=cfg.compress_labels)
     if cfg.objects is None:
         graspnet.write_part_ground_truth(root, obj_id, obj.face_labels, list(obj.parts))
     seconds = time.perf_counter() - start
@@ -417,6 +465,7 @@ def synthesize(cfg: SynthConfig) -> SynthResult:
     DataError
         For an unusable user mesh (naming the file), before any scene is made.
     """
+    cfg = cfg.resolved()
     cfg.validate()
     start = time.perf_counter()
     out = Path(cfg.out)
