@@ -23,7 +23,8 @@ For every scene / camera / frame of a root this stage writes ``<ws>/frames/scene
    grasps kept per (object, part) are capped (a seeded random subset; the counts before the cap are stored).
 
 Frames already written with the same settings are skipped (resumable, atomic writes); a changed
-setting or changed part labels re-run them. Frames run in a process pool.
+setting or changed part labels re-run them. Frames run in a process pool or as Ray tasks
+(:mod:`rgtools.jobs`); the files never depend on which.
 """
 
 from __future__ import annotations
@@ -279,9 +280,14 @@ class ProjectConfig:
     cameras: list[str] | None = None
     """Cameras to project; default both."""
     workers: int = 1
-    """Processes (frames run in parallel)."""
+    """Processes (frames run in parallel); with --executor ray and no --address, the local Ray's CPUs."""
     force: bool = False
     """Re-run frames that are up to date."""
+    executor: Literal["process", "ray"] = "process"
+    """process: this machine's process pool (in this process with --workers 1); ray: one Ray task per frame
+    (pip install 'rgtools[ray]'), on a cluster with --address."""
+    address: str | None = None
+    """Ray cluster address (HOST:6379, auto, ray://host:10001); default: a private local Ray."""
 
     def validate(self) -> None:
         require_dataset_root(self.root)
@@ -291,6 +297,10 @@ class ProjectConfig:
             raise ConfigError("--min-mask-area / --min-part-area: expected pixel counts ≥ 0")
         if self.workers < 1:
             raise ConfigError(f"--workers {self.workers}: expected ≥ 1")
+        if self.executor not in ("process", "ray"):
+            raise ConfigError(f"--executor: expected process or ray, found {self.executor!r}")
+        if self.address is not None and self.executor != "ray":
+            raise ConfigError(f"--address {self.address}: only used with --executor ray, found --executor {self.executor}")
         for cam in self.cameras or []:
             if cam not in CAMERAS:
                 raise ConfigError(f"--cameras {cam}: expected one of {', '.join(CAMERAS)}")
@@ -344,7 +354,7 @@ _worker: dict[str, Any] = {}
 
 def _init_worker(inputs: _Inputs) -> None:
     _worker.clear()
-    _worker.update(inputs=inputs, labels=OrderedDict(), assignments={}, collisions=(None, None))
+    _worker.update(inputs=inputs, labels=OrderedDict(), assignments=OrderedDict(), collisions=(None, None))
 
 
 #: Bytes of grasp labels a worker keeps in memory (memory-mapped arrays are not counted).
@@ -368,13 +378,24 @@ def _grasp_label(obj_id: int):
     return cache[obj_id][0]
 
 
+#: Bytes of part assignments a worker keeps (a GraspNet object of 3,500 points: 12.6 MB; all 88: 1.1 GB).
+ASSIGN_CACHE_BYTES = 256 << 20
+
+
 def _assignment(obj_id: int):
+    """The part assignment of an object, from a per-worker LRU cache bounded by :data:`ASSIGN_CACHE_BYTES`."""
     inputs: _Inputs = _worker["inputs"]
     if obj_id not in inputs.assign_paths:
         return None
-    if obj_id not in _worker["assignments"]:
-        _worker["assignments"][obj_id] = load_assignment(inputs.assign_paths[obj_id])
-    return _worker["assignments"][obj_id]
+    cache: OrderedDict = _worker["assignments"]
+    if obj_id not in cache:
+        a = load_assignment(inputs.assign_paths[obj_id])
+        cache[obj_id] = (a, sum(x.nbytes for x in (a.point_parts, a.grasp_parts, a.point_ambiguous,
+                                                    a.grasp_ambiguous)))
+        while len(cache) > 1 and sum(size for _, size in cache.values()) > ASSIGN_CACHE_BYTES:
+            cache.popitem(last=False)
+    cache.move_to_end(obj_id)
+    return cache[obj_id][0]
 
 
 def _scene_collisions(scene_id: int) -> tuple[list[int], list[np.ndarray] | None]:
@@ -574,7 +595,11 @@ def _run_project(cfg: ProjectConfig, ws: Workspace) -> ProjectReport:
                      fric_thresh=cfg.fric_thresh, models=models, assign_paths=assign_paths)
     log.info("project: %d frames to write, %d up to date", len(tasks), skipped)
     with bar(len(tasks), "project", unit="frame") as progress:
-        executor = "serial" if cfg.workers == 1 or len(tasks) <= 1 else "process"
-        for _ in run_jobs(_run_frame, tasks, executor, cfg.workers, initializer=_init_worker, initargs=(inputs,)):
+        executor = cfg.executor if cfg.executor == "ray" and tasks else (
+            "serial" if cfg.workers == 1 or len(tasks) <= 1 else "process")
+        for _ in run_jobs(_run_frame, tasks, executor, cfg.workers, cfg.address, initializer=_init_worker,
+                          initargs=(inputs,)):
             progress.update()
+    if executor == "ray":  # a worker of a lost node may have died mid-write (its retry wrote the frame)
+        fileio.clean_orphan_temps(ws.frames_dir)
     return ProjectReport(len(tasks), skipped, sorted(models), without, settings_hash)

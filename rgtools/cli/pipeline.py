@@ -49,6 +49,7 @@ def assign(cfg: AssignConfig) -> None:
     "rgtools project --root data/graspnet --fric-thresh 0.2 --min-mask-area 300 --drop-objects 12,19",
     "rgtools project --root data/graspnet --scenes 0-9 --cameras kinect",
     "rgtools project --root data/graspnet --rect-rule graspnet",
+    "rgtools project --root data/graspnet --workers 16 --executor ray --address HEAD_IP:6379",
 ))
 @config_command(ProjectConfig, required=("root",))
 def project(cfg: ProjectConfig) -> None:
