@@ -77,6 +77,10 @@ class PartModel:
         idx = np.minimum(idx, len(self._tree_labels) - 1)  # misses come back as n → the trailing 0
         return self._tree_labels[idx]
 
+    def drop_caches(self) -> None:
+        """Free the ray-casting scene and the KD-tree (rebuilt on next use): a dense model's BVH is tens of MB."""
+        self._scene = self._tree = self._tree_labels = None
+
     def __getstate__(self):
         state = self.__dict__.copy()
         state.update(_scene=None, _tree=None, _tree_labels=None)

@@ -354,7 +354,25 @@ _worker: dict[str, Any] = {}
 
 def _init_worker(inputs: _Inputs) -> None:
     _worker.clear()
-    _worker.update(inputs=inputs, labels=OrderedDict(), assignments=OrderedDict(), collisions=(None, None))
+    _worker.update(inputs=inputs, labels=OrderedDict(), assignments=OrderedDict(), collisions=(None, None),
+                   built=OrderedDict())
+
+
+#: Part models whose ray-casting scene and KD-tree a worker keeps built (LRU): two scenes' objects, so a
+#: worker that sees all 88 objects does not end up holding 88 BVHs of dense models.
+MAX_BUILT_MODELS = 24
+
+
+def _keep_built(obj_ids) -> None:
+    """Mark the models of a frame as recently used; drop the caches of the least recently used ones."""
+    built: OrderedDict = _worker["built"]
+    models = _worker["inputs"].models
+    for o in obj_ids:
+        if int(o) in models:
+            built[int(o)] = True
+            built.move_to_end(int(o))
+    while len(built) > MAX_BUILT_MODELS:
+        models[built.popitem(last=False)[0]].drop_caches()
 
 
 #: Bytes of grasp labels a worker keeps in memory (memory-mapped arrays are not counted).
@@ -494,6 +512,7 @@ def _run_frame(task: tuple[int, str, int, str]) -> None:
                            seed=_frame_seed(scene_id, camera, ann_id),
                            table_from_cam=_table_from_camera0(scene_id, camera) @ frame.camera_pose,
                            fallback_grasps=fallback_grasps)
+    _keep_built(obj_ids)
     save_frame_labels(out, FrameLabels(**{**result.__dict__, "settings_hash": inputs.settings_hash}))
 
 
@@ -505,7 +524,7 @@ def load_part_models(root: str | Path, ws: Workspace, obj_ids: Sequence[int]) ->
         if obj is None or not parts.is_usable(obj) or not np.any(obj.point_labels > 0):
             continue
         mesh = graspnet.read_model_mesh(root, obj_id)
-        faces = np.asarray(getattr(mesh, "faces", np.zeros((0, 3))), np.int64)
+        faces = np.asarray(getattr(mesh, "faces", np.zeros((0, 3))), np.int32)  # sent to every worker
         face_labels = obj.face_labels
         if face_labels is not None and len(face_labels) != len(faces):
             log.warning("object %d: %d face labels for %d faces; using the annotation points instead",

@@ -569,3 +569,43 @@ def test_docs_commands_parse():
             _, sub, sub_args = sub.resolve_command(sub_ctx, [*getattr(sub_ctx, "_protected_args", []),
                                                              *sub_ctx.args])
         sub.make_context(sub.name, list(sub_args), parent=ctx)
+
+
+def test_bounded_model_caches_give_the_same_frames(mini_root, tmp_path, monkeypatch):
+    """A worker keeps at most MAX_BUILT_MODELS ray-casting scenes (and ASSIGN_CACHE_BYTES of assignments);
+    with room for one of each, every frame is rebuilt from dropped caches and must not change."""
+    import zipfile
+
+    from rgtools import assign as assign_mod
+    from rgtools import parts
+    from rgtools.workspace import Workspace
+
+    def members(folder):
+        out = {}
+        for path in sorted(folder.glob("scene_*/*/[0-9][0-9][0-9][0-9].npz")):
+            with zipfile.ZipFile(path) as z:  # the zip headers carry the write time: compare the arrays
+                out[path.name] = {n: z.read(n) for n in z.namelist()}
+        return out
+
+    frames = {}
+    for name, built, assigned in (("roomy", 24, 256 << 20), ("tight", 1, 1)):
+        ws = Workspace.for_root(mini_root.root, tmp_path / name)
+        parts.import_ground_truth(mini_root.root, ws)
+        assign_mod.run_assign(assign_mod.AssignConfig(root=mini_root.root, workspace=ws.path))
+        monkeypatch.setattr(project, "MAX_BUILT_MODELS", built)
+        monkeypatch.setattr(project, "ASSIGN_CACHE_BYTES", assigned)
+        project.run_project(project.ProjectConfig(root=mini_root.root, workspace=ws.path, min_mask_area=10))
+        frames[name] = members(ws.frames_dir)
+        if name == "tight":
+            assert len(project._worker["built"]) == 1 and len(project._worker["assignments"]) == 1
+    assert len(frames["roomy"]) == 3 and frames["tight"] == frames["roomy"]
+
+
+def test_executor_and_address_are_checked(mini_root):
+    from rgtools.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="--address"):
+        project.ProjectConfig(root=mini_root.root, address="auto").validate()
+    with pytest.raises(ConfigError, match="--executor"):
+        project.ProjectConfig(root=mini_root.root, executor="dask").validate()  # type: ignore[arg-type]
+    project.ProjectConfig(root=mini_root.root, executor="ray", address="auto").validate()
