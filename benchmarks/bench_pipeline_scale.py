@@ -200,11 +200,14 @@ def _root_facts(root: Path) -> dict:
     frames = sum(len(graspnet.list_frames(root, s, c)) for s in scenes for c in graspnet.CAMERAS
                  if graspnet.camera_dir(root, s, c).is_dir())
     objects = graspnet.list_grasp_labels(root)
-    label = graspnet.read_grasp_label(root, objects[0], collision=False)
+    shapes = [graspnet.npz_headers(graspnet.grasp_label_path(root, o))["scores"][0] for o in objects]
     vertices = [len(graspnet.read_model_mesh(root, o).vertices) for o in objects]
     per_scene = [len(graspnet.read_object_id_list(graspnet.object_id_list_path(root, s))) for s in scenes]
-    return {"scenes": scenes, "frames": frames, "objects": objects, "points": int(label.points.shape[0]),
-            "labels_per_object": int(np.prod(label.scores.shape)), "vertices": (min(vertices), max(vertices)),
+    points = float(np.mean([s[0] for s in shapes]))  # the per-part floor adds points to some objects
+    return {"scenes": scenes, "frames": frames, "objects": objects, "points": points,
+            "points_range": (min(s[0] for s in shapes), max(s[0] for s in shapes)),
+            "labels_per_object": float(np.mean([np.prod(s) for s in shapes])),
+            "vertices": (min(vertices), max(vertices)),
             "objects_per_scene": per_scene, "label_bytes": _size(graspnet.grasp_labels_dir(root))}
 
 
@@ -302,7 +305,8 @@ def main() -> None:
                 synth_root(root, args)
         facts = _root_facts(root)
         print(f"root {root}: {len(facts['scenes'])} scene(s), {facts['frames']} frames, {len(facts['objects'])} "
-              f"objects ({facts['objects_per_scene']} per scene), {facts['points']} grasp points per object = "
+              f"objects ({facts['objects_per_scene']} per scene), {facts['points']:,.0f} grasp points per object "
+              f"({facts['points_range'][0]:,}–{facts['points_range'][1]:,}) = "
               f"{facts['labels_per_object'] / 1e6:.1f}M labels, models {facts['vertices'][0]:,}–"
               f"{facts['vertices'][1]:,} vertices, labels {facts['label_bytes'] / 1e9:.2f} GB", flush=True)
         runs = {}
@@ -357,13 +361,13 @@ def report(runs: dict, facts: dict, grasps: float, rects: float, workers: int) -
           "linearly over the cores (the stages are embarrassingly parallel; reading the dataset keeps up); "
           "assign's cost grows linearly with grasp points (Np × 1,200 grasp centres) and "
           f"project's whole per-frame cost is scaled by the same {density:.2f}× for GraspNet's {GRASPNET_POINTS:,} "
-          f"points against these {facts['points']:,} (an upper bound: part masks do not grow with the labels); "
+          f"points against these {facts['points']:,.0f} (an upper bound: part masks do not grow with the labels); "
           "export does not depend on the label density (frames keep ≤ 256 grasps per part, shards ≤ 2,000).")
     for name, h in hours.items():
         print(f"  {name:<8} {h:6.2f} h")
     print(f"  total    {total:6.2f} h   goal ≤ {GOAL_HOURS:.0f} h: {'met' if total <= GOAL_HOURS else 'NOT met'}")
     print(f"  peak RSS per worker {peak:.2f} GB (anonymous {anon:.2f} GB)   goal ≤ {GOAL_RSS_GB:.0f} GB: "
-          f"{'met' if peak <= GOAL_RSS_GB else 'NOT met'} (at {facts['points']:,} points; mapped label pages "
+          f"{'met' if peak <= GOAL_RSS_GB else 'NOT met'} (at {facts['points']:,.0f} points; mapped label pages "
           "grow with the density, anonymous memory with the grasps of one frame)")
     print(json.dumps({"hours": hours, "total_hours": total, "peak_rss_gb": peak, "peak_anon_gb": anon}))
 
