@@ -182,6 +182,33 @@ def _hold_cpu(release: str, limit_s: float) -> None:
         time.sleep(0.05)
 
 
+def run_and_kill_second_node(args: list[str], env: dict, second: Node, raylet, release: Path, log_path: Path,
+                             done_so_far, what: str):
+    """Run the ``rgtools`` driver with ``args``; SIGKILL the second node's raylet as soon as one of its
+    workers executes a task, then let the head (held busy until ``release``) take over. Returns the
+    driver process (finished) and ``done_so_far()`` at the moment of the kill."""
+    with open(log_path, "w") as log_file:  # a file, not a pipe: a full pipe would stall the driver's logging
+        driver = subprocess.Popen([str(Path(sys.executable).with_name("rgtools")), *args], stdout=log_file,
+                                  stderr=subprocess.STDOUT, env=env)
+        killed_after = None
+        try:
+            deadline = time.monotonic() + 150
+            while driver.poll() is None and time.monotonic() < deadline:
+                if any(_executing(cmd) for cmd in _workers(second).values()):
+                    killed_after = done_so_far()
+                    raylet.kill()  # SIGKILL: the second node is lost mid-task
+                    break
+                time.sleep(0.01)
+            release.touch()  # the head may now take the retried and the remaining tasks
+            assert killed_after is not None, f"no {what} ran on the second node: {log_path.read_text()[-2000:]}"
+            driver.wait(150)
+        finally:
+            release.touch()
+            if driver.poll() is None:
+                driver.kill()
+    return driver, killed_after
+
+
 def test_export_survives_losing_a_ray_node(two_node_cluster, tiny_shards, tmp_path):
     """Kill the second node's raylet while it executes one of the export's tasks; Ray retries on the head.
 
@@ -222,26 +249,10 @@ def test_export_survives_losing_a_ray_node(two_node_cluster, tiny_shards, tmp_pa
             args += ["--instructions", str(path)]
         env = {**os.environ, "RGTOOLS_NO_PROGRESS": "1"}
         env.pop("RAY_ADDRESS", None)
-        log_path = tmp_path / "driver.log"  # a file, not a pipe: a full pipe would stall the driver's logging
-        with open(log_path, "w") as log_file:
-            driver = subprocess.Popen([str(Path(sys.executable).with_name("rgtools")), *args], stdout=log_file,
-                                      stderr=subprocess.STDOUT, env=env)
-            killed_after = None
-            try:
-                deadline = time.monotonic() + 150
-                while driver.poll() is None and time.monotonic() < deadline:
-                    if any(_executing(cmd) for cmd in _workers(second).values()):
-                        killed_after = len(list((out / "_parts").glob("*.json")))
-                        raylet.kill()  # SIGKILL: the second node is lost while it writes a shard
-                        break
-                    time.sleep(0.01)
-                release.touch()  # the head may now take the retried and the remaining tasks
-                assert killed_after is not None, f"no export task ran on the second node: {log_path.read_text()[-2000:]}"
-                driver.wait(150)
-            finally:
-                release.touch()
-                if driver.poll() is None:
-                    driver.kill()
+        log_path = tmp_path / "driver.log"
+        driver, killed_after = run_and_kill_second_node(
+            args, env, second, raylet, release, log_path,
+            lambda: len(list((out / "_parts").glob("*.json"))), "export task")
         ray.get(holder, timeout=30)
     finally:
         release.touch()

@@ -13,14 +13,12 @@ from __future__ import annotations
 
 import os
 import shutil
-import subprocess
-import sys
 import time
 import zipfile
 from pathlib import Path
 
 import pytest
-from test_ray_cluster import _executing, _hold_cpu, _raylet, _workers, two_node_cluster  # noqa: F401
+from test_ray_cluster import _hold_cpu, _raylet, _workers, run_and_kill_second_node, two_node_cluster  # noqa: F401
 
 pytestmark = [pytest.mark.slow, pytest.mark.ray_cluster]
 
@@ -68,26 +66,9 @@ def test_project_survives_losing_a_ray_node(two_node_cluster, tiny_shards, tmp_p
                 "--address", address]
         env = {**os.environ, "RGTOOLS_NO_PROGRESS": "1"}
         env.pop("RAY_ADDRESS", None)
-        log_path = tmp_path / "driver.log"  # a file, not a pipe: a full pipe would stall the driver
-        with open(log_path, "w") as log_file:
-            driver = subprocess.Popen([str(Path(sys.executable).with_name("rgtools")), *args], stdout=log_file,
-                                      stderr=subprocess.STDOUT, env=env)
-            killed_after = None
-            try:
-                deadline = time.monotonic() + 150
-                while driver.poll() is None and time.monotonic() < deadline:
-                    if any(_executing(cmd) for cmd in _workers(second).values()):
-                        killed_after = len(_frame_files(ws / "frames"))
-                        raylet.kill()  # SIGKILL: the second node is lost while it projects a frame
-                        break
-                    time.sleep(0.01)
-                release.touch()  # the head may now take the retried and the remaining frames
-                assert killed_after is not None, f"no frame ran on the second node: {log_path.read_text()[-2000:]}"
-                driver.wait(150)
-            finally:
-                release.touch()
-                if driver.poll() is None:
-                    driver.kill()
+        log_path = tmp_path / "driver.log"
+        driver, killed_after = run_and_kill_second_node(
+            args, env, second, raylet, release, log_path, lambda: len(_frame_files(ws / "frames")), "frame")
         ray.get(holder, timeout=30)
     finally:
         release.touch()
