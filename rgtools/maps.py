@@ -50,7 +50,7 @@ WIDTH_SCALE: float = 150.0
 #: Map channels, in order.
 CHANNELS: tuple[str, ...] = ("quality", "cos", "sin", "width")
 
-_RECT_CHUNK = 64  # rectangles tested against the pixel grid at once (memory: pixels × chunk booleans)
+_RECT_CHUNK = 256  # rectangles tested at once (memory: chunk × window pixels)
 
 
 def encode_width(width_px: np.ndarray | float) -> np.ndarray:
@@ -110,33 +110,42 @@ def rects_to_maps(rects: np.ndarray, size: int) -> np.ndarray:
     half_u = np.maximum(2.0 * half_open / 6.0, 0.5)  # middle third of the opening
     half_v = np.maximum(heights / 2.0, 0.5)
 
-    # Restrict the pixel grid to the bounding box of all compact rectangles.
+    # Each compact rectangle is tested only against the pixels of its own bounding box: a (M, H, W) window
+    # per rectangle around its centre pixel, H × W the largest box (a few pixels at crop scale), instead of
+    # every pixel of the union box against every rectangle.
     reach = np.abs(u_hat[:, 0]) * half_u + np.abs(u_hat[:, 1]) * half_v  # x half-extent
     reach_y = np.abs(u_hat[:, 1]) * half_u + np.abs(u_hat[:, 0]) * half_v
-    x0 = int(np.clip(np.floor((center[:, 0] - reach).min()), 0, size))
-    x1 = int(np.clip(np.ceil((center[:, 0] + reach).max()) + 1, 0, size))
-    y0 = int(np.clip(np.floor((center[:, 1] - reach_y).min()), 0, size))
-    y1 = int(np.clip(np.ceil((center[:, 1] + reach_y).max()) + 1, 0, size))
-    if x1 <= x0 or y1 <= y0:
+    x_lo = np.clip(np.floor(center[:, 0] - reach), 0, size).astype(np.int64)
+    x_hi = np.clip(np.ceil(center[:, 0] + reach) + 1, 0, size).astype(np.int64)  # exclusive
+    y_lo = np.clip(np.floor(center[:, 1] - reach_y), 0, size).astype(np.int64)
+    y_hi = np.clip(np.ceil(center[:, 1] + reach_y) + 1, 0, size).astype(np.int64)
+    width, height = int(max((x_hi - x_lo).max(), 0)), int(max((y_hi - y_lo).max(), 0))
+    if width == 0 or height == 0:
         return maps
-    ys, xs = np.mgrid[y0:y1, x0:x1]
-    px = xs.ravel().astype(np.float64)
-    py = ys.ravel().astype(np.float64)
-
-    winner = np.full(px.shape, -1, dtype=np.int64)  # index of the last rectangle covering each pixel
+    winner = np.full(size * size, -1, dtype=np.int64)  # index of the last rectangle covering each pixel
+    dyx = np.mgrid[0:height, 0:width].reshape(2, -1)
     for start in range(0, len(center), _RECT_CHUNK):
         sl = slice(start, start + _RECT_CHUNK)
-        dx = px[:, None] - center[None, sl, 0]
-        dy = py[:, None] - center[None, sl, 1]
-        along = dx * u_hat[None, sl, 0] + dy * u_hat[None, sl, 1]
-        across = -dx * u_hat[None, sl, 1] + dy * u_hat[None, sl, 0]
-        inside = (np.abs(along) <= half_u[None, sl]) & (np.abs(across) <= half_v[None, sl])
-        hit = inside.any(axis=1)
-        last = inside.shape[1] - 1 - np.argmax(inside[:, ::-1], axis=1)
-        winner[hit] = start + last[hit]
+        py = y_lo[sl, None] + dyx[0][None]  # (m, H·W) pixel rows and columns of each window
+        px = x_lo[sl, None] + dyx[1][None]
+        dx = px - center[sl, 0:1]
+        dy = py - center[sl, 1:2]
+        along = dx * u_hat[sl, 0:1] + dy * u_hat[sl, 1:2]
+        across = -dx * u_hat[sl, 1:2] + dy * u_hat[sl, 0:1]
+        inside = ((np.abs(along) <= half_u[sl, None]) & (np.abs(across) <= half_v[sl, None])
+                  & (px < x_hi[sl, None]) & (py < y_hi[sl, None]))
+        rect, cell = np.nonzero(inside)
+        if len(rect) == 0:
+            continue
+        # later rectangles win: write in increasing rectangle order, keeping the last write per pixel
+        pixel = py[rect, cell] * size + px[rect, cell]
+        order = np.lexsort((rect, pixel))
+        pixel, rect = pixel[order], rect[order]
+        last = np.r_[pixel[1:] != pixel[:-1], True]
+        winner[pixel[last]] = np.maximum(winner[pixel[last]], start + rect[last])
 
-    covered = winner >= 0
-    rows, cols = py[covered].astype(np.int64), px[covered].astype(np.int64)
+    covered = np.flatnonzero(winner >= 0)
+    rows, cols = covered // size, covered % size
     idx = winner[covered]
     maps[0, rows, cols] = 1.0
     maps[1, rows, cols] = np.cos(2.0 * theta[idx])

@@ -109,3 +109,43 @@ def test_bad_shapes_raise():
         rects_to_maps(np.zeros((3, 5), np.float32), 16)
     with pytest.raises(ValueError):
         maps_to_rects(np.zeros((8, 8)), np.zeros((8, 8)), np.zeros((8, 9)), np.zeros((8, 8)))
+
+
+def _dense_reference_maps(rects: np.ndarray, size: int) -> np.ndarray:
+    """Every pixel centre against every rectangle, the last covering rectangle wins (the definition)."""
+    maps = np.zeros((4, size, size), np.float32)
+    maps[1] = 1.0
+    ys, xs = np.mgrid[0:size, 0:size].astype(np.float64)
+    for r in rects.astype(np.float64):
+        c, a = r[0:2], r[2:4] - r[0:2]
+        half_open = np.hypot(*a)
+        if half_open <= 1e-6:
+            continue
+        u = a / half_open
+        dx, dy = xs - c[0], ys - c[1]
+        inside = (np.abs(dx * u[0] + dy * u[1]) <= max(2 * half_open / 6, 0.5)) & \
+                 (np.abs(-dx * u[1] + dy * u[0]) <= max(abs(r[4]) / 2, 0.5))
+        theta = np.arctan2(a[1], a[0])
+        maps[0][inside] = 1.0
+        maps[1][inside] = np.cos(2 * theta)
+        maps[2][inside] = np.sin(2 * theta)
+        maps[3][inside] = encode_width(2 * half_open)
+    return maps
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_windowed_drawing_equals_the_dense_definition(seed):
+    # rects_to_maps tests each rectangle against its own window only; overlaps, crop edges, big and tiny
+    # rectangles and more rectangles than one chunk must give exactly the dense per-pixel result
+    rng = np.random.default_rng(seed)
+    n, size = 700, 96
+    center = rng.uniform(-10, size + 10, (n, 2))
+    theta = rng.uniform(-np.pi, np.pi, n)
+    half_open = rng.choice([0.0, 0.3, 3.0, 12.0, 40.0], n) * rng.uniform(0.5, 1.0, n)
+    rects = np.zeros((n, 7), np.float32)
+    rects[:, 0:2] = center
+    rects[:, 2] = center[:, 0] + half_open * np.cos(theta)
+    rects[:, 3] = center[:, 1] + half_open * np.sin(theta)
+    rects[:, 4] = rng.uniform(0.2, 20, n)
+    rects = rects.astype(np.float32)
+    np.testing.assert_array_equal(rects_to_maps(rects, size), _dense_reference_maps(rects, size))

@@ -30,6 +30,23 @@ def test_grconvnet_output_shape(size):
     assert net(torch.zeros(2, 3, size, size), torch.zeros(2, 5)).shape == (2, 4, size, size)
 
 
+def test_conv6_as_plain_convolution_equals_the_transposed_layer():
+    # decode() computes conv6 as a flipped plain convolution for speed; it must stay the layer's own result
+    from rgtools.models.grconvnet import _stride1_transposed
+
+    torch.manual_seed(0)
+    net = GRConvNet(3, 8)
+    x = torch.randn(2, 8, 32, 32, requires_grad=True)
+    fast = _stride1_transposed(net.conv6, x)
+    assert torch.allclose(fast, net.conv6(x), atol=1e-5)
+    fast.square().sum().backward()
+    grad_fast, weight_grad_fast = x.grad.clone(), net.conv6.weight.grad.clone()
+    x.grad, net.conv6.weight.grad = None, None
+    net.conv6(x).square().sum().backward()
+    assert torch.allclose(grad_fast, x.grad, atol=1e-4)
+    assert torch.allclose(weight_grad_fast, net.conv6.weight.grad, rtol=1e-4, atol=1e-3)
+
+
 def test_fusion_changes_output_and_trains_the_image_encoder():
     torch.manual_seed(0)
     net = GRConvNet(3, 4, cond_dim=3).eval()

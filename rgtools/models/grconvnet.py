@@ -92,11 +92,22 @@ class GRConvNet(nn.Module):
                                  f"got {got}")
             tiled = cond[:, :, None, None].expand(-1, -1, features.shape[2], features.shape[3])
             features = torch.cat([features, tiled.to(features.dtype)], dim=1)
-        x = self.conv6(self.conv5(self.conv4(features)))
+        x = _stride1_transposed(self.conv6, self.conv5(self.conv4(features)))
         return torch.cat([head(drop(x)) for head, drop in zip(self.heads, self.dropouts, strict=True)], dim=1)
 
     def forward(self, x: torch.Tensor, cond: torch.Tensor | None = None) -> torch.Tensor:
         return self.decode(self.encode(x), cond)
+
+
+def _stride1_transposed(layer: nn.ConvTranspose2d, x: torch.Tensor) -> torch.Tensor:
+    """``layer(x)`` for a stride-1 transposed convolution, computed as the equivalent plain convolution
+    (kernel flipped, in/out swapped, padding k − 1 − p). Same parameters and result (to float rounding), but
+    PyTorch's CPU transposed convolution is ~3× slower than its convolution: conv6 (9×9 at full resolution)
+    was 45 % of an inference forward pass."""
+    assert layer.stride == (1, 1) and layer.output_padding == (0, 0) and layer.groups == 1 and layer.dilation == (1, 1)
+    k, p = layer.kernel_size[0], layer.padding[0]
+    weight = layer.weight.flip(2, 3).transpose(0, 1)
+    return F.conv2d(x, weight, layer.bias, padding=k - 1 - p)
 
 
 def grasp_loss(pred: torch.Tensor, target: torch.Tensor, quality_weight: float = 1.0
