@@ -258,11 +258,18 @@ def oracle_plane(s, truth: np.ndarray, part: int) -> tuple[np.ndarray, float, np
     return best[1][0], best[1][1], scope
 
 
+PLANE_FOLDER = "Plane cut (C places)"
+
+
+def plane_drags(normal: np.ndarray) -> int:
+    """Gizmo drags of one plane cut: a move, plus a rotation unless the plane is horizontal (the default)."""
+    return 1 if abs(abs(float(normal[2])) - 1.0) < 1e-9 else 2
+
+
 def plane_actions(normal: np.ndarray) -> int:
-    """Actions of one plane cut after *Place*: drag the gizmo, a rotation drag unless the plane is horizontal
-    (the gizmo's default), Flip if the normal points down, Select side, Shift+k; plus Place itself."""
-    horizontal = abs(abs(float(normal[2])) - 1.0) < 1e-9
-    return 4 + (0 if horizontal else 1) + (1 if normal[2] < 0 else 0)
+    """Actions of one plane cut: **C** (Place, with the pointer on the region to cut: the cut's scope), the
+    gizmo drags (:func:`plane_drags`), Flip if the normal points down, Select side, **Shift+k**."""
+    return 3 + plane_drags(normal) + (1 if normal[2] < 0 else 0)
 
 
 def _z_to(normal: np.ndarray) -> tuple[float, float, float, float]:
@@ -292,10 +299,12 @@ class FlowResult:
     wall_s: float  # page.goto → the submitted labels on disk
     open_s: float  # page.goto → object drawn and the camera settled
     accuracy: float  # point_labels.npy on disk against the ground truth
-    actions: int  # key presses, clicks and gizmo drags in the page (submit included; pointer moves not)
+    actions: int  # the actions ``bench_annotator.py --proposals`` counts: keys, buttons and gizmo drags of the script
+    extras: int  # page actions it does not count: the submit, opening a folder, view buttons, orbit drags
     regions: int  # proposed regions
     plane_cuts: int
     missed: list[str] = field(default_factory=list)  # steps that could not be driven (see the log)
+    log: list[tuple[str, bool]] = field(default_factory=list)  # (page action, counted in ``actions``)
     steps: list[tuple[str, float]] = field(default_factory=list)  # (what, seconds since page.goto)
 
 
@@ -306,7 +315,9 @@ class _Driver:
 
     def __init__(self, page, app, state, t0: float):
         self.page, self.app, self.state, self.t0 = page, app, state, t0
-        self.actions = 0
+        self.actions = 0  # the script's actions (what --proposals counts)
+        self.extras = 0  # the submit, folder and view clicks, orbit drags
+        self.log: list[tuple[str, bool]] = []  # (action, counted in actions)
         self.steps: list[tuple[str, float]] = []
         self.opened_folders: set[str] = set()
         self.view = "Front"
@@ -319,18 +330,26 @@ class _Driver:
     def mark(self, what: str) -> None:
         self.steps.append((what, time.perf_counter() - self.t0))
 
-    def key(self, combo: str) -> None:
+    def key(self, combo: str, extra: bool = False) -> None:
         self.page.keyboard.press(combo)
-        self.actions += 1
+        self.count(combo, extra)
 
-    def button(self, name: str, folder: str | None = None) -> None:
-        """Click a panel button (opening its collapsed folder first: one more click)."""
+    def count(self, what: str, extra: bool = False) -> None:
+        """Record one page action: the script's (``actions``) or an ``extra`` (not in --proposals)."""
+        self.log.append((what, not extra))
+        if extra:
+            self.extras += 1
+        else:
+            self.actions += 1
+
+    def button(self, name: str, folder: str | None = None, extra: bool = False) -> None:
+        """Click a panel button (opening its collapsed folder first: one more click, an extra)."""
         if folder is not None and folder not in self.opened_folders:
             self.page.get_by_text(folder, exact=True).first.click()
             self.opened_folders.add(folder)
-            self.actions += 1
+            self.count(f"open {folder}", extra=True)
         self.page.get_by_role("button", name=name, exact=True).first.click()
-        self.actions += 1
+        self.count(name, extra)
 
     def camera(self, previous=None):
         """The settled browser camera, read once after opening and after each view change (once it differs
@@ -393,7 +412,7 @@ class _Driver:
         self.page.mouse.down()
         self.page.mouse.move(x, y - box[3] * 0.3, steps=10)
         self.page.mouse.up()
-        self.actions += 1
+        self.count("orbit drag", extra=True)
 
     def point_at(self, mask: np.ndarray, what: str, tries: int = 3) -> tuple[float, float] | None:
         """Move the pointer onto ``mask`` until the hover preview is on it, switching views (Front, Top,
@@ -408,13 +427,13 @@ class _Driver:
             for v in [self.view] + [v for v in (*self.VIEWS, "below") if v != self.view]:
                 if v == "below":  # no button for it: orbit from the front view, as a user would
                     if self.view != "Front":
-                        self.button("Front", folder="View")
+                        self.button("Front", folder="View", extra=True)
                         camera = self.camera(previous=camera)
                     self.orbit_below()
                     camera = self.camera(previous=camera)
                     self.view = v
                 elif v != self.view:
-                    self.button(v, folder="View")
+                    self.button(v, folder="View", extra=True)
                     self.view = v
                     camera = self.camera(previous=camera)
                 xy = self.pixel(camera, mask)
@@ -441,14 +460,17 @@ def proposal_flow(page, app, obj_id: int, truth_faces: np.ndarray, *, max_plane_
                   timeout_s: float = 120.0) -> FlowResult:
     """Annotate ``obj_id`` in ``page`` through the app the way a user does with the proposals, and submit.
 
-    The script is the one ``benchmarks/bench_annotator.py --proposals`` counts: **P**; the pointer on each
-    region of :func:`naming_plan` and **Shift+k**; **k**, **F** for the rest; while the point accuracy is
-    below 95 %, one plane cut per part (:func:`oracle_plane`): a click on the region to cut (the cut's scope),
-    *Place*, the gizmo moved onto the plane, *Flip* if the normal points down, *Select side*, **Shift+k**;
-    then **Ctrl+Enter** submits. Keys, clicks and buttons go through the page. The one thing not driven
-    through the page is the gizmo drag: the transform gizmo's pose is set on its viser handle (what a drag's
-    end sends the server) and the side preview is redrawn as after a drag. ``truth_faces`` (F,) is the part
-    per mesh face (``parts_gt``); it steers the script like a user's eye and scores the labels on disk.
+    The script is the one ``benchmarks/bench_annotator.py --proposals`` counts (``FlowResult.actions``):
+    **P**; the pointer on each region of :func:`naming_plan` and **Shift+k**; **k**, **F** for the rest; while
+    the point accuracy is below 95 %, one plane cut per part (:func:`oracle_plane`): the pointer on the region
+    to cut and **C** (*Place*: the highlighted region is the cut's scope), the gizmo moved onto the plane,
+    *Flip* if the normal points down, *Select side*, **Shift+k**. Then **Ctrl+Enter** submits. Not counted
+    there (``FlowResult.extras``): the submit, the clicks that open the *Plane cut* and *View* folders, view
+    buttons and orbit drags (to reach a region no view shows). Pointer moves count in neither. Keys, clicks
+    and buttons go through the page. The one thing not driven through the page is the gizmo drag: the
+    transform gizmo's pose is set on its viser handle (what a drag's end sends the server) and the side
+    preview is redrawn as after a drag. ``truth_faces`` (F,) is the part per mesh face (``parts_gt``); it
+    steers the script like a user's eye and scores the labels on disk.
     """
     from rgtools.annotator import handlers
 
@@ -499,15 +521,12 @@ def proposal_flow(page, app, obj_id: int, truth_faces: np.ndarray, *, max_plane_
         if plane is None:
             break
         normal, offset, scope = plane
-        here = d.point_at(scope, "the region to cut")
-        if here is None:
+        if d.point_at(scope, "the region to cut") is None:
             missed.append(f"plane cut for part {worst}: no view let the pointer pick its region")
             break
-        d.actions += 1
-        gesture_until(lambda here=here: page.mouse.click(*here), lambda scope=scope: np.array_equal(s.selection, scope),
-                      "the click on the region to cut (the cut's scope)")
-        d.button("Place", folder="Plane cut")
-        wait_for(lambda: state.gizmo is not None and state.plane_scope is not None, 30, what="the plane gizmo")
+        d.key("c")  # Place, scoped to the highlighted region (nothing is selected)
+        wait_for(lambda scope=scope: state.gizmo is not None and state.plane_scope is not None
+                 and np.array_equal(state.plane_scope, scope), 30, what="the plane gizmo, scoped to the region")
         drain(app, state)
 
         def move_gizmo(st, normal=normal, offset=offset) -> None:  # what dragging the gizmo ends with
@@ -519,12 +538,13 @@ def proposal_flow(page, app, obj_id: int, truth_faces: np.ndarray, *, max_plane_
 
         app.enqueue(state, move_gizmo)
         drain(app, state)
-        d.actions += plane_actions(normal) - 3 - (1 if normal[2] < 0 else 0)  # the drags: a move, a rotation
+        for drag in ("move", "rotate")[:plane_drags(normal)]:
+            d.count(f"gizmo {drag} drag")
         if normal[2] < 0:
-            d.button("Flip", folder="Plane cut")
+            d.button("Flip", folder=PLANE_FOLDER)
             wait_for(lambda: state.plane_sign < 0, 30, what="Flip")
         expected = handlers.plane_side_mask(state)  # what Select side takes with the gizmo's pose
-        d.button("Select side", folder="Plane cut")
+        d.button("Select side", folder=PLANE_FOLDER)
         try:
             wait_for(lambda expected=expected: np.array_equal(s.selection, expected), 30, what="Select side")
         except TimeoutError:
@@ -539,7 +559,7 @@ def proposal_flow(page, app, obj_id: int, truth_faces: np.ndarray, *, max_plane_
         drain(app, state)
         cuts += 1
         d.mark(f"plane cut {cuts}")
-    d.key("Control+Enter")
+    d.key("Control+Enter", extra=True)
     wait_for(lambda: P.read_status(app.ws, obj_id)[0] == "submitted", timeout_s, what="the submitted status on disk")
     wall_s = time.perf_counter() - t0
     d.mark("submitted")
@@ -547,7 +567,8 @@ def proposal_flow(page, app, obj_id: int, truth_faces: np.ndarray, *, max_plane_
     stored = np.load(folder / "point_labels.npy")
     faces = np.load(folder / "point_faces.npy")
     accuracy = float((stored == np.asarray(truth_faces, dtype=np.int64)[faces]).mean())
-    return FlowResult(obj_id, wall_s, open_s, accuracy, d.actions, regions, cuts, missed, d.steps)
+    return FlowResult(obj_id, wall_s, open_s, accuracy, d.actions, d.extras, regions, cuts, missed=missed,
+                      log=d.log, steps=d.steps)
 
 
 def _camera_or_none(state):

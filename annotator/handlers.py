@@ -189,7 +189,8 @@ def ensure_segments(app: AnnotatorApp, state: ClientState) -> None:
 
 
 def on_hover(app: AnnotatorApp, state: ClientState) -> None:
-    """Highlight what a click at the pointer (sent by the page helper) would take."""
+    """Highlight what a click at the pointer (sent by the page helper) would take. While a plane cut is
+    placed, the pointer off the object (on the gizmo beside it, on the panel) shows the cut's preview."""
     text, state.hover_text, state.hover_queued = state.hover_text, None, False
     s = state.session
     if text is None:
@@ -199,9 +200,16 @@ def on_hover(app: AnnotatorApp, state: ClientState) -> None:
         state.css_size = css_size(text) or state.css_size
     if s is None:
         return
+
+    def nothing_under_pointer() -> None:
+        lit, state.last_hover = state.last_hover is not None, None
+        if state.gizmo is None:
+            render.draw_hover(state, None)
+        elif lit:  # the plane preview was replaced by a highlight: bring it back
+            plane_preview(app, state)
+
     if s.read_only or parts[0] == "out" or len(parts) < 2 or state.click_tool == "point":
-        state.last_hover = None
-        render.draw_hover(state, None)
+        nothing_under_pointer()
         return
     try:
         pos = (float(parts[0]), float(parts[1]))
@@ -212,8 +220,7 @@ def on_hover(app: AnnotatorApp, state: ClientState) -> None:
     camera = _camera(state)
     index = s.pick(camera, pos)
     if index is None:
-        state.last_hover = None
-        render.draw_hover(state, None)
+        nothing_under_pointer()
         return
     if state.last_hover is not None and state.last_hover[1][index] and state.click_tool != "seed":
         return  # still inside the highlighted region: nothing to redraw
@@ -403,15 +410,29 @@ def assist(app: AnnotatorApp, state: ClientState, name: Assist) -> None:
     app.refresh_object_lists()
 
 
+def plane_scope(state: ClientState) -> np.ndarray | None:
+    """(N,) bool the plane cut placed now is limited to (None: the whole object): the selection if any;
+    else the region the pointer highlights (segment or region tool: what a click there would take), so
+    "pointer on a region + C" is one action, like naming a region with Shift+k; else nothing."""
+    s = state.session
+    if s.selection.any():
+        return s.selection.copy()
+    if state.last_hover is not None and state.click_tool in ("segment", "region"):
+        return state.last_hover[1].copy()
+    return None
+
+
 def plane(app: AnnotatorApp, state: ClientState, action: PlaneAction) -> None:
     """Plane cut. The gizmo sits *beside* the object (moved within the plane towards the camera, which does
-    not change the cut), and the side "Select side" takes is previewed as a cyan tint on the points."""
+    not change the cut), and the side "Select side" takes is previewed as a cyan tint on the points, inside
+    a magenta outline of the cut's scope (:func:`plane_scope`) when it has one."""
     s = state.session
     scene = state.client.scene
     if action != "Done" and state.gizmo is None:
         action = "Place"
     match action:
         case "Place":
+            scope = plane_scope(state)  # before anything redraws the hover preview
             pts = s.obj.points
             lo, hi = pts.min(axis=0), pts.max(axis=0)
             centre, size = (lo + hi) / 2, float(np.linalg.norm(hi - lo))
@@ -429,8 +450,12 @@ def plane(app: AnnotatorApp, state: ClientState, action: PlaneAction) -> None:
                                   color=(80, 160, 255), opacity=0.25, side="double")
             state.gizmo.on_update(app.bind(state, lambda st, e: plane_preview(app, st) if e.phase == "end" else None))
             state.plane_sign = 1.0
-            state.plane_scope = s.selection.copy() if s.selection.any() else None  # cut within this
+            state.plane_scope = scope  # the cut stays within this
+            state.last_hover = None
             plane_preview(app, state)
+            where = ("the whole object" if scope is None else
+                     f"{int(scope.sum()):,} {'selected' if s.selection.any() else 'highlighted'} points (magenta outline)")
+            app.notify(state, "Plane cut", f"cuts {where}; drag the gizmo, Flip, then Select side")
         case "Done":
             scene.remove_by_name("/plane")
             state.gizmo = None
@@ -463,7 +488,7 @@ def plane_side_mask(state: ClientState) -> np.ndarray:
 
 def plane_preview(app: AnnotatorApp, state: ClientState) -> None:
     if state.gizmo is not None:
-        render.draw_hover(state, plane_side_mask(state))
+        render.draw_plane_preview(state, plane_side_mask(state), state.plane_scope)
 
 
 # ------------------------------------------------------------------------------------------ review and navigation

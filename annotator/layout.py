@@ -73,8 +73,10 @@ def commands() -> list[Command]:
         Command("Segments: supervoxels", None, None, lambda a, s: H.segments(a, s, "supervoxels")),
         *[Command(f"Assist: {name}", None, None, functools.partial(lambda a, s, n: H.assist(a, s, n), n=name))
           for name in ASSISTS],
+        Command("Plane cut: Place (within the selection, else the region under the pointer)", "C", None,
+                lambda a, s: H.plane(a, s, "Place")),
         *[Command(f"Plane cut: {name}", None, None, functools.partial(lambda a, s, n: H.plane(a, s, n), n=name))
-          for name in PLANE_ACTIONS],
+          for name in PLANE_ACTIONS if name != "Place"],
         Command("Submit for review", "enter", "cmd/ctrl", H.submit),
         Command("Hide / show the active part", "H", None, lambda a, s: H.show(a, s, "Hide part"), **both),
         Command("Isolate the active part", "I", None, lambda a, s: H.show(a, s, "Isolate"), **both),
@@ -200,7 +202,7 @@ def build(app: AnnotatorApp, state: ClientState) -> Handles:
         angle.on_update(app.bind(state, lambda st, e: setattr(st, "region_angle_deg", float(e.target.value))))
         gui.add_button_group("Label", list(ASSISTS), disabled=reviewer).on_click(
             app.bind(state, lambda st, e: H.assist(app, st, H.check_choice("assist", e.target.value, ASSISTS))))
-        with gui.add_folder("Plane cut", expand_by_default=False):
+        with gui.add_folder("Plane cut (C places)", expand_by_default=False):
             gui.add_button_group("Plane", list(PLANE_ACTIONS), disabled=reviewer).on_click(
                 app.bind(state, lambda st, e: H.plane(app, st, H.check_choice("plane", e.target.value, PLANE_ACTIONS))))
     with gui.add_folder("View", expand_by_default=False):

@@ -24,6 +24,7 @@ PALETTE = [(250, 82, 82), (34, 139, 230), (64, 192, 87), (250, 176, 5), (121, 80
 UNLABELLED = (170, 170, 170)
 SELECTED = (255, 230, 0)
 HOVER = (0, 230, 255)
+SCOPE = (255, 0, 255)  # the outline of a plane cut's scope
 #: Meshes with more faces get a vertex-clustered copy of at most this many faces as the (invisible)
 #: gesture proxy (:func:`~rgtools.annotator.assists.cluster_vertices`).
 PROXY_MAX_FACES = 50_000
@@ -127,8 +128,10 @@ def redraw_labels(state: ClientState, before: np.ndarray) -> None:
     draw_selection(state)
 
 
-def _mask_clouds(state: ClientState, name: str, mask: np.ndarray, color: tuple[int, int, int]) -> list[Any]:
-    """A tint (small dots) inside ``mask`` and an outline (full-size points) on its border."""
+def _mask_clouds(state: ClientState, name: str, mask: np.ndarray, color: tuple[int, int, int], *,
+                 tint: bool = True) -> list[Any]:
+    """A tint (small dots) inside ``mask`` (unless ``tint`` is False) and an outline (full-size points) on
+    its border."""
     s = state.session
     idx = np.flatnonzero(mask)
     if idx.size == 0:
@@ -138,7 +141,7 @@ def _mask_clouds(state: ClientState, name: str, mask: np.ndarray, color: tuple[i
     inner = np.setdiff1d(idx, border, assume_unique=True)
     scene = state.client.scene
     out = []
-    if inner.size:
+    if inner.size and tint:
         out.append(scene.add_point_cloud(f"{name}/tint", s.obj.points[inner], color, point_size=size(state) * 0.55,
                                          point_shape="circle", precision="float32"))
     if border.size:
@@ -170,6 +173,14 @@ def draw_hover(state: ClientState, mask: np.ndarray | None) -> None:
     for handle in state.hover_handles:
         handle.remove()
     state.hover_handles = [] if mask is None else _mask_clouds(state, "/hover", mask, HOVER)
+
+
+def draw_plane_preview(state: ClientState, side: np.ndarray, scope: np.ndarray | None) -> None:
+    """A plane cut's preview: the side *Select side* takes (``side`` (N,) bool, cyan as the hover preview)
+    and, when the cut is limited to a ``scope`` (N,) bool, that scope's outline in magenta."""
+    draw_hover(state, side)
+    if scope is not None:
+        state.hover_handles += _mask_clouds(state, "/hover/scope", scope, SCOPE, tint=False)
 
 
 def add_proxy(state: ClientState, bind: Callable[[Callable], Any], on_brush: Callable, on_lasso: Callable):

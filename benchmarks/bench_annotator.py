@@ -4,8 +4,10 @@
    — target ≤ 0.3 s.
 2. Every assist and hover preview on 200k points (``--assists``).
 3. Part proposals on every part-annotated synthetic object (``--proposals``): point accuracy of the best
-   naming of the proposed regions against ``parts_gt``, and the scripted actions (key presses and clicks;
-   pointer moves are not counted) to reach ≥ 95 % point accuracy — goal ≤ 6 on average.
+   naming of the proposed regions against ``parts_gt``, and the scripted actions (every key press, button
+   click and gizmo drag that changes the labels, the selection or the cut; pointer moves are not counted,
+   nor is the submit) to reach ≥ 95 % point accuracy — goal ≤ 6 on average. ``--browser-flow`` counts the
+   same actions in the page, and separately what this count leaves out (the submit, folder and view clicks).
 4. Headless Chromium: first view of a 200k-point object and of a GraspNet-size dense scan (a 400k-face
    mesh) — target ≤ 5 s from page load to a rendered frame; and the proposal flow scripted in the browser
    (``--browser-flow``) — goal ≤ 60 s per object.
@@ -147,8 +149,9 @@ def _synthetic_parts_root(path: Path, ids: list[int] | None = None) -> tuple[Pat
 def _oracle_plane_fix(s, truth: np.ndarray, part: int) -> int:
     """One scripted plane cut that best carves the true ``part`` out of the region holding most of it
     (:func:`rgtools.annotator.browser.oracle_plane`, placed by looking at the truth: the user's eye). Returns
-    the actions it took (0: none found): Place, drag the gizmo, a rotation drag unless the plane is horizontal
-    (the gizmo's default), Flip if the part is below, Select side, Shift+k."""
+    the actions it took (0: none found, :func:`~rgtools.annotator.browser.plane_actions`): C with the pointer on
+    the region (Place, scoped to it), drag the gizmo, a rotation drag unless the plane is horizontal (the
+    gizmo's default), Flip if the part is below, Select side, Shift+k."""
     from rgtools.annotator.browser import oracle_plane, plane_actions
 
     plane = oracle_plane(s, truth, part)
@@ -255,7 +258,8 @@ def bench_browser_flow(ids: list[int] | None = None, num_points: int = 20_000) -
                     rows.append((e, r))
                     steps = ", ".join(f"{what} {t:.1f}" for what, t in r.steps)
                     print(f"  {e.id:3d} {e.name:<16} {len(e.parts)} parts, {r.regions} regions, {r.plane_cuts} plane "
-                          f"cut(s), {r.actions:2d} actions: {r.wall_s:5.1f} s to the submitted labels on disk "
+                          f"cut(s), {r.actions:2d} actions (+{r.extras} not counted): {r.wall_s:5.1f} s to the "
+                          f"submitted labels on disk "
                           f"(object open {r.open_s:.1f} s), accuracy {100 * r.accuracy:5.1f}%  "
                           f"[load {os.getloadavg()[0]:.1f}; {steps} s]")
                     for m in r.missed:
@@ -264,10 +268,15 @@ def bench_browser_flow(ids: list[int] | None = None, num_points: int = 20_000) -
             app.stop()
         walls = [r.wall_s for _, r in rows]
         accs = [r.accuracy for _, r in rows]
-        print(f"browser flow: mean {np.mean(walls):.1f} s per object (max {max(walls):.1f} s; goal ≤ 60 s) "
-              f"{'OK' if max(walls) <= 60 else 'MISSED'}; mean accuracy {100 * np.mean(accs):.1f}%, "
-              f"{sum(a >= 0.95 for a in accs)} of {len(rows)} ≥ 95%; {np.mean([r.actions for _, r in rows]):.1f} "
-              f"actions on average (submit and view/folder clicks included); "
+        cut = [r.wall_s for _, r in rows if r.plane_cuts]
+        print(f"browser flow: mean {np.mean(walls):.1f} s per object (median {np.median(walls):.1f} s, "
+              f"{min(walls):.1f}–{max(walls):.1f} s; goal ≤ 60 s) {'OK' if max(walls) <= 60 else 'MISSED'}; "
+              f"with a plane cut ({len(cut)}) {np.mean(cut) if cut else float('nan'):.1f} s, without "
+              f"{np.mean([r.wall_s for _, r in rows if not r.plane_cuts]):.1f} s; open "
+              f"{np.mean([r.open_s for _, r in rows]):.1f} s; mean accuracy {100 * np.mean(accs):.1f}%, "
+              f"{sum(a >= 0.95 for a in accs)} of {len(rows)} ≥ 95% (lowest {100 * min(accs):.1f}%); "
+              f"{np.mean([r.actions for _, r in rows]):.2f} actions on average (the --proposals count), "
+              f"{np.mean([r.actions + r.extras for _, r in rows]):.2f} with the submit and folder / view clicks; "
               f"{len(failed)} failed{(' (' + ', '.join(map(str, failed)) + ')') if failed else ''}; load average "
               f"{', '.join(f'{x:.1f}' for x in os.getloadavg())}")
 

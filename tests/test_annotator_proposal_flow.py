@@ -92,6 +92,18 @@ def test_proposal_flow_in_the_browser_submits_accurate_labels(tmp_path):
     # the rim meets the body without a crease, so the proposals keep them together: one plane cut (the
     # documented limit of the proposals), driven through the Plane cut buttons
     assert result.plane_cuts == 1 and result.regions >= 2
+    # the actions --proposals counts, one by one: P, Shift+k per named region, k + F, then the cut: C with the
+    # pointer on the region (no click to select it first), the gizmo drags, Flip if below, Select side, Shift+k
+    counted = [what for what, c in result.log if c]
+    assert len(counted) == result.actions and result.extras == len(result.log) - result.actions
+    assert counted[0] == "p" and counted.count("c") == 1 and counted[-1].startswith("Shift+")
+    cut = counted[counted.index("c"):]
+    assert cut[1:-2] in (["gizmo move drag"], ["gizmo move drag", "gizmo rotate drag"],
+                         ["gizmo move drag", "Flip"], ["gizmo move drag", "gizmo rotate drag", "Flip"])
+    assert cut[-2] == "Select side"
+    named = counted[1:counted.index("c") - 2]
+    assert all(k.startswith("Shift+") for k in named) and counted[len(named) + 2] == "f"
+    assert ("Control+Enter", False) in result.log  # the submit: not counted
     stored = parts.load_object_parts(app.ws, 0)
     assert stored.status == "submitted" and not (stored.point_labels == 0).any()
     assert result.accuracy == pytest.approx(float((stored.point_labels == truth[stored.point_faces]).mean()))
@@ -100,3 +112,84 @@ def test_proposal_flow_in_the_browser_submits_accurate_labels(tmp_path):
     # every label came from the page's actions: Shift+k on regions, F, the plane cut's Shift+k, the submit
     assert ops[0] == "create" and ops[-1] == "submit" and "fill_rest" in ops
     assert ops[ops.index("fill_rest") + 1:-1] == ["commit"] and {e["user"] for e in events} == {"flow"}
+
+
+@pytest.mark.browser
+def test_place_with_the_pointer_on_a_region_scopes_the_cut_to_it(tmp_path):
+    """C (Place) with nothing selected limits the plane cut to the region the pointer highlights, so
+    "pointer on the region + C" is one action; with a selection the selection is the scope (as before);
+    the Place button (pointer on the panel, nothing lit) cuts the whole object."""
+    _need_browser()
+    from rgtools.annotator import handlers
+    from rgtools.annotator.app import AnnotateConfig, AnnotatorApp
+    from rgtools.annotator.browser import (
+        PLANE_FOLDER,
+        _Driver,
+        chromium_page,
+        drain,
+        gesture_until,
+        open_app,
+        wait_for,
+    )
+    from rgtools.annotator.sample_data import make_sample_root
+
+    app = AnnotatorApp(AnnotateConfig(root=make_sample_root(tmp_path / "root", ball_size=500), port=0,
+                                      user="cut", num_points=6000))
+    app.start()
+    try:
+        with chromium_page(1100, 750) as page:
+            state = open_app(page, app)
+            page.get_by_text("000 mug", exact=True).first.wait_for(timeout=60_000)  # hotkeys are bound
+            s = state.session
+            d = _Driver(page, app, state, 0.0)
+            d.camera()
+            gesture_until(lambda: page.keyboard.press("p"), lambda: s.segments_method == "proposals", "the proposals",
+                          timeout_s=60)
+            drain(app, state)
+            sizes = np.bincount(s.segments)
+            assert len(sizes) >= 2
+            big, other = (int(r) for r in np.argsort(sizes)[::-1][:2])
+            region = s.segments == big
+            assert d.point_at(region, "the largest region") is not None and not s.selection.any()
+            d.key("c")
+            wait_for(lambda: state.gizmo is not None, 30, what="C to place the plane")
+            drain(app, state)
+            np.testing.assert_array_equal(state.plane_scope, region)
+            side = handlers.plane_side_mask(state)
+            assert side.any() and not (side & ~region).any()  # the preview (and Select side) stay in the region
+            names = {h.name for h in state.hover_handles}
+            assert any(n.startswith("/hover/scope") for n in names)  # the scope's outline is drawn
+            d.button("Select side", folder=PLANE_FOLDER)
+            wait_for(lambda: s.selection.any(), 30, what="Select side")
+            np.testing.assert_array_equal(s.selection, side)
+
+            # a selection wins over the region under the pointer
+            d.button("Done", folder=PLANE_FOLDER)
+            wait_for(lambda: state.gizmo is None, 30, what="Done")
+            page.keyboard.press("Escape")
+            wait_for(lambda: not s.selection.any(), 30, what="Esc (clear the selection)")
+            chosen = s.segments == other
+            here = d.point_at(chosen, "the second region")
+            assert here is not None
+            gesture_until(lambda: page.mouse.click(*here), lambda: np.array_equal(s.selection, chosen),
+                          "the click selecting the second region")
+            assert d.point_at(region, "the largest region") is not None
+            d.key("c")
+            wait_for(lambda: state.gizmo is not None, 30, what="C with a selection")
+            drain(app, state)
+            np.testing.assert_array_equal(state.plane_scope, chosen)
+
+            # the Place button, nothing selected: the pointer is on the panel, so the whole object
+            d.button("Done", folder=PLANE_FOLDER)
+            page.keyboard.press("Escape")
+            wait_for(lambda: state.gizmo is None and not s.selection.any(), 30, what="Done and Esc")
+            page.get_by_role("button", name="Place", exact=True).first.hover()
+            wait_for(lambda: (state.hover_last or "").startswith("out") and state.last_hover is None, 30,
+                     what="the pointer on the panel")
+            drain(app, state)
+            d.button("Place", folder=PLANE_FOLDER)
+            wait_for(lambda: state.gizmo is not None, 30, what="the Place button")
+            drain(app, state)
+            assert state.plane_scope is None
+    finally:
+        app.stop()
