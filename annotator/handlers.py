@@ -190,7 +190,8 @@ def ensure_segments(app: AnnotatorApp, state: ClientState) -> None:
 
 def on_hover(app: AnnotatorApp, state: ClientState) -> None:
     """Highlight what a click at the pointer (sent by the page helper) would take. While a plane cut is
-    placed, the pointer off the object (on the gizmo beside it, on the panel) shows the cut's preview."""
+    placed its preview stays drawn instead; the region under the pointer is still tracked (``last_hover``),
+    for **C** to place the plane again within it."""
     text, state.hover_text, state.hover_queued = state.hover_text, None, False
     s = state.session
     if text is None:
@@ -202,11 +203,9 @@ def on_hover(app: AnnotatorApp, state: ClientState) -> None:
         return
 
     def nothing_under_pointer() -> None:
-        lit, state.last_hover = state.last_hover is not None, None
+        state.last_hover = None
         if state.gizmo is None:
             render.draw_hover(state, None)
-        elif lit:  # the plane preview was replaced by a highlight: bring it back
-            plane_preview(app, state)
 
     if s.read_only or parts[0] == "out" or len(parts) < 2 or state.click_tool == "point":
         nothing_under_pointer()
@@ -228,7 +227,8 @@ def on_hover(app: AnnotatorApp, state: ClientState) -> None:
         ensure_segments(app, state)
     mask = s.click_mask(state.click_tool, index, camera, pos, angle_deg=state.region_angle_deg,
                         radius_px=state.brush_radius_px)
-    render.draw_hover(state, mask)
+    if state.gizmo is None:
+        render.draw_hover(state, mask)
     state.last_hover = (index, mask)
 
 
@@ -244,7 +244,8 @@ def set_mode(app: AnnotatorApp, state: ClientState, mode: Mode) -> None:
 def set_click_tool(app: AnnotatorApp, state: ClientState, tool: ClickTool) -> None:
     state.click_tool = check_choice("click tool", tool, CLICK_TOOLS)
     state.last_hover = None
-    render.draw_hover(state, None)
+    if state.gizmo is None:  # (a plane cut's preview stays)
+        render.draw_hover(state, None)
     app.update_cursor(state)
     panel.refresh_status(app, state)
 
@@ -269,12 +270,13 @@ def commit(app: AnnotatorApp, state: ClientState, part: int | None = None) -> No
     """Label the selection with ``part`` (default: the active part); Shift+k commits to part k.
 
     Shift+k with nothing selected takes what the pointer highlights (the region a click would take), so
-    naming a proposed region is one key press with the pointer over it.
+    naming a proposed region is one key press with the pointer over it; not while a plane cut is placed
+    (its preview is drawn then, not the highlight).
     """
     s = state.session
     if part is not None:
         set_part(app, state, part)
-        if not s.selection.any() and state.last_hover is not None:
+        if not s.selection.any() and state.last_hover is not None and state.gizmo is None:
             s.set_selection(state.last_hover[1], "replace")
     before, parts_before = s.obj.point_labels.copy(), list(s.obj.parts)
     n = s.commit()
@@ -451,7 +453,6 @@ def plane(app: AnnotatorApp, state: ClientState, action: PlaneAction) -> None:
             state.gizmo.on_update(app.bind(state, lambda st, e: plane_preview(app, st) if e.phase == "end" else None))
             state.plane_sign = 1.0
             state.plane_scope = scope  # the cut stays within this
-            state.last_hover = None
             plane_preview(app, state)
             where = ("the whole object" if scope is None else
                      f"{int(scope.sum()):,} {'selected' if s.selection.any() else 'highlighted'} points (magenta outline)")
@@ -459,6 +460,7 @@ def plane(app: AnnotatorApp, state: ClientState, action: PlaneAction) -> None:
         case "Done":
             scene.remove_by_name("/plane")
             state.gizmo = None
+            state.last_hover = None  # tracked but not drawn during the cut: draw it on the next move
             render.draw_hover(state, None)
         case "Flip":
             state.plane_sign = -state.plane_sign

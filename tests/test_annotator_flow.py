@@ -141,7 +141,9 @@ def test_reviewer_mode_is_read_only_with_hotkeys(tmp_path):
             assert state.session.obj.obj_id == 0 and state.session.read_only  # the submitted one first
             wait_for(lambda: state.ui.edit_folders and all(not f.visible for f in state.ui.edit_folders)
                      and state.ui.status.content, 15, what="the editing controls to hide")
-            assert page.get_by_role("button", name="Commit to part (Enter)").count() == 0
+            # the server hid the folders; the page applies that a moment later under load
+            wait_for(lambda: page.get_by_role("button", name="Commit to part (Enter)").count() == 0, 15,
+                     what="the page to hide the editing buttons")
             assert "annotator **ana**" in state.ui.status.content
             page.locator("textarea").first.fill("rim too short")
             wait_for(lambda: state.ui.comment.value == "rim too short", 15, what="the comment to reach the server")

@@ -150,15 +150,20 @@ def test_place_with_the_pointer_on_a_region_scopes_the_cut_to_it(tmp_path):
             assert len(sizes) >= 2
             big, other = (int(r) for r in np.argsort(sizes)[::-1][:2])
             region = s.segments == big
-            assert d.point_at(region, "the largest region") is not None and not s.selection.any()
+            here = d.point_at(region, "the largest region")
+            assert here is not None and not s.selection.any()
             d.key("c")
             wait_for(lambda: state.gizmo is not None, 30, what="C to place the plane")
             drain(app, state)
             np.testing.assert_array_equal(state.plane_scope, region)
             side = handlers.plane_side_mask(state)
             assert side.any() and not (side & ~region).any()  # the preview (and Select side) stay in the region
-            names = {h.name for h in state.hover_handles}
-            assert any(n.startswith("/hover/scope") for n in names)  # the scope's outline is drawn
+            # the pointer moving over the object does not replace the preview, whose scope outline is drawn
+            sent = state.hover_last
+            page.mouse.move(here[0] + 3, here[1] + 2)
+            wait_for(lambda: state.hover_last != sent, 15, what="the pointer move to reach the server")
+            drain(app, state)
+            assert any(h.name.startswith("/hover/scope") for h in state.hover_handles)
             d.button("Select side", folder=PLANE_FOLDER)
             wait_for(lambda: s.selection.any(), 30, what="Select side")
             np.testing.assert_array_equal(s.selection, side)
