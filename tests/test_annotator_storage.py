@@ -83,6 +83,42 @@ def test_commit_is_one_journal_and_recovers(sample_root, ws):
     assert events[-1]["seq"] == again.manifest["seq"] and [e["seq"] for e in events].count(events[-1]["seq"]) == 1
 
 
+@pytest.mark.parametrize("reader", ["read_status", "load_object_parts"])
+def test_a_journal_finished_while_a_reader_looks_is_no_error(sample_root, ws, monkeypatch, reader):
+    """The writer applies and deletes ``commit.npz`` between a reader seeing it and opening it (another tab
+    polling the status while a commit lands): the reader reads the finished files, not "unreadable"."""
+    from pathlib import Path
+
+    s = AnnotationSession.open(sample_root, ws, 0, user="ana", num_points=2000)
+    s.set_selection(np.arange(s.num_points) < 500, "replace")
+    s.commit(1)
+    folder = ws.parts(0)
+    obj = parts.load_object_parts(ws, 0)
+    obj.point_labels = obj.point_labels.copy()
+    obj.point_labels[:700] = 2
+    obj.face_fill = s.obj.face_fill
+    real_apply = parts.storage._apply
+    monkeypatch.setattr(parts.storage, "_apply", lambda folder, pending: None)  # leave the journal pending
+    parts.save_object_parts(ws, obj, event={"op": "commit", "user": "ana"})
+    monkeypatch.setattr(parts.storage, "_apply", real_apply)
+    assert (folder / parts.JOURNAL).is_file()
+    real_load, finished = np.load, []
+
+    def load(path, *args, **kwargs):
+        if Path(path).name == parts.JOURNAL and not finished:  # the writer finishes the commit right now
+            finished.append(path)
+            real_apply(folder, parts.storage._read_journal(Path(path)))
+        return real_load(path, *args, **kwargs)
+
+    monkeypatch.setattr(np, "load", load)
+    got = getattr(parts, reader)(ws, 0)
+    assert finished and not (folder / parts.JOURNAL).exists()
+    if reader == "read_status":
+        assert got[1] == pytest.approx(float((obj.point_labels > 0).mean()))
+    else:
+        np.testing.assert_array_equal(got.point_labels, obj.point_labels)
+
+
 def test_labels_out_of_step_with_manifest_are_detected(sample_root, ws):
     s = AnnotationSession.open(sample_root, ws, 0, user="ana", num_points=2000)
     s.set_selection(np.arange(s.num_points) < 300, "replace")

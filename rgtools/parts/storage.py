@@ -64,14 +64,17 @@ def _journal(folder: Path) -> Path:
     return folder / JOURNAL
 
 
-def _read_journal(path: Path) -> dict[str, Any]:
+def _read_journal(path: Path) -> dict[str, Any] | None:
     """The pending commit: ``{"manifest": dict, "point_labels": (N,) int16, "face_labels": (F,) int16 | None,
-    "event": dict | None}``."""
+    "event": dict | None}``; None when there is none, also when the writer finished it and deleted it while
+    this reader looked (then its files are in place)."""
     try:
         with np.load(path, allow_pickle=False) as z:
             out = {"point_labels": z["point_labels"], "face_labels": z["face_labels"] if "face_labels" in z else None,
                    "manifest": json.loads(bytes(z["manifest"]).decode("utf-8")),
                    "event": json.loads(bytes(z["event"]).decode("utf-8")) if z["event"].size else None}
+    except FileNotFoundError:
+        return None
     except Exception as exc:  # zip, npy and JSON errors of a damaged file
         raise DataError(path, f"unreadable pending commit ({type(exc).__name__}: {exc}); "
                               "delete it to go back to the previous save") from exc
@@ -119,7 +122,7 @@ class _OutOfStep(Exception):
 def _load(folder: Path, obj_id: int) -> ObjectParts | None:
     mpath = folder / MANIFEST
     journal = _journal(folder)
-    pending = _read_journal(journal) if journal.is_file() else None
+    pending = _read_journal(journal)
     if pending is None and not mpath.is_file():
         return None
     doc = pending["manifest"] if pending is not None else read_manifest(mpath)
@@ -188,9 +191,10 @@ def recover(ws: Workspace, obj_id: int) -> bool:
     """
     folder = _dir(ws, obj_id)
     journal = _journal(folder)
-    if not journal.is_file():
+    pending = _read_journal(journal)
+    if pending is None:
         return False
-    _apply(folder, _read_journal(journal))
+    _apply(folder, pending)
     log.info("object %03d: finished an interrupted commit", obj_id)
     return True
 
@@ -341,8 +345,9 @@ def read_status(ws: Workspace, obj_id: int) -> tuple[str, float]:
     when never annotated. A corrupt manifest raises :class:`DataError`."""
     folder = _dir(ws, obj_id)
     mpath = folder / MANIFEST
-    if _journal(folder).is_file():
-        doc = _read_journal(_journal(folder))["manifest"]
+    pending = _read_journal(_journal(folder))
+    if pending is not None:
+        doc = pending["manifest"]
     elif not mpath.is_file():
         return "todo", 0.0
     else:
