@@ -212,8 +212,9 @@ def bench_proposals(num_points: int = 20_000) -> None:
                   f"{actions:2d} actions ({'≥ 95%' if acc >= 0.95 else 'below 95%'}), propose {t_prop:.2f} s")
         reached = [r for r in rows if r[3] >= 0.95]
         print(f"mean proposal accuracy {100 * np.mean([r[2] for r in rows]):.1f}%; {len(reached)} of {len(rows)} "
-              f"objects reach ≥ 95% with {np.mean([r[4] for r in rows]):.1f} actions on average "
-              f"(goal ≤ 6); mean propose time {np.mean([r[5] for r in rows]):.2f} s")
+              f"objects reach ≥ 95% with {np.mean([r[4] for r in rows]):.2f} actions on average "
+              f"(goal ≤ 6; every plane cut's C included, the submit not); mean propose time "
+              f"{np.mean([r[5] for r in rows]):.2f} s")
 
 
 #: The browser flow's representative subset (about 1 min each): every category with a hard case among the
