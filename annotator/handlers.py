@@ -189,7 +189,9 @@ def ensure_segments(app: AnnotatorApp, state: ClientState) -> None:
 
 
 def on_hover(app: AnnotatorApp, state: ClientState) -> None:
-    """Highlight what a click at the pointer (sent by the page helper) would take."""
+    """Highlight what a click at the pointer (sent by the page helper) would take. While a plane cut is
+    placed its preview stays drawn instead; the region under the pointer is still tracked (``last_hover``),
+    for **C** to place the plane again within it."""
     text, state.hover_text, state.hover_queued = state.hover_text, None, False
     s = state.session
     if text is None:
@@ -199,9 +201,14 @@ def on_hover(app: AnnotatorApp, state: ClientState) -> None:
         state.css_size = css_size(text) or state.css_size
     if s is None:
         return
-    if s.read_only or parts[0] == "out" or len(parts) < 2 or state.click_tool == "point":
+
+    def nothing_under_pointer() -> None:
         state.last_hover = None
-        render.draw_hover(state, None)
+        if state.gizmo is None:
+            render.draw_hover(state, None)
+
+    if s.read_only or parts[0] == "out" or len(parts) < 2 or state.click_tool == "point":
+        nothing_under_pointer()
         return
     try:
         pos = (float(parts[0]), float(parts[1]))
@@ -212,8 +219,7 @@ def on_hover(app: AnnotatorApp, state: ClientState) -> None:
     camera = _camera(state)
     index = s.pick(camera, pos)
     if index is None:
-        state.last_hover = None
-        render.draw_hover(state, None)
+        nothing_under_pointer()
         return
     if state.last_hover is not None and state.last_hover[1][index] and state.click_tool != "seed":
         return  # still inside the highlighted region: nothing to redraw
@@ -221,7 +227,8 @@ def on_hover(app: AnnotatorApp, state: ClientState) -> None:
         ensure_segments(app, state)
     mask = s.click_mask(state.click_tool, index, camera, pos, angle_deg=state.region_angle_deg,
                         radius_px=state.brush_radius_px)
-    render.draw_hover(state, mask)
+    if state.gizmo is None:
+        render.draw_hover(state, mask)
     state.last_hover = (index, mask)
 
 
@@ -237,7 +244,8 @@ def set_mode(app: AnnotatorApp, state: ClientState, mode: Mode) -> None:
 def set_click_tool(app: AnnotatorApp, state: ClientState, tool: ClickTool) -> None:
     state.click_tool = check_choice("click tool", tool, CLICK_TOOLS)
     state.last_hover = None
-    render.draw_hover(state, None)
+    if state.gizmo is None:  # (a plane cut's preview stays)
+        render.draw_hover(state, None)
     app.update_cursor(state)
     panel.refresh_status(app, state)
 
@@ -262,12 +270,13 @@ def commit(app: AnnotatorApp, state: ClientState, part: int | None = None) -> No
     """Label the selection with ``part`` (default: the active part); Shift+k commits to part k.
 
     Shift+k with nothing selected takes what the pointer highlights (the region a click would take), so
-    naming a proposed region is one key press with the pointer over it.
+    naming a proposed region is one key press with the pointer over it; not while a plane cut is placed
+    (its preview is drawn then, not the highlight).
     """
     s = state.session
     if part is not None:
         set_part(app, state, part)
-        if not s.selection.any() and state.last_hover is not None:
+        if not s.selection.any() and state.last_hover is not None and state.gizmo is None:
             s.set_selection(state.last_hover[1], "replace")
     before, parts_before = s.obj.point_labels.copy(), list(s.obj.parts)
     n = s.commit()
@@ -403,15 +412,29 @@ def assist(app: AnnotatorApp, state: ClientState, name: Assist) -> None:
     app.refresh_object_lists()
 
 
+def plane_scope(state: ClientState) -> np.ndarray | None:
+    """(N,) bool the plane cut placed now is limited to (None: the whole object): the selection if any;
+    else the region the pointer highlights (segment or region tool: what a click there would take), so
+    "pointer on a region + C" is one action, like naming a region with Shift+k; else nothing."""
+    s = state.session
+    if s.selection.any():
+        return s.selection.copy()
+    if state.last_hover is not None and state.click_tool in ("segment", "region"):
+        return state.last_hover[1].copy()
+    return None
+
+
 def plane(app: AnnotatorApp, state: ClientState, action: PlaneAction) -> None:
     """Plane cut. The gizmo sits *beside* the object (moved within the plane towards the camera, which does
-    not change the cut), and the side "Select side" takes is previewed as a cyan tint on the points."""
+    not change the cut), and the side "Select side" takes is previewed as a cyan tint on the points, inside
+    a magenta outline of the cut's scope (:func:`plane_scope`) when it has one."""
     s = state.session
     scene = state.client.scene
     if action != "Done" and state.gizmo is None:
         action = "Place"
     match action:
         case "Place":
+            scope = plane_scope(state)  # before anything redraws the hover preview
             pts = s.obj.points
             lo, hi = pts.min(axis=0), pts.max(axis=0)
             centre, size = (lo + hi) / 2, float(np.linalg.norm(hi - lo))
@@ -429,11 +452,15 @@ def plane(app: AnnotatorApp, state: ClientState, action: PlaneAction) -> None:
                                   color=(80, 160, 255), opacity=0.25, side="double")
             state.gizmo.on_update(app.bind(state, lambda st, e: plane_preview(app, st) if e.phase == "end" else None))
             state.plane_sign = 1.0
-            state.plane_scope = s.selection.copy() if s.selection.any() else None  # cut within this
+            state.plane_scope = scope  # the cut stays within this
             plane_preview(app, state)
+            where = ("the whole object" if scope is None else
+                     f"{int(scope.sum()):,} {'selected' if s.selection.any() else 'highlighted'} points (magenta outline)")
+            app.notify(state, "Plane cut", f"cuts {where}; drag the gizmo, Flip, then Select side")
         case "Done":
             scene.remove_by_name("/plane")
             state.gizmo = None
+            state.last_hover = None  # tracked but not drawn during the cut: draw it on the next move
             render.draw_hover(state, None)
         case "Flip":
             state.plane_sign = -state.plane_sign
@@ -463,7 +490,7 @@ def plane_side_mask(state: ClientState) -> np.ndarray:
 
 def plane_preview(app: AnnotatorApp, state: ClientState) -> None:
     if state.gizmo is not None:
-        render.draw_hover(state, plane_side_mask(state))
+        render.draw_plane_preview(state, plane_side_mask(state), state.plane_scope)
 
 
 # ------------------------------------------------------------------------------------------ review and navigation
