@@ -2,12 +2,15 @@
 
 - ``<ws>/assign/%03d.npz`` (:class:`PartAssignment`, written by ``rgtools assign``): the part of every grasp
   of one object's grasp label, and the hashes of what it was made from.
+- ``<ws>/candidates/%03d.npz`` (:class:`GraspCandidates`, written by ``rgtools project``): the entries of one
+  object's grasp label that pass the friction filter, gathered once so that a frame never scans the label.
 - ``<ws>/frames/scene_%04d/<camera>/%04d.npz`` (:class:`FrameLabels`, written by ``rgtools project``): one
   frame's part masks, part rect grasps and part 6D grasps, and the hash of the settings and inputs.
 
-Both are compressed npz files with a ``format_version`` (bumped on incompatible changes; an older file is
-refused with a one-line :class:`DataError`, and resuming stages recompute it), written atomically. Derived
-files are never pickled (``allow_pickle=False``).
+All are npz files with a ``format_version`` (bumped on incompatible changes; an older file is refused with a
+one-line :class:`DataError`, and resuming stages recompute it), written atomically; the assignment and frame
+files are compressed, the candidates stored (read whole by every worker: no inflating). Derived files are
+never pickled (``allow_pickle=False``).
 """
 
 from __future__ import annotations
@@ -25,6 +28,8 @@ from rgtools.errors import DataError
 
 #: Version of the ``assign/%03d.npz`` format.
 ASSIGN_FORMAT_VERSION = 1
+#: Version of the ``candidates/%03d.npz`` format.
+CANDIDATES_FORMAT_VERSION = 1
 #: Version of the ``frames/.../%04d.npz`` format.
 FRAME_FORMAT_VERSION = 1
 
@@ -156,6 +161,111 @@ def load_assignment(path: str | Path) -> PartAssignment:
 def assignment_source_hash(path: str | Path) -> str | None:
     """The ``source_hash`` of an existing assignment file, or None."""
     return stored_string(path, "source_hash", ASSIGN_FORMAT_VERSION)
+
+
+# ----------------------------------------------------------------------------- candidates/%03d.npz
+
+
+@dataclass(frozen=True)
+class GraspCandidates:
+    """The label entries of one object that ``rgtools project`` can ever keep (``<ws>/candidates/%03d.npz``):
+    ``0 < μ ≤ fric_thresh``, gathered from its grasp label once (``rgtools.grasps.label_candidates``).
+
+    A frame reads the scene's collision flags at ``flat`` only and builds rows for the survivors
+    (``rgtools.grasps.candidate_grasps``), instead of scanning the (Np, V, A, D) grid; the grasp point of an
+    entry is ``flat // (V·A·D)``, its part ``PartAssignment.parts_of(flat)``.
+
+    Attributes
+    ----------
+    obj_id : int
+    label_shape : tuple of int
+        (Np, V, A, D) of the object's grasp label.
+    fric_thresh : float
+        The friction threshold the entries were selected with.
+    points : (Np, 3) float32
+        The label's grasp points, metres, object frame.
+    flat : (M,) uint32 or int64
+        Strictly ascending C-order flat indices into the label grid (uint32 when the grid has ≤ 2**32 entries).
+    mu : (M,) float32
+        μ of each entry, 0 < μ ≤ ``fric_thresh``.
+    offsets : (M, 3) float32
+        In-plane angle (rad), depth (m), width (m) of each entry.
+    source_hash : str
+        Hash of the label file's stamp (name, size, mtime) and ``fric_thresh``: a different one is stale.
+    """
+
+    obj_id: int
+    label_shape: tuple[int, int, int, int]
+    fric_thresh: float
+    points: np.ndarray
+    flat: np.ndarray
+    mu: np.ndarray
+    offsets: np.ndarray
+    source_hash: str = ""
+
+    @property
+    def nbytes(self) -> int:
+        """Bytes of the arrays in memory."""
+        return sum(a.nbytes for a in (self.points, self.flat, self.mu, self.offsets))
+
+
+_CANDIDATE_KEYS = ["obj_id", "label_shape", "fric_thresh", "points", "flat", "mu", "offsets", "source_hash"]
+
+
+def save_candidates(path: str | Path, candidates: GraspCandidates) -> None:
+    """Write an object's candidates atomically (an uncompressed npz: read whole, nothing to inflate)."""
+    def writer(f):
+        np.savez(
+            f,
+            format_version=np.int64(CANDIDATES_FORMAT_VERSION),
+            obj_id=np.int64(candidates.obj_id),
+            label_shape=np.array(candidates.label_shape, np.int64),
+            fric_thresh=np.float64(candidates.fric_thresh),
+            points=np.asarray(candidates.points, np.float32),
+            flat=np.asarray(candidates.flat),
+            mu=np.asarray(candidates.mu, np.float32),
+            offsets=np.asarray(candidates.offsets, np.float32),
+            source_hash=np.array(candidates.source_hash),
+        )
+
+    fileio.write_with(path, writer)
+
+
+def load_candidates(path: str | Path) -> GraspCandidates:
+    """Read ``<ws>/candidates/%03d.npz``, checked: shapes and dtypes agree with ``label_shape``, ``flat`` is
+    strictly ascending inside the grid, ``μ`` within (0, fric_thresh]. A missing, truncated or inconsistent
+    file raises a one-line :class:`DataError` naming it (``rgtools project`` rebuilds it)."""
+    path = Path(path)
+    z = load_versioned(path, CANDIDATES_FORMAT_VERSION, _CANDIDATE_KEYS, "grasp candidates", "project")
+    shape = tuple(int(x) for x in np.asarray(z["label_shape"]).reshape(-1))
+    flat, mu, offsets, points = z["flat"], z["mu"], z["offsets"], z["points"]
+
+    def bad(problem: str) -> DataError:
+        return DataError(path, f"{problem}; delete it and re-run `rgtools project` (it is rebuilt)")
+
+    if len(shape) != 4 or min(shape, default=0) < 1:
+        raise bad(f"label_shape is {shape}, expected (Np, V, A, D)")
+    size = int(np.prod(shape, dtype=np.int64))
+    m = len(flat) if flat.ndim == 1 else -1
+    for name, a, dtypes, want in (("points", points, (np.float32,), (shape[0], 3)),
+                                  ("flat", flat, (np.uint32, np.int64), (m,)),
+                                  ("mu", mu, (np.float32,), (m,)),
+                                  ("offsets", offsets, (np.float32,), (m, 3))):
+        if a.shape != want or a.dtype not in [np.dtype(d) for d in dtypes]:
+            names = " or ".join(np.dtype(d).name for d in dtypes)
+            raise bad(f"{name} is {a.dtype} {a.shape}, expected {names} {want}")
+    thresh = float(z["fric_thresh"])
+    if m and (int(flat[0]) < 0 or int(flat[-1]) >= size or not bool(np.all(flat[1:] > flat[:-1]))):
+        raise bad(f"flat is not strictly ascending within the {size} entries of the label grid")
+    if m and not bool(np.all((mu > 0) & (mu <= np.float32(thresh)))):
+        raise bad(f"mu has values outside (0, {thresh}]")
+    return GraspCandidates(obj_id=int(z["obj_id"]), label_shape=shape, fric_thresh=thresh,  # type: ignore[arg-type]
+                           points=points, flat=flat, mu=mu, offsets=offsets, source_hash=str(z["source_hash"]))
+
+
+def candidates_source_hash(path: str | Path) -> str | None:
+    """The ``source_hash`` of an existing candidates file, or None (missing, unreadable, older format)."""
+    return stored_string(path, "source_hash", CANDIDATES_FORMAT_VERSION)
 
 
 # ----------------------------------------------------------------------------- frames/.../%04d.npz

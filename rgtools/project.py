@@ -12,7 +12,10 @@ For every scene / camera / frame of a root this stage writes ``<ws>/frames/scene
    object is visible are cast, so an occluded part gets no pixels. Pixels whose ray misses the mesh
    (silhouette rounding) fall back to the nearest labelled annotation point of the depth back-projection.
 3. **6D grasps**: the scene grasps of the frame (``rgtools.grasps``; friction threshold and the scene's
-   collision labels applied), each with the part that ``rgtools assign`` gave its label entry.
+   collision labels applied), each with the part that ``rgtools assign`` gave its label entry. They come
+   from each object's grasp candidates (:mod:`rgtools.candidates`, ``<ws>/candidates/%03d.npz``: the label
+   entries that pass the friction threshold, built once per object before the frames run), so a frame reads
+   the collision labels only at those entries and never scans a whole label grid.
 4. **Rect grasps**: the 6D grasps projected with the frame's real camera matrix under a rect rule
    (:mod:`rgtools.grasps.part_rects`: ``cone``, the default, or graspnetAPI's ``graspnet`` approach filter
    and key points); a rect belongs to the part whose mask holds its centre pixel, on the same object,
@@ -41,17 +44,20 @@ import numpy as np
 
 from rgtools import fileio, graspnet, parts
 from rgtools.assign import labels_hash, load_assignment
+from rgtools.candidates import build_stale_candidates, candidate_files
 from rgtools.constants import DEPTH_SCALE, part_key
 from rgtools.errors import ConfigError, DataError
 from rgtools.formats import (  # noqa: F401  (the format lives in rgtools.formats; these names stay importable here)
     FRAME_FORMAT_VERSION,
     FrameLabels,
+    GraspCandidates,
     frame_settings_hash,
+    load_candidates,
     load_frame_labels,
     save_frame_labels,
 )
-from rgtools.graspnet import CAMERAS, read_grasp_label
-from rgtools.grasps import OBJECT_ID, object_grasps
+from rgtools.graspnet import CAMERAS
+from rgtools.grasps import OBJECT_ID, candidate_grasps, object_grasps
 from rgtools.grasps.part_rects import RectRule, frame_rects, topdown_rects
 from rgtools.jobs import run_jobs
 from rgtools.part_masks import (  # noqa: F401  (re-exported: the stage's geometry)
@@ -347,6 +353,8 @@ class _Inputs:
     fric_thresh: float
     models: dict[int, PartModel]
     assign_paths: dict[int, Path]
+    candidates: dict[int, tuple[Path, str]] = field(default_factory=dict)
+    """obj_id → (``<ws>/candidates/%03d.npz``, its expected source hash), current when the frames start."""
 
 
 _worker: dict[str, Any] = {}
@@ -354,7 +362,7 @@ _worker: dict[str, Any] = {}
 
 def _init_worker(inputs: _Inputs) -> None:
     _worker.clear()
-    _worker.update(inputs=inputs, labels=OrderedDict(), assignments=OrderedDict(), collisions=(None, None),
+    _worker.update(inputs=inputs, candidates=OrderedDict(), assignments=OrderedDict(), collisions=(None, None),
                    built=OrderedDict())
 
 
@@ -375,25 +383,33 @@ def _keep_built(obj_ids) -> None:
         models[built.popitem(last=False)[0]].drop_caches()
 
 
-#: Bytes of grasp labels a worker keeps in memory (memory-mapped arrays are not counted).
-LABEL_CACHE_BYTES = 1 << 30
+#: Bytes of grasp candidates a worker keeps in memory (LRU; at least the one in use).
+CANDIDATES_CACHE_BYTES = 1 << 30
 
 
-def _resident_bytes(label) -> int:
-    """Bytes of a label's arrays held in memory (memory-mapped ones cost page cache only)."""
-    return sum(a.nbytes for a in (label.points, label.offsets, label.scores) if not isinstance(a, np.memmap))
-
-
-def _grasp_label(obj_id: int):
-    """The grasp label of an object, from a per-worker LRU cache bounded by :data:`LABEL_CACHE_BYTES`."""
-    cache: OrderedDict = _worker["labels"]
+def _candidates(obj_id: int) -> GraspCandidates:
+    """The grasp candidates of an object, from a per-worker LRU cache bounded by :data:`CANDIDATES_CACHE_BYTES`."""
+    cache: OrderedDict = _worker["candidates"]
     if obj_id not in cache:
-        label = read_grasp_label(_worker["inputs"].root, obj_id, collision=False)
-        cache[obj_id] = (label, _resident_bytes(label))
-        while len(cache) > 1 and sum(size for _, size in cache.values()) > LABEL_CACHE_BYTES:
+        inputs: _Inputs = _worker["inputs"]
+        if obj_id not in inputs.candidates:
+            raise DataError(graspnet.grasp_label_path(inputs.root, obj_id),
+                            f"not found: object {obj_id} is in a frame but has no grasp label")
+        path, source_hash = inputs.candidates[obj_id]
+        table = load_candidates(path)
+        if table.source_hash != source_hash:
+            raise DataError(path, "stale: its grasp label or --fric-thresh changed during this run; run "
+                                  "`rgtools project` again")
+        cache[obj_id] = table
+        while len(cache) > 1 and sum(t.nbytes for t in cache.values()) > CANDIDATES_CACHE_BYTES:
             cache.popitem(last=False)
     cache.move_to_end(obj_id)
-    return cache[obj_id][0]
+    return cache[obj_id]
+
+
+def _grasp_source(obj_id: int) -> Any:
+    """Where a worker's frames take an object's grasps from: its candidates (a test swaps in the label)."""
+    return _candidates(obj_id)
 
 
 #: Bytes of part assignments a worker keeps (a GraspNet object of 3,500 points: 12.6 MB; all 88: 1.1 GB).
@@ -447,13 +463,16 @@ def scene_part_grasps(obj_ids: Sequence[int], poses: np.ndarray, labels: Mapping
     ----------
     obj_ids : (K,) int, poses : (K, 4, 4) float
         Objects (only those in ``labels`` are used) and their ``T_cam←obj``.
-    labels : mapping obj_id → grasp label (``points``, ``offsets``, ``scores``; rgtools.graspnet.GraspLabel)
+    labels : mapping obj_id → grasp candidates or grasp label
+        ``rgtools.formats.GraspCandidates`` (``label_shape``, ``points``, ``flat``, ``mu``, ``offsets``: the
+        stage's way, the friction filter already applied) or a grasp label (``points``, ``offsets``,
+        ``scores``; ``rgtools.graspnet.GraspLabel``, filtered here). Both give the same rows, bit for bit.
     assignments : mapping obj_id → rgtools.assign.PartAssignment
         Objects missing here get part 0.
     collisions : mapping obj_id → (Np, V, A, D) bool, optional
         The scene's collision labels.
     fric_thresh : float
-        Keep 0 < μ ≤ this.
+        Keep 0 < μ ≤ this (grasp labels only; candidates carry their own threshold).
 
     Returns
     -------
@@ -467,8 +486,12 @@ def scene_part_grasps(obj_ids: Sequence[int], poses: np.ndarray, labels: Mapping
         if obj_id not in labels:
             continue
         collision = None if collisions is None else collisions.get(obj_id)
-        g, index = object_grasps(labels[obj_id], pose, collision, fric_coef_thresh=fric_thresh, obj_id=obj_id,
-                                 return_label_index=True)
+        source = labels[obj_id]
+        if hasattr(source, "flat"):  # candidates
+            g, index = candidate_grasps(source, pose, collision, obj_id=obj_id)
+        else:
+            g, index = object_grasps(source, pose, collision, fric_coef_thresh=fric_thresh, obj_id=obj_id,
+                                     return_label_index=True)
         assignment = assignments.get(obj_id)
         parts = assignment.parts_of(index) if assignment is not None else np.zeros(len(g), np.int16)
         out_grasps.append(g)
@@ -484,6 +507,11 @@ def _frame_seed(scene_id: int, camera: str, ann_id: int) -> int:
     return int.from_bytes(hashlib.sha256(f"{scene_id}/{camera}/{ann_id}".encode()).digest()[:8], "little")
 
 
+def _grid_shape(source: Any) -> tuple[int, ...]:
+    """(Np, V, A, D) of grasp candidates or of a grasp label."""
+    return tuple(source.label_shape) if hasattr(source, "label_shape") else tuple(source.scores.shape)
+
+
 def _run_frame(task: tuple[int, str, int, str]) -> None:
     """Project one frame in a worker and write its file."""
     scene_id, camera, ann_id, out = task
@@ -496,7 +524,12 @@ def _run_frame(task: tuple[int, str, int, str]) -> None:
     keep = [int(o) for o in obj_ids if int(o) not in f.drop_objects and areas[int(o) + 1] >= f.min_mask_area]
     scene_ids, collisions = _scene_collisions(scene_id)
     by_obj = None if collisions is None else {o: collisions[i] for i, o in enumerate(scene_ids) if o in keep}
-    labels = {o: _grasp_label(o) for o in keep}
+    labels = {o: _grasp_source(o) for o in keep}
+    for i, o in enumerate(scene_ids):
+        if by_obj is not None and o in by_obj and by_obj[o].shape != _grid_shape(labels[o]):
+            raise DataError(graspnet.collision_label_path(root, scene_id),
+                            f"arr_{i} has shape {by_obj[o].shape}, expected {_grid_shape(labels[o])} like the "
+                            f"grasp label of object {o}")
     assignments = {o: a for o in keep if (a := _assignment(o)) is not None}
     grasps, grasp_parts = scene_part_grasps(obj_ids, poses, labels, assignments, by_obj, inputs.fric_thresh)
     del labels
@@ -504,7 +537,7 @@ def _run_frame(task: tuple[int, str, int, str]) -> None:
 
     def fallback_grasps(obj_id: int) -> tuple[np.ndarray, np.ndarray]:
         # The topdown fallback re-executes grasps, so the scene collision filter does not apply to them.
-        return scene_part_grasps([obj_id], pose_of[obj_id][None], {obj_id: _grasp_label(obj_id)},
+        return scene_part_grasps([obj_id], pose_of[obj_id][None], {obj_id: _grasp_source(obj_id)},
                                  assignments, None, inputs.fric_thresh)
 
     result = project_frame(label, K, obj_ids, poses, inputs.models, grasps, grasp_parts, f, depth,
@@ -539,8 +572,11 @@ def load_part_models(root: str | Path, ws: Workspace, obj_ids: Sequence[int]) ->
     return models
 
 
-def _inputs_hash(settings: dict[str, Any], models: Mapping[int, PartModel], assign_paths: Mapping[int, Path]) -> str:
+def _inputs_hash(settings: dict[str, Any], models: Mapping[int, PartModel], assign_paths: Mapping[int, Path],
+                 candidate_hashes: Mapping[int, str]) -> str:
     h = hashlib.sha256(fileio.canonical_json(settings).encode())
+    for obj_id in sorted(candidate_hashes):  # the grasp labels' stamps (and the friction threshold)
+        h.update(f"candidates {obj_id} {candidate_hashes[obj_id]}".encode())
     for obj_id in sorted(models):
         m = models[obj_id]
         h.update(f"model {obj_id} {m.parts}".encode())
@@ -599,7 +635,8 @@ def _run_project(cfg: ProjectConfig, ws: Workspace) -> ProjectReport:
     if without:
         log.warning("objects without usable part labels (object-level only): %s", ", ".join(map(str, without)))
     settings = cfg.settings()
-    settings_hash = _inputs_hash(settings, models, assign_paths)
+    candidates = candidate_files(root, ws, label_ids, cfg.fric_thresh)
+    settings_hash = _inputs_hash(settings, models, assign_paths, {o: h for o, (_, h) in candidates.items()})
     fileio.write_json(ws.frames_dir / "settings.json", {"settings": settings, "settings_hash": settings_hash,
                                                         "objects_with_parts": sorted(models),
                                                         "objects_without_parts": without})
@@ -610,8 +647,10 @@ def _run_project(cfg: ProjectConfig, ws: Workspace) -> ProjectReport:
             skipped += 1
             continue
         tasks.append((scene_id, camera, ann_id, str(out)))
-    inputs = _Inputs(root=root, settings_hash=settings_hash, filters=cfg.filters(),
-                     fric_thresh=cfg.fric_thresh, models=models, assign_paths=assign_paths)
+    if tasks:  # once per object, not per frame: the label entries that pass --fric-thresh
+        build_stale_candidates(root, candidates, cfg.fric_thresh, cfg.workers)
+    inputs = _Inputs(root=root, settings_hash=settings_hash, filters=cfg.filters(), fric_thresh=cfg.fric_thresh,
+                     models=models, assign_paths=assign_paths, candidates=candidates)
     log.info("project: %d frames to write, %d up to date", len(tasks), skipped)
     with bar(len(tasks), "project", unit="frame") as progress:
         executor = cfg.executor if cfg.executor == "ray" and tasks else (

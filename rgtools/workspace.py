@@ -6,6 +6,7 @@ to the workspace, by default ``<root>/../<root name>.rgtools``, one subfolder pe
     <workspace>/
         parts/%03d/          part annotations per object (rgtools.parts; written by the annotator)
         assign/%03d.npz      part index per grasp of each object (rgtools.assign)
+        candidates/%03d.npz  the label entries of each object that pass --fric-thresh (rgtools.project's cache)
         frames/scene_%04d/<camera>/%04d.npz   per-frame part masks and grasps (rgtools.project)
         stats/               tables and plots (rgtools.stats)
 """
@@ -46,6 +47,13 @@ class Workspace:
 
     def assign(self, obj_id: int) -> Path:
         return self.assign_dir / f"{obj_id:03d}.npz"
+
+    @property
+    def candidates_dir(self) -> Path:
+        return self.path / "candidates"
+
+    def candidates(self, obj_id: int) -> Path:
+        return self.candidates_dir / f"{obj_id:03d}.npz"
 
     @property
     def frames_dir(self) -> Path:

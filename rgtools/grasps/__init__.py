@@ -2,7 +2,8 @@
 
 - :mod:`~rgtools.grasps.columns`: the (N, 17) 6D and (N, 7) rect column layout and the label grids.
 - :mod:`~rgtools.grasps.rotations`: the 300 template views, view + angle → rotation, cached templates.
-- :mod:`~rgtools.grasps.scene`: scene grasps of a frame from object labels (``loadGrasp``).
+- :mod:`~rgtools.grasps.scene`: scene grasps of a frame from object labels (``loadGrasp``), or from an
+  object's friction-filtered candidates (``label_candidates`` / ``candidate_grasps``).
 - :mod:`~rgtools.grasps.rects`: 6D ↔ rect, rect corners / angles / exact polygon IoU.
 - :mod:`~rgtools.grasps.nms`: 6D grasp NMS.
 - :mod:`~rgtools.grasps.camera`: intrinsics, projection, back-projection.
@@ -69,8 +70,12 @@ from rgtools.grasps.rects import (
 )
 from rgtools.grasps.rotations import generate_views, rotation_angles, template_rotations, viewpoint_to_matrix
 from rgtools.grasps.scene import (
+    GraspCandidateArrays,
     GraspLabelArrays,
     SceneObject,
+    candidate_grasps,
+    flat_index_dtype,
+    label_candidates,
     load_scene_grasps,
     object_grasps,
     scene_grasps,
@@ -111,15 +116,19 @@ __all__ = [
     "SCORE_BASE",
     "TRANSLATION",
     "WIDTH",
+    "GraspCandidateArrays",
     "GraspGroup",
     "GraspLabelArrays",
     "RectGraspGroup",
     "SceneObject",
     "angle_difference",
     "camera_matrix",
+    "candidate_grasps",
     "depth_to_points",
+    "flat_index_dtype",
     "generate_views",
     "grasps_to_rects",
+    "label_candidates",
     "load_scene_grasps",
     "nms_grasps",
     "object_grasps",

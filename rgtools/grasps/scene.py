@@ -145,20 +145,39 @@ def _selected_parts(
     return parts
 
 
-def _fill_rows(
-    out: np.ndarray, flat: np.ndarray, label: GraspLabelArrays, pose: np.ndarray, obj_id: int
-) -> None:
+Gather = Callable[[int, int, np.ndarray], tuple[np.ndarray, np.ndarray]]
+"""``(start, stop, flat[start:stop])`` → μ ``(n,)`` and offsets ``(n, 3)`` (angle, depth, width) of the label
+entries of those rows, in the label's dtypes (:func:`_fill_rows` asks chunk by chunk)."""
+
+
+def _label_gather(label: GraspLabelArrays) -> Gather:
+    """Gathers μ and offsets straight from the (Np, V, A, D) label arrays (a take over the whole grid)."""
+    offsets = np.ascontiguousarray(label.offsets).reshape(-1, 3)
+    mu = np.ascontiguousarray(label.scores).reshape(-1)
+    # mode="clip": the indices are in range by construction, and with out= a "raise" take would copy.
+    return lambda start, stop, f: (np.take(mu, f, mode="clip"), np.take(offsets, f, axis=0, mode="clip"))
+
+
+def _fill_rows(out: np.ndarray, flat: np.ndarray, points: np.ndarray, label_shape: tuple[int, int, int, int],
+               pose: np.ndarray, obj_id: int, gather: Gather, offsets_dtype: np.dtype) -> None:
     """Write the rows of the label entries ``flat`` into ``out``.
 
     Parameters
     ----------
     out : (len(flat), 17) float32, C-contiguous
     flat : (M,) int
-        Flat (point, view, angle, depth) indices into the label arrays (from :func:`select_label_grasps`).
-    label, pose, obj_id
+        Flat (point, view, angle, depth) indices into the label grid ``label_shape`` (ascending).
+    points : (Np, 3) float
+        The label's grasp points, object frame.
+    label_shape : (Np, V, A, D)
+    pose, obj_id
         As in :func:`object_grasps`; ``pose`` (4, 4) float64.
+    gather : Gather
+        μ and offsets of each chunk of rows (from the label grid or from a :class:`GraspCandidateArrays`).
+    offsets_dtype : dtype
+        The dtype of the gathered offsets (the grid angles are compared in it).
     """
-    num_points, num_views, num_angles, num_depths = label.scores.shape
+    num_points, num_views, num_angles, num_depths = label_shape
     num_view_angles = num_views * num_angles
     x_rot = pose[:3, :3].astype(np.float64)
     x_t = pose[:3, 3].astype(np.float64)
@@ -170,12 +189,10 @@ def _fill_rows(
     row_templates[:, HEIGHT] = GRASP_HEIGHT
     # One tail per label point: its camera-frame translation and the object id (columns 13–16).
     point_tails = np.empty((num_points, 4), dtype=np.float32)
-    point_tails[:, :3] = np.asarray(label.points, dtype=np.float64) @ x_rot.T + x_t
+    point_tails[:, :3] = np.asarray(points, dtype=np.float64) @ x_rot.T + x_t
     point_tails[:, 3] = obj_id
-    offsets = np.ascontiguousarray(label.offsets).reshape(-1, 3)
-    mu = np.ascontiguousarray(label.scores).reshape(-1)
     grid_angle = np.arange(num_angles) * (np.pi / num_angles)
-    grid_angles = np.tile(grid_angle, num_views).astype(offsets.dtype)  # indexed by view·A + angle
+    grid_angles = np.tile(grid_angle, num_views).astype(offsets_dtype)  # indexed by view·A + angle
     tails = out.view(_ROW_TAIL).reshape(-1)["tail"]  # (M,) 16-byte fields, stride 68 bytes
     views = None
     # mode="clip" everywhere: the indices are in range by construction, and with out= a "raise" take
@@ -189,14 +206,13 @@ def _fill_rows(
         view_angle -= point_idx * num_view_angles  # view·A + angle
         np.take(row_templates, view_angle, axis=0, out=rows, mode="clip")
         tails[start:stop] = np.take(point_tails, point_idx, axis=0, mode="clip").view("V16").reshape(-1)
-        np.subtract(SCORE_BASE, np.take(mu, f, mode="clip"), out=rows[:, SCORE])
-        off = np.take(offsets, f, axis=0, mode="clip")  # (n, 3): angle, depth, width
+        mu, off = gather(start, stop, f)  # (n,), (n, 3): angle, depth, width
+        np.subtract(SCORE_BASE, mu, out=rows[:, SCORE])
         rows[:, WIDTH] = off[:, 2]
         rows[:, DEPTH] = off[:, 1]
         # The rotation uses the offsets' angle. Labels store k·π/A there, which the template has; any other
         # angle is computed directly.
-        angle = off[:, 0]
-        angle -= np.take(grid_angles, view_angle, mode="clip")
+        angle = off[:, 0] - np.take(grid_angles, view_angle, mode="clip")
         np.abs(angle, out=angle)
         off_grid = angle > ANGLE_TOLERANCE
         if off_grid.any():
@@ -204,8 +220,7 @@ def _fill_rows(
             if views is None:
                 views = generate_views(num_views)
             towards = -views[view_angle[off_grid] // num_angles]
-            angles = np.take(offsets, f[off_grid], axis=0)[:, 0].astype(np.float64)
-            direct = viewpoint_to_matrix(towards, angles)
+            direct = viewpoint_to_matrix(towards, off[off_grid, 0].astype(np.float64))
             rows[off_grid, ROTATION] = np.matmul(x_rot, direct).astype(np.float32).reshape(-1, 9)
 
 
@@ -247,8 +262,108 @@ def object_grasps(
     pose = _check_pose(pose)
     flat = select_label_grasps(label.scores, collision, fric_coef_thresh)
     grasps = np.empty((len(flat), GRASP_ARRAY_LEN), dtype=np.float32)
-    _fill_rows(grasps, flat, label, pose, obj_id)
+    _fill_rows(grasps, flat, label.points, label.scores.shape, pose, obj_id, _label_gather(label),
+               label.offsets.dtype)
     return (grasps, flat) if return_label_index else grasps
+
+
+class GraspCandidateArrays(Protocol):
+    """What :func:`candidate_grasps` reads: the label entries of one object that pass the friction filter
+    (``rgtools.formats.GraspCandidates`` fits; :func:`label_candidates` makes the arrays)."""
+
+    label_shape: tuple[int, int, int, int]
+    """(Np, V, A, D) of the label grid."""
+    points: np.ndarray
+    """(Np, 3) float: grasp points, metres, object frame."""
+    flat: np.ndarray
+    """(M,) uint32 or int64: ascending C-order flat indices into the grid of the entries kept."""
+    mu: np.ndarray
+    """(M,) float: their friction coefficients μ (in the label's dtype)."""
+    offsets: np.ndarray
+    """(M, 3) float: their in-plane angle (rad), depth (m), width (m) (in the label's dtype)."""
+
+
+def flat_index_dtype(size: int) -> np.dtype:
+    """The smallest flat-index dtype for a grid of ``size`` entries: uint32 below 2**32, else int64."""
+    return np.dtype(np.uint32) if size <= np.iinfo(np.uint32).max + 1 else np.dtype(np.int64)
+
+
+def label_candidates(
+    label: GraspLabelArrays, fric_coef_thresh: float = DEFAULT_FRIC_COEF_THRESH
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The entries of a label that :func:`object_grasps` can ever keep: ``0 < μ ≤ fric_coef_thresh``.
+
+    One pass over the whole (Np, V, A, D) grid, done once per object; every frame then needs only these.
+
+    Returns
+    -------
+    flat : (M,) uint32 or int64
+        Ascending flat indices (:func:`flat_index_dtype` of the grid size).
+    mu : (M,) float
+        μ of each entry, in the dtype of ``label.scores``.
+    offsets : (M, 3) float
+        Angle, depth, width of each entry, in the dtype of ``label.offsets``.
+    """
+    shape = _check_label(label, None)
+    parts = _selected_parts(label.scores, None, fric_coef_thresh)
+    flat = np.concatenate(parts) if parts else np.zeros(0, dtype=np.int64)
+    del parts
+    mu, offsets = _label_gather(label)(0, len(flat), flat)
+    return flat.astype(flat_index_dtype(math.prod(shape))), mu, offsets
+
+
+def candidate_grasps(
+    candidates: GraspCandidateArrays,
+    pose: ArrayLike,
+    collision: np.ndarray | None = None,
+    obj_id: int = -1,
+) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`object_grasps` (with ``return_label_index``) from an object's candidates instead of its label.
+
+    The same rows, bit for bit, as ``object_grasps(label, pose, collision, fric_coef_thresh, obj_id)`` when
+    the candidates are ``label_candidates(label, fric_coef_thresh)``; the collision flags are read only at
+    the candidates' indices, so the cost grows with the candidates, not with the (Np, V, A, D) grid.
+
+    Parameters
+    ----------
+    candidates : GraspCandidateArrays
+    pose : (4, 4) float
+        ``T_cam←obj`` of this frame.
+    collision : (Np, V, A, D) bool or None
+        Scene collision flags of this object; None keeps all candidates.
+    obj_id : int
+        Written into the object-id column.
+
+    Returns
+    -------
+    grasps : (M, 17) float32
+        Rows in C order over (point, view, angle, depth).
+    label_index : (M,) int64
+        Each row's flat index into the label grid.
+    """
+    shape = tuple(int(x) for x in candidates.label_shape)
+    pose = _check_pose(pose)
+    cand_flat, cand_mu, cand_offsets = candidates.flat, candidates.mu, candidates.offsets
+    if collision is None:
+        flat = cand_flat.astype(np.int64)
+
+        def gather(start: int, stop: int, f: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+            return cand_mu[start:stop], cand_offsets[start:stop]
+    else:
+        collision = np.asarray(collision)
+        if collision.shape != shape:
+            raise ValueError(f"collision must have the label shape {shape}, found shape {collision.shape}")
+        hit = np.take(np.ascontiguousarray(collision, dtype=bool).reshape(-1), cand_flat, mode="clip")
+        keep = np.flatnonzero(~hit)  # (M,) int64: positions among the candidates
+        del hit
+        flat = np.take(cand_flat, keep).astype(np.int64)
+
+        def gather(start: int, stop: int, f: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+            k = keep[start:stop]
+            return np.take(cand_mu, k), np.take(cand_offsets, k, axis=0)
+    grasps = np.empty((len(flat), GRASP_ARRAY_LEN), dtype=np.float32)
+    _fill_rows(grasps, flat, candidates.points, shape, pose, obj_id, gather, cand_offsets.dtype)  # type: ignore[arg-type]
+    return grasps, flat
 
 
 def _check_pose(pose: ArrayLike) -> np.ndarray:
@@ -379,7 +494,8 @@ def scene_grasps(
         else:
             flat = np.concatenate(parts) if parts else np.zeros(0, dtype=np.int64)
         del parts
-        _fill_rows(out.grow(end), flat, label, _check_pose(pose), int(obj_id))
+        _fill_rows(out.grow(end), flat, label.points, label.scores.shape, _check_pose(pose), int(obj_id),
+                   _label_gather(label), label.offsets.dtype)
         log.debug("object %d: %d grasps", obj_id, len(flat))
         del label, collision, flat  # drop this object's labels before the next one is read
     group = GraspGroup(out.array)
