@@ -1,13 +1,14 @@
-"""GraspNet-1Billion-size rehearsal: parts import-gt → assign → project → export on a graspnet-size root,
-measured per stage and extrapolated to all 97,280 frames on 16 cores.
+"""GraspNet-1Billion-size rehearsal: parts import-gt → assign → candidates → project → export on a
+graspnet-size root, measured per stage and extrapolated to all 97,280 frames on 16 cores.
 
 Builds (or, with ``--root``, reuses) a root written by ``rgtools synth --preset graspnet-size`` (dense
 models, stored grasp labels of ``--grasp-points`` points × 300 views × 12 angles × 4 depths per object,
 9 objects per scene, both cameras) with ``--scenes`` scenes of ``--frames-per-camera`` frames: a subset of
 GraspNet's 256 per camera, since what is extrapolated is the cost per frame. Every stage runs as the
-``rgtools`` command in a subprocess, with ``--workers N``, while a sampler (every 50 ms, psutil and
-``/proc/<pid>/status``) follows the whole process tree: driver, fork server and pool workers. Per stage
-it prints:
+``rgtools`` command in a subprocess, with ``--workers N`` (the candidates, the per-object step that
+``rgtools project`` runs before its first frame, as a Python process calling the same function), while a
+sampler (every 50 ms, psutil and ``/proc/<pid>/status``) follows the whole process tree: driver, fork
+server and pool workers. Per stage it prints:
 
 - frames/s (wall) and CPU-seconds per frame (user + system summed over the tree: each process's last
   sample, so up to 50 ms per process is missed; ``getrusage`` cannot see the pool's workers, which are
@@ -15,7 +16,7 @@ it prints:
 - peak RSS per worker (``VmHWM``, which counts the pages of memory-mapped grasp labels it touched) and
   peak anonymous memory (``RssAnon``: what the worker holds privately; mapped labels are page cache
   shared by all workers), and the same for the driver;
-- output bytes per frame (per object for import-gt and assign).
+- output bytes per frame (per object for import-gt, assign and the candidates).
 
 With ``--compare-scenes`` (the default when the root has ≥ 2 scenes) the project and export stages run
 twice into separate workspaces, on scene 0 alone and on every scene, to show that the cost per frame does
@@ -164,13 +165,15 @@ def _size(path: Path) -> int:
     return sum(p.stat().st_size for p in path.rglob("*") if p.is_file()) if path.is_dir() else 0
 
 
-def run_stage(name: str, args: list[str], units: int, unit: str, outputs: Path, log_dir: Path) -> StageResult:
-    """Run ``rgtools ARGS`` under the sampler; returns its figures (stops the benchmark if it fails)."""
+def run_stage(name: str, args: list[str], units: int, unit: str, outputs: Path, log_dir: Path,
+              command: list[str] | None = None) -> StageResult:
+    """Run ``rgtools ARGS`` (or ``command``) under the sampler; returns its figures (stops the benchmark if
+    it fails)."""
     log = log_dir / f"{name.replace(' ', '_')}.log"
     env = {**os.environ, "RGTOOLS_NO_PROGRESS": "1"}
     start = time.perf_counter()
     with open(log, "w") as f:
-        proc = subprocess.Popen([_rgtools(), *args], stdout=f, stderr=subprocess.STDOUT, env=env)
+        proc = subprocess.Popen(command or [_rgtools(), *args], stdout=f, stderr=subprocess.STDOUT, env=env)
         sampler = TreeSampler(proc.pid)
         sampler.start()
         rc = proc.wait()
@@ -244,9 +247,20 @@ def _line(r: StageResult) -> str:
             f"(anon {r.peak('driver', 'anon_kb'):5.2f})  out {r.out_bytes / r.units / 1e6:8.3f} MB/{r.unit}")
 
 
+def _candidates_command(root: Path, ws: Path, workers: int) -> list[str]:
+    """A Python process that builds the grasp candidates of every object as ``rgtools project`` does."""
+    code = ("import sys; from rgtools import graspnet; from rgtools.candidates import build_stale_candidates, "
+            "candidate_files; from rgtools.project import ProjectConfig; from rgtools.workspace import Workspace; "
+            "root = sys.argv[1]; t = ProjectConfig.__dataclass_fields__['fric_thresh'].default; "
+            "files = candidate_files(root, Workspace.for_root(root, sys.argv[2]), graspnet.list_grasp_labels(root), t); "
+            "print(len(build_stale_candidates(root, files, t, int(sys.argv[3]))), 'built')")
+    return [sys.executable, "-c", code, str(root), str(ws), str(workers)]
+
+
 def run_pipeline(root: Path, ws: Path, out: Path, scenes: list[int], workers: int, log_dir: Path,
                  with_objects: bool) -> list[StageResult]:
-    """import-gt + assign (``with_objects``), project and export of ``scenes`` into ``ws`` / ``out``."""
+    """import-gt + assign + candidates (``with_objects``), project and export of ``scenes`` into ``ws`` /
+    ``out``."""
     ids = ",".join(map(str, scenes))
     n_frames = _frames_of(root, scenes)
     results = []
@@ -259,9 +273,12 @@ def run_pipeline(root: Path, ws: Path, out: Path, scenes: list[int], workers: in
                                  log_dir))
         results.append(run_stage("assign", ["assign", *common, "--workers", str(workers)], n_obj, "obj",
                                  ws / "assign", log_dir))
+        # project's first step, once per object: the label entries that pass --fric-thresh (what
+        # `rgtools project` builds before its first frame), measured on its own
+        results.append(run_stage("candidates", [], n_obj, "obj", ws / "candidates", log_dir,
+                                 command=_candidates_command(root, ws, workers)))
     else:
-        results.append(None)
-        results.append(None)
+        results.extend([None, None, None])
     tag = f"{len(scenes)} scene{'s' if len(scenes) > 1 else ''}"
     project = ["project", *common, "--scenes", ids, "--workers", str(workers)]
     # export: the paper's split of the used scenes (the last one is the test split; one scene is test only)
@@ -317,7 +334,7 @@ def main() -> None:
         runs["all"] = run_pipeline(root, ws_all, work / "shards_all", facts["scenes"], args.workers, logs, True)
         if compare:  # scene 0 alone: the same objects' part labels and assignments, a workspace of its own
             ws_one = work / "ws_one"
-            for name in ("parts", "assign"):
+            for name in ("parts", "assign", "candidates"):
                 shutil.copytree(ws_all / name, ws_one / name)
             runs["one"] = run_pipeline(root, ws_one, work / "shards_one", facts["scenes"][:1], args.workers,
                                        logs, False)
@@ -337,9 +354,9 @@ def report(runs: dict, facts: dict, grasps: float, rects: float, workers: int) -
         for r in runs.get(key, []):
             if r is not None:
                 print(_line(r))
-    _, assign, project, export = runs["all"]
+    _, assign, candidates, project, export = runs["all"]
     if "one" in runs:
-        _, _, p1, e1 = runs["one"]
+        _, _, _, p1, e1 = runs["one"]
         print(f"\nnet CPU per frame, 1 scene → {len(facts['scenes'])} scenes: project {p1.net_cpu_per_unit:.2f} → "
               f"{project.net_cpu_per_unit:.2f} s, export {e1.net_cpu_per_unit:.3f} → "
               f"{export.net_cpu_per_unit:.3f} s (every frame reads only its own scene's files)")
@@ -348,18 +365,22 @@ def report(runs: dict, facts: dict, grasps: float, rects: float, workers: int) -
     a_obj = assign.cpu_s / assign.units
     p_frame = project.net_cpu_per_unit
     e_frame = export.net_cpu_per_unit
+    c_obj = candidates.cpu_s / candidates.units
     hours = {
         "assign": a_obj * density * GRASPNET_OBJECTS / CORES / 3600,
+        "candidates": c_obj * density * GRASPNET_OBJECTS / CORES / 3600,
         "project": p_frame * max(1.0, density) * GRASPNET_FRAMES / CORES / 3600,
         "export": e_frame * GRASPNET_FRAMES / CORES / 3600,
     }
     total = sum(hours.values())
-    peak = max(r.peak("worker", "hwm_kb") or r.peak("driver", "hwm_kb") for r in (assign, project, export))
-    anon = max(r.peak("worker", "anon_kb") or r.peak("driver", "anon_kb") for r in (assign, project, export))
+    stages = (assign, candidates, project, export)
+    peak = max(r.peak("worker", "hwm_kb") or r.peak("driver", "hwm_kb") for r in stages)
+    anon = max(r.peak("worker", "anon_kb") or r.peak("driver", "anon_kb") for r in stages)
     print(f"\nextrapolation to GraspNet-1Billion ({GRASPNET_FRAMES:,} frames, {GRASPNET_OBJECTS} objects, {CORES} cores)")
     print("assumptions: net CPU per frame (without the cost per run) and per object (with it); CPU time divides "
           "linearly over the cores (the stages are embarrassingly parallel; reading the dataset keeps up); "
-          "assign's cost grows linearly with grasp points (Np × 1,200 grasp centres) and "
+          "assign's and the candidates' cost grow linearly with grasp points (Np × 1,200 grasp centres, "
+          "Np × 14,400 label entries) and "
           f"project's whole per-frame cost is scaled by the same {density:.2f}× for GraspNet's {GRASPNET_POINTS:,} "
           f"points against these {facts['points']:,.0f} (an upper bound: part masks do not grow with the labels); "
           "export does not depend on the label density (frames keep ≤ 256 grasps per part, shards ≤ 2,000).")
