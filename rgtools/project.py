@@ -618,6 +618,9 @@ def run_project(cfg: ProjectConfig) -> ProjectReport:
 
 def _run_project(cfg: ProjectConfig, ws: Workspace) -> ProjectReport:
     root = Path(cfg.root)
+    labels_dir = graspnet.grasp_labels_dir(root)
+    if not labels_dir.is_dir():  # every frame needs its objects' grasp labels (through their candidates)
+        raise DataError(labels_dir, "missing folder (expected the grasp labels, <id>_labels.npz)")
     label_ids = graspnet.list_grasp_labels(root)
     models = load_part_models(root, ws, sorted(set(graspnet.list_models(root)) | set(label_ids)))
     assign_paths = {}
@@ -637,9 +640,6 @@ def _run_project(cfg: ProjectConfig, ws: Workspace) -> ProjectReport:
     settings = cfg.settings()
     candidates = candidate_files(root, ws, label_ids, cfg.fric_thresh)
     settings_hash = _inputs_hash(settings, models, assign_paths, {o: h for o, (_, h) in candidates.items()})
-    fileio.write_json(ws.frames_dir / "settings.json", {"settings": settings, "settings_hash": settings_hash,
-                                                        "objects_with_parts": sorted(models),
-                                                        "objects_without_parts": without})
     tasks, skipped = [], 0
     for scene_id, camera, ann_id in list_frame_tasks(root, cfg.scenes, cfg.cameras):
         out = ws.frame(scene_id, camera, ann_id)
@@ -649,6 +649,9 @@ def _run_project(cfg: ProjectConfig, ws: Workspace) -> ProjectReport:
         tasks.append((scene_id, camera, ann_id, str(out)))
     if tasks:  # once per object, not per frame: the label entries that pass --fric-thresh
         build_stale_candidates(root, candidates, cfg.fric_thresh, cfg.workers)
+    fileio.write_json(ws.frames_dir / "settings.json", {"settings": settings, "settings_hash": settings_hash,
+                                                        "objects_with_parts": sorted(models),
+                                                        "objects_without_parts": without})
     inputs = _Inputs(root=root, settings_hash=settings_hash, filters=cfg.filters(), fric_thresh=cfg.fric_thresh,
                      models=models, assign_paths=assign_paths, candidates=candidates)
     log.info("project: %d frames to write, %d up to date", len(tasks), skipped)
