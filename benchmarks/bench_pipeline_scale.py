@@ -257,6 +257,42 @@ def _candidates_command(root: Path, ws: Path, workers: int) -> list[str]:
     return [sys.executable, "-c", code, str(root), str(ws), str(workers)]
 
 
+def warm_frame_cpu(root: Path, ws: Path, scene: int, out: Path) -> tuple[list[float], list[float]]:
+    """CPU-seconds of each frame of ``scene`` in one worker (this process), cold then warm.
+
+    The stage's worker function is run twice over the scene's frames with the inputs ``rgtools project``
+    gives its workers: the first pass pays what a worker pays once per object and scene (building the
+    models' ray-casting scenes, reading the scene's collision labels and the objects' candidates), the
+    second is the steady state of a worker that stays on a scene, as on GraspNet's 256 frames per camera.
+    """
+    from rgtools import graspnet, project
+    from rgtools.workspace import Workspace
+
+    cfg = project.ProjectConfig(root=root, workspace=ws)
+    w = Workspace.for_root(root, ws)
+    label_ids = graspnet.list_grasp_labels(root)
+    models = project.load_part_models(root, w, label_ids)
+    files = project.candidate_files(root, w, label_ids, cfg.fric_thresh)
+    project.build_stale_candidates(root, files, cfg.fric_thresh)
+    project._init_worker(project._Inputs(
+        root=root, settings_hash="bench", filters=cfg.filters(), fric_thresh=cfg.fric_thresh, models=models,
+        assign_paths={o: w.assign(o) for o in models}, candidates=files))
+    out.mkdir(parents=True, exist_ok=True)
+    tasks = [(scene, c, a) for c in graspnet.CAMERAS if graspnet.camera_dir(root, scene, c).is_dir()
+             for a in graspnet.list_frames(root, scene, c)]
+    passes = []
+    for _ in range(2):
+        cpu = []
+        for s, c, a in tasks:
+            t0 = os.times()
+            project._run_frame((s, c, a, str(out / f"{c}_{a:04d}.npz")))
+            t1 = os.times()
+            cpu.append(t1.user - t0.user + t1.system - t0.system)
+        passes.append(cpu)
+    project._worker.clear()
+    return passes[0], passes[1]
+
+
 def run_pipeline(root: Path, ws: Path, out: Path, scenes: list[int], workers: int, log_dir: Path,
                  with_objects: bool) -> list[StageResult]:
     """import-gt + assign + candidates (``with_objects``), project and export of ``scenes`` into ``ws`` /
@@ -339,13 +375,15 @@ def main() -> None:
             runs["one"] = run_pipeline(root, ws_one, work / "shards_one", facts["scenes"][:1], args.workers,
                                        logs, False)
         grasps, rects = _grasps_per_frame(ws_all / "frames")
-        report(runs, facts, grasps, rects, args.workers)
+        warm = warm_frame_cpu(root, ws_all, facts["scenes"][0], work / "warm_frames")
+        report(runs, facts, grasps, rects, args.workers, warm)
     finally:
         if args.work is None:
             shutil.rmtree(work, ignore_errors=True)
 
 
-def report(runs: dict, facts: dict, grasps: float, rects: float, workers: int) -> None:
+def report(runs: dict, facts: dict, grasps: float, rects: float, workers: int,
+           warm: tuple[list[float], list[float]]) -> None:
     load = os.getloadavg()
     print(f"\nmachine: {os.cpu_count()} cores, load average {load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f}; "
           f"--workers {workers}; frames hold {grasps:,.0f} 6D grasps (before the per-part cap) and {rects:,.0f} "
@@ -373,6 +411,14 @@ def report(runs: dict, facts: dict, grasps: float, rects: float, workers: int) -
         "export": e_frame * GRASPNET_FRAMES / CORES / 3600,
     }
     total = sum(hours.values())
+    # A worker on GraspNet stays on a scene for its share of the scene's 2 × 256 frames: it pays the cold
+    # extra (models, the scene's collision labels, the candidates) once per scene over that many frames.
+    cold, hot = warm
+    frames_per_worker_scene = 2 * 256 / CORES
+    cold_extra = max(0.0, sum(cold) - sum(hot))
+    steady = sum(hot) / max(1, len(hot)) + cold_extra / frames_per_worker_scene
+    steady_hours = {**hours, "project": steady * max(1.0, density) * GRASPNET_FRAMES / CORES / 3600}
+    steady_total = sum(steady_hours.values())
     stages = (assign, candidates, project, export)
     peak = max(r.peak("worker", "hwm_kb") or r.peak("driver", "hwm_kb") for r in stages)
     anon = max(r.peak("worker", "anon_kb") or r.peak("driver", "anon_kb") for r in stages)
@@ -384,13 +430,21 @@ def report(runs: dict, facts: dict, grasps: float, rects: float, workers: int) -
           f"project's whole per-frame cost is scaled by the same {density:.2f}× for GraspNet's {GRASPNET_POINTS:,} "
           f"points against these {facts['points']:,.0f} (an upper bound: part masks do not grow with the labels); "
           "export does not depend on the label density (frames keep ≤ 256 grasps per part, shards ≤ 2,000).")
+    print(f"project in one worker, scene {facts['scenes'][0]}'s {len(hot)} frames twice (in this process): cold "
+          f"{' '.join(f'{x:.2f}' for x in cold)} CPU-s, warm {' '.join(f'{x:.2f}' for x in hot)} CPU-s; steady "
+          f"state = warm mean + the cold extra ({cold_extra:.1f} CPU-s per scene and worker) over "
+          f"{frames_per_worker_scene:.0f} frames per scene and worker = {steady:.3f} CPU-s per frame")
+    print(f"  {'stage':<10} {'as run':>8} {'steady':>8}")
     for name, h in hours.items():
-        print(f"  {name:<8} {h:6.2f} h")
-    print(f"  total    {total:6.2f} h   goal ≤ {GOAL_HOURS:.0f} h: {'met' if total <= GOAL_HOURS else 'NOT met'}")
+        print(f"  {name:<10} {h:6.2f} h {steady_hours[name]:6.2f} h")
+    print(f"  {'total':<10} {total:6.2f} h {steady_total:6.2f} h   goal ≤ {GOAL_HOURS:.0f} h: as run "
+          f"{'met' if total <= GOAL_HOURS else 'NOT met'}, steady state {'met' if steady_total <= GOAL_HOURS else 'NOT met'}")
     print(f"  peak RSS per worker {peak:.2f} GB (anonymous {anon:.2f} GB)   goal ≤ {GOAL_RSS_GB:.0f} GB: "
           f"{'met' if peak <= GOAL_RSS_GB else 'NOT met'} (at {facts['points']:,.0f} points; mapped label pages "
           "grow with the density, anonymous memory with the grasps of one frame)")
-    print(json.dumps({"hours": hours, "total_hours": total, "peak_rss_gb": peak, "peak_anon_gb": anon}))
+    print(json.dumps({"hours": hours, "total_hours": total, "steady_hours": steady_hours,
+                      "steady_total_hours": steady_total, "warm_frame_cpu_s": steady, "peak_rss_gb": peak,
+                      "peak_anon_gb": anon}))
 
 
 if __name__ == "__main__":

@@ -488,6 +488,9 @@ def scene_part_grasps(obj_ids: Sequence[int], poses: np.ndarray, labels: Mapping
         collision = None if collisions is None else collisions.get(obj_id)
         source = labels[obj_id]
         if hasattr(source, "flat"):  # candidates
+            if getattr(source, "fric_thresh", fric_thresh) != fric_thresh:
+                raise ValueError(f"object {obj_id}: candidates of --fric-thresh {source.fric_thresh}, "
+                                 f"asked for {fric_thresh}")
             g, index = candidate_grasps(source, pose, collision, obj_id=obj_id)
         else:
             g, index = object_grasps(source, pose, collision, fric_coef_thresh=fric_thresh, obj_id=obj_id,
