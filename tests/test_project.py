@@ -572,8 +572,9 @@ def test_docs_commands_parse():
 
 
 def test_bounded_model_caches_give_the_same_frames(mini_root, tmp_path, monkeypatch):
-    """A worker keeps at most MAX_BUILT_MODELS ray-casting scenes (and ASSIGN_CACHE_BYTES of assignments);
-    with room for one of each, every frame is rebuilt from dropped caches and must not change."""
+    """A worker keeps at most MAX_BUILT_MODELS ray-casting scenes (and ASSIGN_CACHE_BYTES of assignments,
+    CANDIDATES_CACHE_BYTES of grasp candidates); with room for one of each, every frame is rebuilt from
+    dropped caches and must not change."""
     import zipfile
 
     from rgtools import assign as assign_mod
@@ -594,10 +595,12 @@ def test_bounded_model_caches_give_the_same_frames(mini_root, tmp_path, monkeypa
         assign_mod.run_assign(assign_mod.AssignConfig(root=mini_root.root, workspace=ws.path))
         monkeypatch.setattr(project, "MAX_BUILT_MODELS", built)
         monkeypatch.setattr(project, "ASSIGN_CACHE_BYTES", assigned)
+        monkeypatch.setattr(project, "CANDIDATES_CACHE_BYTES", assigned)
         project.run_project(project.ProjectConfig(root=mini_root.root, workspace=ws.path, min_mask_area=10))
         frames[name] = members(ws.frames_dir)
         if name == "tight":
             assert len(project._worker["built"]) == 1 and len(project._worker["assignments"]) == 1
+            assert len(project._worker["candidates"]) == 1
     assert len(frames["roomy"]) == 3 and frames["tight"] == frames["roomy"]
 
 
