@@ -54,7 +54,8 @@ def assign(cfg: AssignConfig) -> None:
 @config_command(ProjectConfig, required=("root",))
 def project(cfg: ProjectConfig) -> None:
     """Per scene / camera / frame: part masks, part rect grasps and part 6D grasps with quality filters; write
-    `<ws>/frames/scene_%04d/<cam>/%04d.npz` (resumable, parallel)."""
+    `<ws>/frames/scene_%04d/<cam>/%04d.npz` (resumable, parallel). Each object's grasp candidates (the label
+    entries that pass --fric-thresh) are gathered once into `<ws>/candidates/%03d.npz` first."""
     from rgtools.project import run_project
 
     root = cfg.root
