@@ -26,6 +26,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Literal
 
 import numpy as np
 
@@ -87,6 +88,10 @@ class DemoConfig:
     """GR-ConvNet channel width (the paper: 32; 8 trains about 16× faster on a CPU)."""
     batch_size: int = 8
     """Training batch size (the paper: 8)."""
+    fusion: Literal["concat", "attention"] = "concat"
+    """How the language models fuse their target feature: ``concat`` (the paper's tiling) or ``attention`` (also
+    a per-cell relevance map: on this budget the text model's R@1 rises by 4–13 points, the reasoning model's
+    changes by −1 to +3; docs/models.md)."""
     quality_weight: float = 20.0
     """Weight of grasp pixels in the map losses: learns in hundreds of steps instead of thousands."""
     lr: float = 1e-3
@@ -226,7 +231,7 @@ def run_demo(cfg: DemoConfig) -> DemoResult:
         run_name = name + ("-depth" if depth and cfg.full else "")
         with timer.stage(f"train {run_name}"):
             model = ModelConfig(name=name, image_size=cfg.image_size, channels=cfg.channels,
-                                use_depth=depth, quality_weight=cfg.quality_weight)
+                                use_depth=depth, quality_weight=cfg.quality_weight, fusion=cfg.fusion)
             result = train.train(train.TrainConfig(
                 data=str(shards), model=model, out=str(out / "runs" / run_name), epochs=cfg.epochs,
                 batch_size=cfg.batch_size, lr=cfg.lr, seed=cfg.seed, max_steps_per_epoch=cfg.max_steps_per_epoch,

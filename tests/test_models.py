@@ -47,6 +47,37 @@ def test_conv6_as_plain_convolution_equals_the_transposed_layer():
     assert torch.allclose(weight_grad_fast, net.conv6.weight.grad, rtol=1e-4, atol=1e-3)
 
 
+def test_attention_fusion_gates_the_features_by_a_relevance_map():
+    # the relevance map depends on f, so two targets give different maps, and the key convolution learns
+    torch.manual_seed(0)
+    net = GRConvNet(3, 8, cond_dim=16, fusion="attention")
+    x = torch.randn(2, 3, 32, 32)
+    f1, f2 = torch.randn(2, 16), torch.randn(2, 16)
+    out = net(x, f1)
+    assert out.shape == (2, 4, 32, 32)
+    assert not torch.allclose(out, net(x, f2))
+    out.square().sum().backward()
+    assert net.key.weight.grad is not None and net.key.weight.grad.abs().sum() > 0
+    assert net.conv4[0].in_channels == 4 * 8 + 16 + 1
+    with pytest.raises(ValueError, match="fusion"):
+        GRConvNet(3, 8, cond_dim=16, fusion="sum")
+
+
+@pytest.mark.parametrize("name", ["text-grconvnet", "reasoning-grconvnet"])
+def test_attention_fusion_models_train_and_round_trip(name, batch):
+    cfg = ModelConfig(name=name, image_size=32, channels=4, feature_dim=8, fusion="attention", decoder_hidden=16)
+    model = build_model(cfg)
+    loss, _ = model.training_loss(batch, 0)
+    loss.backward()
+    assert "[attention fusion]" in cfg.label
+    again = build_model(ModelConfig.from_dict(cfg.to_dict()))
+    again.load_persistent_state(model.persistent_state())
+    model.eval(), again.eval()
+    assert torch.allclose(again.infer(batch).maps, model.infer(batch).maps, atol=1e-6)
+    with pytest.raises(ConfigError, match="--fusion"):
+        ModelConfig(name=name, fusion="sum").validate()
+
+
 def test_fusion_changes_output_and_trains_the_image_encoder():
     torch.manual_seed(0)
     net = GRConvNet(3, 4, cond_dim=3).eval()

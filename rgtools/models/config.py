@@ -26,6 +26,8 @@ BACKENDS = ("offline", "llava")
 BOX_SOURCES = ("trained", "vlm", "gt")
 #: Which box a part target uses (trained on, prompted for, or taken from the ground truth).
 PART_BOXES = ("part", "object")
+#: How the target feature enters GR-ConvNet (rgtools.models.grconvnet).
+FUSIONS = ("concat", "attention")
 #: How invalid (zero) depth pixels are filled before normalisation.
 DEPTH_FILLS = ("mean", "inpaint")
 #: LLaVA conversation templates: ``v1`` (LLaVA-1.5 ``USER: … ASSISTANT:``) or ``v0`` (the original LLaVA's
@@ -57,6 +59,9 @@ class ModelConfig:
     GR-ConvNet's reference ``DepthImage.inpaint``)."""
     feature_dim: int = 64
     """D, the size of the fused target feature f."""
+    fusion: Literal["concat", "attention"] = "concat"
+    """How f enters GR-ConvNet after its residual layers: ``concat`` (tiled and concatenated, the paper) or
+    ``attention`` (also a per-cell relevance map ⟨K(x), f⟩ that gates the features; not the paper's). No effect on ``grconvnet`` and ``vlm-bbox-grconvnet``, which fuse nothing."""
     text_encoder: str = "minilm"
     """``minilm`` (bundled all-MiniLM-L6-v2) or ``clip`` (local weights in ``clip_weights``)."""
     clip_weights: str | None = None
@@ -125,7 +130,8 @@ class ModelConfig:
         for flag, value, allowed in (("--depth-fill", self.depth_fill, DEPTH_FILLS),
                                      ("--llava-template", self.llava_template, LLAVA_TEMPLATES),
                                      ("--box-source", self.box_source, BOX_SOURCES),
-                                     ("--part-box", self.part_box, PART_BOXES)):
+                                     ("--part-box", self.part_box, PART_BOXES),
+                                     ("--fusion", self.fusion, FUSIONS)):
             if value not in allowed:
                 raise ConfigError(f"{flag}: expected one of {', '.join(allowed)}, got {value!r}")
         if self.name == "vlm-bbox-grconvnet" and self.box_source == "vlm" and not (self.box_base_url

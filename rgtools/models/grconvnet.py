@@ -6,7 +6,9 @@ Layers (C = ``channels``, input S×S, S divisible by 4)::
     conv2  Conv 4×4 s2 (C → 2C) + BN + ReLU         2C × S/2 × S/2
     conv3  Conv 4×4 s2 (2C → 4C) + BN + ReLU        4C × S/4 × S/4
     res1..res5  ResidualBlock(4C)                   4C × S/4 × S/4
-    [fusion: f (B, D) tiled to D × S/4 × S/4 and concatenated → (4C + D) channels]
+    [fusion: f (B, D) tiled to D × S/4 × S/4 and concatenated → (4C + D) channels;
+     ``fusion="attention"``: also a relevance map a = σ(⟨K(x), f⟩ / √D) per cell, the features gated by it
+     and a appended → (4C + D + 1) channels]
     conv4  ConvT 4×4 s2 p1 op1 (4C + D → 2C) + BN + ReLU
     conv5  ConvT 4×4 s2 p2 op1 (2C → C) + BN + ReLU
     conv6  ConvT 9×9 s1 p4 (C → C)
@@ -15,7 +17,12 @@ Layers (C = ``channels``, input S×S, S divisible by 4)::
 
 The fusion follows the reasoning-grasping paper: the target feature is concatenated with the visual
 features after the three convolutional and five residual layers, and the concatenation is upsampled by
-the transposed convolutions. The image features are **not** detached, so the grasp loss trains the
+the transposed convolutions. ``fusion="attention"`` (not the paper's) lets f pick *where*: a 1×1 convolution
+K maps each cell of the visual features to a key, its scaled dot product with f through a sigmoid is a
+per-cell relevance map a, and the decoder gets ``x · a``, the tiled f and a itself. A tiled vector can only
+shift every cell's channels by the same amount, so the concatenation has to learn localisation through the
+decoder's ReLUs, which the demo's 1,200 CPU steps do poorly (docs/models.md). The image features are
+**not** detached, so the grasp loss trains the
 encoder too (LGD's ``.detach()`` is a bug we do not copy).
 """
 
@@ -25,6 +32,8 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 from torch import nn
+
+from rgtools.models.config import FUSIONS
 
 
 class ResidualBlock(nn.Module):
@@ -55,19 +64,26 @@ class GRConvNet(nn.Module):
         Dropout probability before each head (0 disables).
     cond_dim : int
         D, the size of the fused target feature (0: no language).
+    fusion : ``"concat"`` or ``"attention"``
+        How f enters: tiled and concatenated (the paper), or also as a per-cell relevance map (above).
     """
 
-    def __init__(self, in_channels: int = 3, channels: int = 32, dropout: float = 0.0, cond_dim: int = 0):
+    def __init__(self, in_channels: int = 3, channels: int = 32, dropout: float = 0.0, cond_dim: int = 0,
+                 fusion: str = "concat"):
         super().__init__()
+        if fusion not in FUSIONS:
+            raise ValueError(f"fusion must be one of {FUSIONS}, got {fusion!r}")
         c = channels
         self.cond_dim = cond_dim
+        self.attend = bool(cond_dim) and fusion == "attention"
+        self.key = nn.Conv2d(4 * c, cond_dim, 1) if self.attend else None
         self.conv1 = nn.Sequential(nn.Conv2d(in_channels, c, 9, padding=4), nn.BatchNorm2d(c), nn.ReLU())
         self.conv2 = nn.Sequential(nn.Conv2d(c, 2 * c, 4, stride=2, padding=1), nn.BatchNorm2d(2 * c), nn.ReLU())
         self.conv3 = nn.Sequential(nn.Conv2d(2 * c, 4 * c, 4, stride=2, padding=1), nn.BatchNorm2d(4 * c),
                                    nn.ReLU())
         self.res = nn.Sequential(*[ResidualBlock(4 * c) for _ in range(5)])
         self.conv4 = nn.Sequential(
-            nn.ConvTranspose2d(4 * c + cond_dim, 2 * c, 4, stride=2, padding=1, output_padding=1),
+            nn.ConvTranspose2d(4 * c + cond_dim + self.attend, 2 * c, 4, stride=2, padding=1, output_padding=1),
             nn.BatchNorm2d(2 * c), nn.ReLU())
         self.conv5 = nn.Sequential(
             nn.ConvTranspose2d(2 * c, c, 4, stride=2, padding=2, output_padding=1), nn.BatchNorm2d(c), nn.ReLU())
@@ -90,8 +106,13 @@ class GRConvNet(nn.Module):
                 got = None if cond is None else tuple(cond.shape)
                 raise ValueError(f"expected a target feature of shape ({features.shape[0]}, {self.cond_dim}), "
                                  f"got {got}")
+            cond = cond.to(features.dtype)
             tiled = cond[:, :, None, None].expand(-1, -1, features.shape[2], features.shape[3])
-            features = torch.cat([features, tiled.to(features.dtype)], dim=1)
+            if self.attend:
+                relevance = torch.sigmoid((self.key(features) * tiled).sum(1, keepdim=True) / self.cond_dim ** 0.5)
+                features = torch.cat([features * relevance, tiled, relevance], dim=1)
+            else:
+                features = torch.cat([features, tiled], dim=1)
         x = _stride1_transposed(self.conv6, self.conv5(self.conv4(features)))
         return torch.cat([head(drop(x)) for head, drop in zip(self.heads, self.dropouts, strict=True)], dim=1)
 
