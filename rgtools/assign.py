@@ -283,8 +283,7 @@ def _source_hash(settings: dict[str, Any], ann_points: np.ndarray, ann_labels: n
     h = hashlib.sha256(fileio.canonical_json(settings).encode())
     h.update(np.ascontiguousarray(ann_points, np.float32).tobytes())
     h.update(np.ascontiguousarray(ann_labels, np.int16).tobytes())
-    stat = label_path.stat()
-    h.update(f"{label_path.name}:{stat.st_size}:{stat.st_mtime_ns}".encode())
+    h.update(fileio.file_stamp(label_path).encode())
     return h.hexdigest()
 
 

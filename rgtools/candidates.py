@@ -39,11 +39,9 @@ log = logging.getLogger(__name__)
 
 def candidates_hash(label_path: str | Path, fric_thresh: float) -> str:
     """The ``source_hash`` a candidates file of this label and threshold must carry (stat only, no read)."""
-    label_path = Path(label_path)
-    stat = label_path.stat()
     h = hashlib.sha256(fileio.canonical_json({"format_version": CANDIDATES_FORMAT_VERSION,
                                               "fric_thresh": float(fric_thresh)}).encode())
-    h.update(f"{label_path.name}:{stat.st_size}:{stat.st_mtime_ns}".encode())
+    h.update(fileio.file_stamp(label_path).encode())
     return h.hexdigest()
 
 

@@ -82,6 +82,14 @@ def write_with(path: str | Path, writer: Callable[[IO[bytes]], None]) -> None:
             os.fsync(f.fileno())
 
 
+def file_stamp(path: str | Path) -> str:
+    """``name:size:mtime_ns`` of a file: what derived files record of a large input they do not hash
+    (a replaced or rewritten file gets another stamp; reading it whole would cost more than the stage)."""
+    path = Path(path)
+    stat = path.stat()
+    return f"{path.name}:{stat.st_size}:{stat.st_mtime_ns}"
+
+
 def sha256_file(path: str | Path, chunk: int = 1 << 20) -> str:
     """Hex sha256 of a file, read in ``chunk``-byte blocks (bounded memory for multi-GB shards)."""
     h = hashlib.sha256()

@@ -407,11 +407,6 @@ def _candidates(obj_id: int) -> GraspCandidates:
     return cache[obj_id]
 
 
-def _grasp_source(obj_id: int) -> Any:
-    """Where a worker's frames take an object's grasps from: its candidates (a test swaps in the label)."""
-    return _candidates(obj_id)
-
-
 #: Bytes of part assignments a worker keeps (a GraspNet object of 3,500 points: 12.6 MB; all 88: 1.1 GB).
 ASSIGN_CACHE_BYTES = 256 << 20
 
@@ -527,7 +522,7 @@ def _run_frame(task: tuple[int, str, int, str]) -> None:
     keep = [int(o) for o in obj_ids if int(o) not in f.drop_objects and areas[int(o) + 1] >= f.min_mask_area]
     scene_ids, collisions = _scene_collisions(scene_id)
     by_obj = None if collisions is None else {o: collisions[i] for i, o in enumerate(scene_ids) if o in keep}
-    labels = {o: _grasp_source(o) for o in keep}
+    labels = {o: _candidates(o) for o in keep}
     for i, o in enumerate(scene_ids):
         if by_obj is not None and o in by_obj and by_obj[o].shape != _grid_shape(labels[o]):
             raise DataError(graspnet.collision_label_path(root, scene_id),
@@ -540,7 +535,7 @@ def _run_frame(task: tuple[int, str, int, str]) -> None:
 
     def fallback_grasps(obj_id: int) -> tuple[np.ndarray, np.ndarray]:
         # The topdown fallback re-executes grasps, so the scene collision filter does not apply to them.
-        return scene_part_grasps([obj_id], pose_of[obj_id][None], {obj_id: _grasp_source(obj_id)},
+        return scene_part_grasps([obj_id], pose_of[obj_id][None], {obj_id: _candidates(obj_id)},
                                  assignments, None, inputs.fric_thresh)
 
     result = project_frame(label, K, obj_ids, poses, inputs.models, grasps, grasp_parts, f, depth,

@@ -92,7 +92,7 @@ def project_both_routes(root, tmp_path, monkeypatch, **cfg):
         assign_mod.run_assign(assign_mod.AssignConfig(root=root, workspace=ws.path))
         with monkeypatch.context() as m:
             if name == "labels":  # the route before the candidates: the whole label, filtered per frame
-                m.setattr(project, "_grasp_source",
+                m.setattr(project, "_candidates",
                           lambda obj_id: graspnet.read_grasp_label(root, obj_id, collision=False))
             report = project.run_project(project.ProjectConfig(root=root, workspace=ws.path, **cfg))
         assert report.frames_written > 0
