@@ -129,6 +129,10 @@ class EvalConfig:
     constrain_names: bool = False
     """Offline reasoning backend: pick the most likely answer among the catalog's target names instead
     of free greedy decoding."""
+    gt_names: bool = False
+    """Reasoning models: fuse the ground-truth answer's name-token states (teacher forcing) instead of the
+    generated answer's, an upper bound that tells naming errors from localisation errors (as
+    ``--box-source gt`` for the box baseline); the row has no text accuracy."""
     device: str = "auto"
     """``auto`` (CUDA when present), ``cpu`` or ``cuda``."""
     num_workers: int = 0
@@ -455,6 +459,9 @@ def evaluate_checkpoint(ckpt: str, cfg: EvalConfig, out: Path, *, batches_for=No
     if cfg.constrain_names and hasattr(getattr(model, "reasoner", None), "_best_candidates"):
         model.candidates = catalog_names(cfg.data)
         label += " (names constrained)"
+    if cfg.gt_names and hasattr(model, "reasoner"):
+        model.gt_names = True
+        label += " (GT names, upper bound)"
     if batches_for is None:
         batches, total = _iter_batches(cfg, size, cfg.batch_size)
     else:

@@ -424,7 +424,8 @@ def _train(cfg: TrainConfig, *, dataset=None, collate=None) -> TrainResult:
                 optimizer.zero_grad(set_to_none=True)
                 loss.backward()
                 if cfg.grad_clip > 0:
-                    torch.nn.utils.clip_grad_norm_(params, cfg.grad_clip)
+                    for group in model.clip_groups():
+                        torch.nn.utils.clip_grad_norm_(group, cfg.grad_clip)
                 optimizer.step()
                 n = len(batch["instruction"])
                 samples += n

@@ -342,3 +342,55 @@ def test_old_reasoning_checkpoints_load_as_text_only():
     del old["reasoner_image"]
     assert ModelConfig.from_dict(old).reasoner_image is False
     assert ModelConfig.from_dict(ModelConfig(name="reasoning-grconvnet").to_dict()).reasoner_image is True
+
+
+def test_gt_names_inference_fuses_the_true_answer():
+    torch.manual_seed(0)
+    model = build_model(ModelConfig(name="reasoning-grconvnet", image_size=32, channels=4, decoder_hidden=16,
+                                    max_answer_tokens=6)).eval()
+    batch = {"instruction": ["I would like to drink coffee", "peel the fruit"], "target_name": ["mug", "banana"],
+             "rgb": torch.rand(2, 3, 32, 32)}
+    generated = model.infer(batch)
+    assert generated.texts is not None and len(generated.texts) == 2
+    model.gt_names = True
+    oracle = model.infer(batch)
+    assert oracle.texts is None  # no text accuracy for an oracle row
+    with torch.no_grad():
+        _, h = model.reasoner.teacher_forced(batch)
+        expected = model.grasp(model.grasp_input(batch), model.project(h))
+    assert torch.allclose(oracle.maps, expected, atol=1e-6)
+    # an untrained decoder does not generate "mug" and "banana", so the fused features differ
+    assert not torch.allclose(oracle.maps, generated.maps)
+
+
+def test_reasoning_model_clips_the_backend_apart_from_the_grasp_path():
+    torch.manual_seed(0)
+    model = build_model(ModelConfig(name="reasoning-grconvnet", image_size=32, channels=4, decoder_hidden=16,
+                                    max_answer_tokens=6))
+    backend, grasp_path = model.clip_groups()
+    trainable = {id(p) for p in model.parameters() if p.requires_grad}
+    assert {id(p) for p in backend} | {id(p) for p in grasp_path} == trainable
+    assert not {id(p) for p in backend} & {id(p) for p in grasp_path}
+    assert {id(p) for p in backend} == {id(p) for p in model.reasoner.parameters() if p.requires_grad}
+    # a text loss with a huge gradient leaves the grasp path's clipped step as it is without it
+    batch = {"instruction": ["I would like to drink coffee"] * 2, "target_name": ["mug", "banana"],
+             "rgb": torch.rand(2, 3, 32, 32), "maps": torch.rand(2, 4, 32, 32)}
+    f, text_loss, _, _ = model.target_feature(batch, train=True)
+    grasp = grasp_loss(model.grasp(model.grasp_input(batch), f), batch["maps"])[0]
+    steps = []
+    for loss in (grasp, grasp + 1e4 * text_loss):
+        model.zero_grad()
+        loss.backward(retain_graph=True)
+        for group in model.clip_groups():
+            torch.nn.utils.clip_grad_norm_(group, 1e-3)
+        steps.append(torch.cat([p.grad.flatten() for p in grasp_path]))
+    assert torch.allclose(steps[0], steps[1], rtol=1e-4, atol=1e-9)
+    # one clip over everything would have shrunk it
+    model.zero_grad()
+    (grasp + 1e4 * text_loss).backward()
+    torch.nn.utils.clip_grad_norm_([p for p in model.parameters() if p.requires_grad], 1e-3)
+    assert torch.cat([p.grad.flatten() for p in grasp_path]).norm() < 0.1 * steps[0].norm()
+    # frozen backend (third epoch on): one group; models without a backend: one group
+    model.on_epoch_start(2)
+    assert len(model.clip_groups()) == 1
+    assert len(build_model(ModelConfig(name="grconvnet", image_size=32, channels=4)).clip_groups()) == 1

@@ -89,6 +89,11 @@ class GraspModel(nn.Module):
     def on_epoch_start(self, epoch: int) -> None:
         """Hook for epoch-dependent schedules (the reasoning model freezes its backend)."""
 
+    def clip_groups(self) -> list[list[nn.Parameter]]:
+        """The trainable parameters in the groups whose gradient norms are clipped separately
+        (``--grad-clip``): one group here."""
+        return [[p for p in self.parameters() if p.requires_grad]]
+
     def persistent_state(self) -> dict[str, torch.Tensor]:
         return {k: v for k, v in self.state_dict().items() if not k.startswith(self.frozen_prefixes)}
 
@@ -146,6 +151,8 @@ class ReasoningGRConvNet(GraspModel):
         self.project = TargetProjection(backend.hidden_dim, cfg.feature_dim)
         #: Target names generation is constrained to (offline backend; None: free greedy decoding).
         self.candidates: list[str] | None = None
+        #: Inference fuses the ground-truth answer's states (``rgtools eval --gt-names``, an upper bound).
+        self.gt_names = False
 
     def warm_up_text(self, pairs: list[tuple[str, str]], steps: int, *, lr: float, seed: int = 0) -> list[float]:
         """Text-only warm-up of a backend that needs one (the offline decoder); a no-op for LLaVA."""
@@ -158,6 +165,14 @@ class ReasoningGRConvNet(GraspModel):
     def on_epoch_start(self, epoch: int) -> None:
         self.reasoner.set_frozen(epoch >= self.freeze_epoch)
 
+    def clip_groups(self) -> list[list[nn.Parameter]]:
+        """The reasoning backend apart from the grasp path (projection + GR-ConvNet). The text loss's gradient
+        lives on the backend, and early in training its norm is 3–10× the grasp path's: one clip over both
+        would shrink the grasp module's steps by that factor for as long as λt = 1 (docs/models.md)."""
+        backend = [p for p in self.reasoner.parameters() if p.requires_grad]
+        grasp_path = [p for n, p in self.named_parameters() if p.requires_grad and not n.startswith("reasoner.")]
+        return [g for g in (backend, grasp_path) if g]
+
     def target_feature(self, batch: dict, *, train: bool, epoch: int = 0):
         if train:
             if epoch >= self.freeze_epoch:
@@ -166,6 +181,9 @@ class ReasoningGRConvNet(GraspModel):
             else:
                 text_loss, h = self.reasoner.teacher_forced(batch)
             return self.project(h.float()), text_loss, None, None
+        if self.gt_names:
+            _, h = self.reasoner.teacher_forced(batch)
+            return self.project(h.float()), None, None, None
         names, h, ok = self.reasoner.generate(batch, self.candidates) if self.candidates else \
             self.reasoner.generate(batch)
         return self.project(h.float()), None, names, ok
