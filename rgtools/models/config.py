@@ -183,7 +183,8 @@ class TrainConfig:
     weight_decay: float = 0.0
     """Adam weight decay."""
     grad_clip: float = 0.0
-    """Clip the gradient norm to this value (0: off)."""
+    """Clip the gradient norm to this value (0: off); each of the model's ``clip_groups`` separately (a
+    reasoning model: its backend, and its projection + GR-ConvNet)."""
     seed: int = 0
     """Seed of every RNG (each DDP rank adds its rank)."""
     split: str = "train"
