@@ -167,7 +167,7 @@ class ReasoningGRConvNet(GraspModel):
 
     def clip_groups(self) -> list[list[nn.Parameter]]:
         """The reasoning backend apart from the grasp path (projection + GR-ConvNet). The text loss's gradient
-        lives on the backend, and early in training its norm is 3–10× the grasp path's: one clip over both
+        lives on the backend, and early in training its norm was up to 7× the grasp path's: one clip over both
         would shrink the grasp module's steps by that factor for as long as λt = 1 (docs/models.md)."""
         backend = [p for p in self.reasoner.parameters() if p.requires_grad]
         grasp_path = [p for n, p in self.named_parameters() if p.requires_grad and not n.startswith("reasoner.")]
