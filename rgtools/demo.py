@@ -88,7 +88,7 @@ class DemoConfig:
     """GR-ConvNet channel width (the paper: 32; 8 trains about 16× faster on a CPU)."""
     batch_size: int = 8
     """Training batch size (the paper: 8)."""
-    fusion: Literal["concat", "attention"] = "concat"
+    fusion: Literal["concat", "attention", "gated"] = "concat"
     """How the language models fuse their target feature: ``concat`` (the paper's tiling) or ``attention`` (also
     a per-cell relevance map: on this budget the text model's R@1 rises by 4–13 points, the reasoning model's
     changes by −1 to +3; docs/models.md)."""

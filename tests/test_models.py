@@ -63,13 +63,34 @@ def test_attention_fusion_gates_the_features_by_a_relevance_map():
         GRConvNet(3, 8, cond_dim=16, fusion="sum")
 
 
+def test_gated_fusion_multiplies_the_quality_map_by_the_relevance_map():
+    # same parameters as attention; the quality map is the attention net's times the upsampled relevance,
+    # the angle and width maps are untouched, and the quality loss reaches the key convolution through the gate
+    torch.manual_seed(0)
+    gated = GRConvNet(3, 8, cond_dim=16, fusion="gated").eval()
+    plain = GRConvNet(3, 8, cond_dim=16, fusion="attention").eval()
+    plain.load_state_dict(gated.state_dict())
+    x, f = torch.randn(2, 3, 32, 32), torch.randn(2, 16)
+    features = gated.encode(x)
+    relevance = torch.sigmoid((gated.key(features) * f[:, :, None, None]).sum(1, keepdim=True) / 16 ** 0.5)
+    where = torch.nn.functional.interpolate(relevance, size=(32, 32), mode="bilinear", align_corners=False)
+    out, ref = gated(x, f), plain(x, f)
+    assert torch.allclose(out[:, 1:], ref[:, 1:])
+    assert torch.allclose(out[:, :1], ref[:, :1] * where, atol=1e-6)
+    assert not torch.allclose(out[:, :1], ref[:, :1])
+    gated.train()
+    gated(x, f)[:, 0].square().sum().backward()
+    assert gated.key.weight.grad.abs().sum() > 0
+
+
+@pytest.mark.parametrize("fusion", ["attention", "gated"])
 @pytest.mark.parametrize("name", ["text-grconvnet", "reasoning-grconvnet"])
-def test_attention_fusion_models_train_and_round_trip(name, batch):
-    cfg = ModelConfig(name=name, image_size=32, channels=4, feature_dim=8, fusion="attention", decoder_hidden=16)
+def test_attention_fusion_models_train_and_round_trip(name, fusion, batch):
+    cfg = ModelConfig(name=name, image_size=32, channels=4, feature_dim=8, fusion=fusion, decoder_hidden=16)
     model = build_model(cfg)
     loss, _ = model.training_loss(batch, 0)
     loss.backward()
-    assert "[attention fusion]" in cfg.label
+    assert f"[{fusion} fusion]" in cfg.label
     again = build_model(ModelConfig.from_dict(cfg.to_dict()))
     again.load_persistent_state(model.persistent_state())
     model.eval(), again.eval()

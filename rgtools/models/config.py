@@ -27,7 +27,7 @@ BOX_SOURCES = ("trained", "vlm", "gt")
 #: Which box a part target uses (trained on, prompted for, or taken from the ground truth).
 PART_BOXES = ("part", "object")
 #: How the target feature enters GR-ConvNet (rgtools.models.grconvnet).
-FUSIONS = ("concat", "attention")
+FUSIONS = ("concat", "attention", "gated")
 #: How invalid (zero) depth pixels are filled before normalisation.
 DEPTH_FILLS = ("mean", "inpaint")
 #: LLaVA conversation templates: ``v1`` (LLaVA-1.5 ``USER: … ASSISTANT:``) or ``v0`` (the original LLaVA's
@@ -59,9 +59,12 @@ class ModelConfig:
     GR-ConvNet's reference ``DepthImage.inpaint``)."""
     feature_dim: int = 64
     """D, the size of the fused target feature f."""
-    fusion: Literal["concat", "attention"] = "concat"
+    fusion: Literal["concat", "attention", "gated"] = "concat"
     """How f enters GR-ConvNet after its residual layers: ``concat`` (tiled and concatenated, the paper) or
-    ``attention`` (also a per-cell relevance map ⟨K(x), f⟩ that gates the features; not the paper's). No effect on ``grconvnet`` and ``vlm-bbox-grconvnet``, which fuse nothing."""
+    ``attention`` (also a per-cell relevance map ⟨K(x), f⟩ that gates the features; not the paper's) or
+    ``gated`` (attention, and the predicted quality map multiplied by the upsampled relevance map, so that the
+    quality loss trains "is this the target" directly; not the paper's). No effect on ``grconvnet`` and
+    ``vlm-bbox-grconvnet``, which fuse nothing."""
     text_encoder: str = "minilm"
     """``minilm`` (bundled all-MiniLM-L6-v2) or ``clip`` (local weights in ``clip_weights``)."""
     clip_weights: str | None = None

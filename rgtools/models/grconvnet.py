@@ -75,7 +75,8 @@ class GRConvNet(nn.Module):
             raise ValueError(f"fusion must be one of {FUSIONS}, got {fusion!r}")
         c = channels
         self.cond_dim = cond_dim
-        self.attend = bool(cond_dim) and fusion == "attention"
+        self.attend = bool(cond_dim) and fusion in ("attention", "gated")
+        self.gate = bool(cond_dim) and fusion == "gated"
         self.key = nn.Conv2d(4 * c, cond_dim, 1) if self.attend else None
         self.conv1 = nn.Sequential(nn.Conv2d(in_channels, c, 9, padding=4), nn.BatchNorm2d(c), nn.ReLU())
         self.conv2 = nn.Sequential(nn.Conv2d(c, 2 * c, 4, stride=2, padding=1), nn.BatchNorm2d(2 * c), nn.ReLU())
@@ -114,7 +115,12 @@ class GRConvNet(nn.Module):
             else:
                 features = torch.cat([features, tiled], dim=1)
         x = _stride1_transposed(self.conv6, self.conv5(self.conv4(features)))
-        return torch.cat([head(drop(x)) for head, drop in zip(self.heads, self.dropouts, strict=True)], dim=1)
+        maps = torch.cat([head(drop(x)) for head, drop in zip(self.heads, self.dropouts, strict=True)], dim=1)
+        if self.gate:
+            # quality = graspable here × target here: the quality loss trains the relevance map directly
+            where = F.interpolate(relevance, size=maps.shape[-2:], mode="bilinear", align_corners=False)
+            maps = torch.cat([maps[:, :1] * where, maps[:, 1:]], dim=1)
+        return maps
 
     def forward(self, x: torch.Tensor, cond: torch.Tensor | None = None) -> torch.Tensor:
         return self.decode(self.encode(x), cond)

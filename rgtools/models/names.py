@@ -59,8 +59,9 @@ def display_name(cfg: ModelConfig) -> str:
         label = f"{'GT' if cfg.box_source == 'gt' else 'VLM'} box ({box_source_name(cfg)}) → GR-ConvNet"
     else:
         label = cfg.name
-    if getattr(cfg, "fusion", "concat") == "attention" and cfg.name in ("text-grconvnet", "reasoning-grconvnet"):
-        label += " [attention fusion]"
+    fusion = getattr(cfg, "fusion", "concat")
+    if fusion != "concat" and cfg.name in ("text-grconvnet", "reasoning-grconvnet"):
+        label += f" [{fusion} fusion]"
     if cfg.use_depth:
         label += " (with depth)" if cfg.use_rgb else " (depth only)"
     return label
