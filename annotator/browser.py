@@ -61,7 +61,7 @@ def annotate_server(root: str | Path, log_path: str | Path, *args: str, what: st
             server.wait()
 
 
-def gesture_until(gesture, predicate, what: str, *, tries: int = 3, timeout_s: float = 15.0, reset=None):
+def gesture_until(gesture, predicate, what: str, *, tries: int = 5, timeout_s: float = 15.0, reset=None):
     """Run ``gesture()`` until ``predicate()`` holds, at most ``tries`` times; returns the predicate's value.
 
     A software-rendered client on a loaded machine can drop a gesture (a drag that starts before the

@@ -89,9 +89,9 @@ class DemoConfig:
     batch_size: int = 8
     """Training batch size (the paper: 8)."""
     fusion: Literal["concat", "attention", "gated"] = "concat"
-    """How the language models fuse their target feature: ``concat`` (the paper's tiling) or ``attention`` (also
-    a per-cell relevance map: on this budget the text model's R@1 rises by 4–13 points, the reasoning model's
-    changes by −1 to +3; docs/models.md)."""
+    """How the language models fuse their target feature: ``concat`` (the paper's tiling), ``attention`` (also
+    a per-cell relevance map) or ``gated`` (attention, and the quality map multiplied by the relevance map);
+    measured on this budget in docs/models.md."""
     quality_weight: float = 20.0
     """Weight of grasp pixels in the map losses: learns in hundreds of steps instead of thousands."""
     lr: float = 1e-3

@@ -360,9 +360,28 @@ def test_offline_reasoner_resolves_the_visible_target_from_the_image(image):
 
 def test_old_reasoning_checkpoints_load_as_text_only():
     old = ModelConfig(name="reasoning-grconvnet").to_dict()
-    del old["reasoner_image"]
+    del old["reasoner_image"], old["reasoner_token_readout"]
     assert ModelConfig.from_dict(old).reasoner_image is False
-    assert ModelConfig.from_dict(ModelConfig(name="reasoning-grconvnet").to_dict()).reasoner_image is True
+    assert ModelConfig.from_dict(old).reasoner_token_readout is False
+    new = ModelConfig.from_dict(ModelConfig(name="reasoning-grconvnet").to_dict())
+    assert new.reasoner_image is True and new.reasoner_token_readout is True
+
+
+def test_token_readout_adds_the_name_tokens_embeddings_to_h_avg():
+    # h_avg = mean over the name tokens of (output state + √H · embedding); without the readout, the states alone
+    torch.manual_seed(0)
+    reasoner = OfflineReasoner(hidden=16, max_answer_tokens=8, image=False)
+    batch = {"instruction": ["hand me the mug", "hand me the mug"], "target_name": ["mug handle", "mug rim"]}
+    _, with_tokens = reasoner.teacher_forced(batch)
+    reasoner.token_readout = False
+    _, states_only = reasoner.teacher_forced(batch)
+    for row, name in enumerate(batch["target_name"]):
+        ids = torch.tensor(reasoner.name_ids(name))
+        expected = reasoner.embed(ids).mean(0) * 16 ** 0.5
+        assert torch.allclose(with_tokens[row] - states_only[row], expected, atol=1e-5)
+    # the two names differ in one token: the readout separates them by that token's embedding at least
+    gap = (with_tokens[0] - with_tokens[1]).norm() - (states_only[0] - states_only[1]).norm()
+    assert gap > 0
 
 
 def test_gt_names_inference_fuses_the_true_answer():

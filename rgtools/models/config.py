@@ -83,6 +83,10 @@ class ModelConfig:
     reasoner_image: bool = True
     """Offline backend: attend to the RGB crop as well as the instruction (False: the instruction only,
     as checkpoints made before this option)."""
+    reasoner_token_readout: bool = True
+    """Offline backend: ``h_avg`` averages each name token's output state *plus its input embedding* (as a
+    transformer's residual stream keeps it); False: the output states alone, as checkpoints made before this
+    option."""
     llava_path: str | None = None
     """Local folder of a ``LlavaForConditionalGeneration`` checkpoint (backend ``llava``)."""
     lora_rank: int = 64
@@ -164,6 +168,7 @@ class ModelConfig:
         known = {f.name for f in fields(cls)}
         data = dict(data)
         data.setdefault("reasoner_image", False)  # saved before the option existed: the text-only decoder
+        data.setdefault("reasoner_token_readout", False)  # saved before the option: h_avg of the states alone
         return cls(**{k: v for k, v in data.items() if k in known})
 
 

@@ -103,11 +103,15 @@ class OfflineReasoner(nn.Module):
         Longest generated answer.
     image : bool
         Attend to the RGB crop (``batch["rgb"]``) through :class:`ImageCells`; False: the instruction only.
+    token_readout : bool
+        ``h_avg`` averages the output states plus the name tokens' embeddings (:meth:`_readout`); False: the
+        output states alone.
     """
 
     frozen_prefixes = ("encoder.",)
 
-    def __init__(self, hidden: int = 256, layers: int = 1, max_answer_tokens: int = 16, image: bool = True):
+    def __init__(self, hidden: int = 256, layers: int = 1, max_answer_tokens: int = 16, image: bool = True,
+                 token_readout: bool = True):
         super().__init__()
         self.encoder = MiniLMEncoder()
         tok = self.encoder.tokenizer
@@ -121,6 +125,7 @@ class OfflineReasoner(nn.Module):
         self.hidden_dim = hidden
         self.layers = layers
         self.max_answer_tokens = max_answer_tokens
+        self.token_readout = token_readout
         vocab = len(tok)
         self.embed = nn.Embedding(vocab, hidden)
         self.init = nn.Linear(MiniLMEncoder.dim, hidden * layers)
@@ -173,6 +178,15 @@ class OfflineReasoner(nn.Module):
         logits = states @ self.embed.weight.T + self.out_bias
         return states, logits, last
 
+    def _readout(self, ids: torch.Tensor, states: torch.Tensor) -> torch.Tensor:
+        """The states ``h_avg`` averages (B, T, H): the output states plus the input token's embedding, scaled
+        by √H to the states' size. A transformer's last-layer state keeps its input token in the residual
+        stream; the GRU's does not (the state at the last name token is trained to predict ``[SPT]``, which
+        ends every name), so without this the averaged states say little about *which* name it was."""
+        if not self.token_readout:
+            return states
+        return states + self.embed(ids) * self.hidden_dim ** 0.5
+
     def encode_answers(self, target_names: list[str]) -> torch.Tensor:
         """(B, T) int64: ``[BOS] [SPT] name [SPT] [EOS]`` padded with ``[PAD]``."""
         rows = [[self.bos_id, *self.tokenizer(answer_text(n), add_special_tokens=False)["input_ids"],
@@ -194,7 +208,7 @@ class OfflineReasoner(nn.Module):
         states, logits, _ = self._run(inputs, h0, cond, memory=memory)
         loss = F.cross_entropy(logits.reshape(-1, logits.shape[-1]), labels.reshape(-1), ignore_index=-100)
         mask, _ = name_mask(inputs, self.spt_id)
-        return loss, masked_mean(states, mask, inputs != self.pad_id)
+        return loss, masked_mean(self._readout(inputs, states), mask, inputs != self.pad_id)
 
     @torch.no_grad()
     def _greedy(self, h0: torch.Tensor, cond: torch.Tensor, memory=None) -> torch.Tensor:
@@ -240,7 +254,7 @@ class OfflineReasoner(nn.Module):
         mask, ok = name_mask(seq, self.spt_id)
         valid = (seq != self.pad_id) & (seq != self.bos_id)
         names = [self.tokenizer.decode(seq[i][mask[i]].tolist()).strip() for i in range(len(seq))]
-        return names, masked_mean(states, mask, valid), ok.tolist()
+        return names, masked_mean(self._readout(seq, states), mask, valid), ok.tolist()
 
     def warm_up(self, pairs: list[tuple[str, str]], steps: int, *, lr: float = 2e-3, batch_size: int = 32,
                 seed: int = 0) -> list[float]:
