@@ -8,7 +8,8 @@ Layers (C = ``channels``, input S×S, S divisible by 4)::
     res1..res5  ResidualBlock(4C)                   4C × S/4 × S/4
     [fusion: f (B, D) tiled to D × S/4 × S/4 and concatenated → (4C + D) channels;
      ``fusion="attention"``: also a relevance map a = σ(⟨K(x), f⟩ / √D) per cell, the features gated by it
-     and a appended → (4C + D + 1) channels]
+     and a appended → (4C + D + 1) channels; ``fusion="gated"``: as attention, and the quality map
+     multiplied by a bilinearly upsampled to S × S]
     conv4  ConvT 4×4 s2 p1 op1 (4C + D → 2C) + BN + ReLU
     conv5  ConvT 4×4 s2 p2 op1 (2C → C) + BN + ReLU
     conv6  ConvT 9×9 s1 p4 (C → C)
