@@ -74,8 +74,6 @@ def apply_preset(cfg: TrainConfig, name: str, explicit: set[str] | frozenset[str
     preset = PRESETS[name]
     model = ModelConfig.from_dict({**cfg.model.to_dict(), **{k: v for k, v in preset["model"].items()
                                                             if f"model.{k}" not in explicit}})
-    model.reasoner_image = cfg.model.reasoner_image
-    model.reasoner_token_readout = cfg.model.reasoner_token_readout
     values = {k: v for k, v in preset["train"].items() if k not in explicit}
     out = TrainConfig.from_dict({**cfg.to_dict(), **values, "model": model.to_dict()})
     if name == "paper":
