@@ -8,7 +8,7 @@ from test_models_fakes import FakeDataset, fake_collate
 from rgtools.errors import ConfigError
 from rgtools.models import ModelConfig, build_model
 from rgtools.models.baselines import TrainedBoxPredictor, box_mask
-from rgtools.models.grconvnet import GRConvNet, grasp_loss, prepare_input
+from rgtools.models.grconvnet import GRConvNet, grasp_loss, prepare_input, relevance_loss
 from rgtools.models.reasoning import OfflineReasoner, answer_text, masked_mean, name_mask
 
 
@@ -97,6 +97,45 @@ def test_attention_fusion_models_train_and_round_trip(name, fusion, batch):
     assert torch.allclose(again.infer(batch).maps, model.infer(batch).maps, atol=1e-6)
     with pytest.raises(ConfigError, match="--fusion"):
         ModelConfig(name=name, fusion="sum").validate()
+
+
+def test_relevance_loss_is_bce_against_the_masks_share_of_each_cell():
+    mask = torch.zeros(1, 1, 8, 8)
+    mask[..., :4, :2] = 1.0  # cells (0, 0) and (1, 0) of a 2 × 2 grid: half covered each
+    logits = torch.zeros(1, 1, 2, 2, requires_grad=True)
+    loss = relevance_loss(logits, mask)
+    target = torch.tensor([[[[0.5, 0.0], [0.0, 0.0]]]])
+    assert torch.isclose(loss, torch.nn.functional.binary_cross_entropy_with_logits(logits, target))
+    loss.backward()
+    # the covered cell is pushed up less than the empty ones are pushed down (σ(0) = 0.5 = its label)
+    assert logits.grad[0, 0, 0, 0] == 0 and (logits.grad[0, 0].flatten()[1:] > 0).all()
+
+
+@pytest.mark.parametrize("name", ["text-grconvnet", "reasoning-grconvnet"])
+def test_relevance_weight_adds_the_mask_loss_and_trains_the_key(name, batch):
+    torch.manual_seed(0)
+    cfg = ModelConfig(name=name, image_size=32, channels=4, feature_dim=8, fusion="gated", decoder_hidden=16,
+                      relevance_weight=2.0)
+    model = build_model(cfg)
+    loss, parts = model.training_loss(batch, 0)
+    plain = ModelConfig.from_dict({**cfg.to_dict(), "relevance_weight": 0.0})
+    without = build_model(plain)
+    without.load_persistent_state(model.persistent_state())
+    loss0, parts0 = without.training_loss(batch, 0)
+    assert "relevance" in parts and "relevance" not in parts0
+    assert np.isclose(float(loss.detach() - loss0.detach()), 2.0 * parts["relevance"], rtol=1e-4, atol=1e-6)
+    # only the relevance term: its gradient reaches the key convolution and the target feature's projection
+    model.zero_grad()
+    features = model.grasp.encode(model.grasp_input(batch))
+    f = model.target_feature(batch, train=True)[0]
+    _, logits = model.grasp.decode_with_relevance(features, f)
+    relevance_loss(logits, batch["mask"]).backward()
+    assert model.grasp.key.weight.grad.abs().sum() > 0
+    assert model.project.net[0].weight.grad.abs().sum() > 0
+    with pytest.raises(ConfigError, match="--relevance-weight"):
+        ModelConfig(name=name, relevance_weight=1.0).validate()  # concat has no relevance map
+    with pytest.raises(ConfigError, match="--relevance-weight"):
+        ModelConfig(name=name, fusion="gated", relevance_weight=float("nan")).validate()
 
 
 def test_fusion_changes_output_and_trains_the_image_encoder():
@@ -382,6 +421,25 @@ def test_token_readout_adds_the_name_tokens_embeddings_to_h_avg():
     # the two names differ in one token: the readout separates them by that token's embedding at least
     gap = (with_tokens[0] - with_tokens[1]).norm() - (states_only[0] - states_only[1]).norm()
     assert gap > 0
+
+
+def test_head_token_readout_adds_the_last_name_tokens_embedding():
+    # h_avg gains √H · embedding of the last name token: parts of one object then differ by a whole token
+    torch.manual_seed(0)
+    reasoner = OfflineReasoner(hidden=16, max_answer_tokens=8, image=False)
+    batch = {"instruction": ["hand me the mug"] * 3, "target_name": ["mug handle", "mug rim", "mug"]}
+    _, plain = reasoner.teacher_forced(batch)
+    reasoner.head_token = True
+    _, with_head = reasoner.teacher_forced(batch)
+    for row, name in enumerate(batch["target_name"]):
+        last = torch.tensor(reasoner.name_ids(name)[-1:])
+        assert torch.allclose(with_head[row] - plain[row], reasoner.embed(last)[0] * 16 ** 0.5, atol=1e-5)
+    names, generated, _ = reasoner.generate(batch, candidates=batch["target_name"])
+    _, forced = reasoner.teacher_forced({**batch, "target_name": names})
+    assert torch.allclose(generated, forced, atol=1e-5)  # generation reads h_avg out the same way
+    old = ModelConfig(name="reasoning-grconvnet").to_dict()
+    del old["reasoner_head_token"]
+    assert ModelConfig.from_dict(old).reasoner_head_token is False
 
 
 def test_gt_names_inference_fuses_the_true_answer():
