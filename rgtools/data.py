@@ -170,7 +170,9 @@ def target_mask(mask: np.ndarray, x0: int, y0: int, side: int, size: int, bbox: 
     """(1, size, size) float32 in [0, 1]: the share of each crop pixel covered by the boolean image ``mask``
     (H, W), area-averaged so that a part thinner than a crop pixel keeps its share; when the mask is empty
     (a fully occluded target), 1 inside ``bbox`` (x0, y0, x1, y1 crop pixels), so the target keeps a region."""
-    out = np.clip(crop_square(mask.astype(np.float32), x0, y0, side, size, nearest=False), 0.0, 1.0)
+    # 0/255 in uint8: OpenCV's area average is cheapest there, and keeps the share to 1/255
+    share = crop_square(np.asarray(mask, dtype=bool).view(np.uint8) * np.uint8(255), x0, y0, side, size, nearest=False)
+    out = share.astype(np.float32) / np.float32(255.0)
     if not out.any():
         bx0, by0, bx1, by1 = np.clip(np.rint(bbox).astype(np.int64), 0, size - 1)
         out[by0:by1 + 1, bx0:bx1 + 1] = 1.0

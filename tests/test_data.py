@@ -271,12 +271,13 @@ def test_target_mask_is_the_targets_pixel_share_in_the_crop(tiny_shards):
         x0, y0, side = workspace_square(frame.inst)
         object_share = crop_square(obj.astype(np.float32), x0, y0, side, size, nearest=False)
         # a part covers no more of any crop pixel than its object does, and less of the crop in all
-        assert (mask[0] <= object_share + 1e-6).all()
+        tol = 1 / 255 + 1e-6  # the share is kept to 1/255
+        assert (mask[0] <= object_share + tol).all()
         if sample["part"] is not None:
             parts += 1
             assert mask.sum() < object_share.sum()
         else:
-            np.testing.assert_allclose(mask[0], object_share, atol=1e-6)
+            np.testing.assert_allclose(mask[0], object_share, atol=tol)
         # the share lies inside the target's box (one pixel of resampling slack)
         ys, xs = np.nonzero(mask[0] > 0)
         bx0, by0, bx1, by1 = sample["bbox"].tolist()
