@@ -384,25 +384,6 @@ def test_token_readout_adds_the_name_tokens_embeddings_to_h_avg():
     assert gap > 0
 
 
-def test_head_token_readout_adds_the_last_name_tokens_embedding():
-    # h_avg gains √H · embedding of the last name token: parts of one object then differ by a whole token
-    torch.manual_seed(0)
-    reasoner = OfflineReasoner(hidden=16, max_answer_tokens=8, image=False)
-    batch = {"instruction": ["hand me the mug"] * 3, "target_name": ["mug handle", "mug rim", "mug"]}
-    _, plain = reasoner.teacher_forced(batch)
-    reasoner.head_token = True
-    _, with_head = reasoner.teacher_forced(batch)
-    for row, name in enumerate(batch["target_name"]):
-        last = torch.tensor(reasoner.name_ids(name)[-1:])
-        assert torch.allclose(with_head[row] - plain[row], reasoner.embed(last)[0] * 16 ** 0.5, atol=1e-5)
-    names, generated, _ = reasoner.generate(batch, candidates=batch["target_name"])
-    _, forced = reasoner.teacher_forced({**batch, "target_name": names})
-    assert torch.allclose(generated, forced, atol=1e-5)  # generation reads h_avg out the same way
-    old = ModelConfig(name="reasoning-grconvnet").to_dict()
-    del old["reasoner_head_token"]
-    assert ModelConfig.from_dict(old).reasoner_head_token is False
-
-
 def test_gt_names_inference_fuses_the_true_answer():
     torch.manual_seed(0)
     model = build_model(ModelConfig(name="reasoning-grconvnet", image_size=32, channels=4, decoder_hidden=16,

@@ -87,9 +87,6 @@ class ModelConfig:
     """Offline backend: ``h_avg`` averages each name token's output state *plus its input embedding* (as a
     transformer's residual stream keeps it); False: the output states alone, as checkpoints made before this
     option."""
-    reasoner_head_token: bool = False
-    """Offline backend: ``h_avg`` also adds the last name token's embedding, so that the parts of one object
-    (names that differ only in their last token) are told apart."""
     llava_path: str | None = None
     """Local folder of a ``LlavaForConditionalGeneration`` checkpoint (backend ``llava``)."""
     lora_rank: int = 64

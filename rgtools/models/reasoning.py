@@ -106,16 +106,12 @@ class OfflineReasoner(nn.Module):
     token_readout : bool
         ``h_avg`` averages the output states plus the name tokens' embeddings (:meth:`_readout`); False: the
         output states alone.
-    head_token : bool
-        ``h_avg`` also adds the last name token's embedding (× √H) once more (:meth:`_h_avg`), so that the
-        parts of one object ("mug body", "mug handle"), whose names share every token but the last, differ by
-        a whole token's embedding instead of a share of it.
     """
 
     frozen_prefixes = ("encoder.",)
 
     def __init__(self, hidden: int = 256, layers: int = 1, max_answer_tokens: int = 16, image: bool = True,
-                 token_readout: bool = True, head_token: bool = False):
+                 token_readout: bool = True):
         super().__init__()
         self.encoder = MiniLMEncoder()
         tok = self.encoder.tokenizer
@@ -130,7 +126,6 @@ class OfflineReasoner(nn.Module):
         self.layers = layers
         self.max_answer_tokens = max_answer_tokens
         self.token_readout = token_readout
-        self.head_token = head_token
         vocab = len(tok)
         self.embed = nn.Embedding(vocab, hidden)
         self.init = nn.Linear(MiniLMEncoder.dim, hidden * layers)
@@ -192,18 +187,6 @@ class OfflineReasoner(nn.Module):
             return states
         return states + self.embed(ids) * self.hidden_dim ** 0.5
 
-    def _h_avg(self, ids: torch.Tensor, states: torch.Tensor, mask: torch.Tensor, fallback: torch.Tensor
-               ) -> torch.Tensor:
-        """``h_avg`` (B, H): the mean of :meth:`_readout` over the name positions ``mask`` (B, T) (``fallback``
-        for a row without a name), plus with ``head_token`` the last name token's embedding × √H."""
-        h = masked_mean(self._readout(ids, states), mask, fallback)
-        if self.head_token:
-            position = torch.arange(ids.shape[1], device=ids.device).expand_as(ids)
-            last = torch.where(mask, position, -1).max(1).values  # (B,), −1: no name
-            head = self.embed(ids.gather(1, last.clamp(min=0)[:, None])[:, 0]) * self.hidden_dim ** 0.5
-            h = h + head * (last >= 0)[:, None].to(h.dtype)
-        return h
-
     def encode_answers(self, target_names: list[str]) -> torch.Tensor:
         """(B, T) int64: ``[BOS] [SPT] name [SPT] [EOS]`` padded with ``[PAD]``."""
         rows = [[self.bos_id, *self.tokenizer(answer_text(n), add_special_tokens=False)["input_ids"],
@@ -225,7 +208,7 @@ class OfflineReasoner(nn.Module):
         states, logits, _ = self._run(inputs, h0, cond, memory=memory)
         loss = F.cross_entropy(logits.reshape(-1, logits.shape[-1]), labels.reshape(-1), ignore_index=-100)
         mask, _ = name_mask(inputs, self.spt_id)
-        return loss, self._h_avg(inputs, states, mask, inputs != self.pad_id)
+        return loss, masked_mean(self._readout(inputs, states), mask, inputs != self.pad_id)
 
     @torch.no_grad()
     def _greedy(self, h0: torch.Tensor, cond: torch.Tensor, memory=None) -> torch.Tensor:
@@ -271,7 +254,7 @@ class OfflineReasoner(nn.Module):
         mask, ok = name_mask(seq, self.spt_id)
         valid = (seq != self.pad_id) & (seq != self.bos_id)
         names = [self.tokenizer.decode(seq[i][mask[i]].tolist()).strip() for i in range(len(seq))]
-        return names, self._h_avg(seq, states, mask, valid), ok.tolist()
+        return names, masked_mean(self._readout(seq, states), mask, valid), ok.tolist()
 
     def warm_up(self, pairs: list[tuple[str, str]], steps: int, *, lr: float = 2e-3, batch_size: int = 32,
                 seed: int = 0) -> list[float]:
