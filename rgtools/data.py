@@ -20,6 +20,8 @@ key                value
                    target: the part's mask)
 ``object_bbox``    (4,) float32 tensor, the same for the whole object's mask (equal to ``bbox`` for an
                    object target); the modular baseline's ``part_box = "object"`` uses it
+``mask``           (1, S, S) float32 tensor in [0, 1], the share of each crop pixel covered by the target's
+                   visible pixels (a part target: the part's); a target with no visible pixel: 1 inside ``bbox``
 ``crop``           (3,) float32 tensor ``(x0, y0, scale)``: image px = crop px / scale + (x0, y0)
 ``instruction``    str; also ``instruction_id``, ``kind`` (question | instruction), ``style``
                    (implicit | explicit)
@@ -70,7 +72,7 @@ from rgtools.grasps.camera import inpaint_depth  # noqa: F401  (re-exported: the
 log = logging.getLogger(__name__)
 
 #: Tensor fields stacked by :func:`collate`; every other field stays a list.
-STACKED: tuple[str, ...] = ("rgb", "depth", "maps", "bbox", "object_bbox", "crop")
+STACKED: tuple[str, ...] = ("rgb", "depth", "maps", "bbox", "object_bbox", "mask", "crop")
 
 
 # --------------------------------------------------------------------------------------------------
@@ -162,6 +164,17 @@ def mask_bbox(mask: np.ndarray, crop: tuple[float, float, float]) -> np.ndarray 
     box[[0, 2]] = (box[[0, 2]] - x0) * scale
     box[[1, 3]] = (box[[1, 3]] - y0) * scale
     return box.astype(np.float32)
+
+
+def target_mask(mask: np.ndarray, x0: int, y0: int, side: int, size: int, bbox: np.ndarray) -> np.ndarray:
+    """(1, size, size) float32 in [0, 1]: the share of each crop pixel covered by the boolean image ``mask``
+    (H, W), area-averaged so that a part thinner than a crop pixel keeps its share; when the mask is empty
+    (a fully occluded target), 1 inside ``bbox`` (x0, y0, x1, y1 crop pixels), so the target keeps a region."""
+    out = np.clip(crop_square(mask.astype(np.float32), x0, y0, side, size, nearest=False), 0.0, 1.0)
+    if not out.any():
+        bx0, by0, bx1, by1 = np.clip(np.rint(bbox).astype(np.int64), 0, size - 1)
+        out[by0:by1 + 1, bx0:bx1 + 1] = 1.0
+    return out[None]
 
 
 def rects_bbox(rects_crop: np.ndarray) -> np.ndarray:
@@ -291,7 +304,7 @@ def _instruction_rows(instructions: Any, folder: Path | None, dataset: str | Non
 
 
 def collate(batch: Sequence[dict[str, Any]]) -> dict[str, Any]:
-    """Stack the image-sized tensors (``rgb``, ``depth``, ``maps``, ``bbox``, ``crop``) and ``obj_id``;
+    """Stack the image-sized tensors (``rgb``, ``depth``, ``maps``, ``bbox``, ``mask``, ``crop``) and ``obj_id``;
     keep every variable-length or text field (``rects``, ``instruction``, ``part``, …) as a list."""
     torch = require("torch")
     if not batch:
@@ -476,6 +489,7 @@ class ReasoningGraspDataset(_torch_dataset_base()):  # type: ignore[misc]
             if obj_bbox is None:
                 obj_bbox = bbox
             maps = torch.from_numpy(rects_to_maps(rects, size))
+            mask_t = torch.from_numpy(target_mask(mask, x0, y0, side, size, bbox))
             rects_t = torch.from_numpy(rects)
             bbox_t = torch.from_numpy(bbox)
             obj_bbox_t = bbox_t if obj_bbox is bbox else torch.from_numpy(obj_bbox)
@@ -484,7 +498,7 @@ class ReasoningGraspDataset(_torch_dataset_base()):  # type: ignore[misc]
                 level = "part" if part_index else "object"
                 samples.append({
                     "rgb": rgb, "depth": depth, "maps": maps, "rects": rects_t, "bbox": bbox_t,
-                    "object_bbox": obj_bbox_t, "crop": crop_t,
+                    "object_bbox": obj_bbox_t, "mask": mask_t, "crop": crop_t,
                     "instruction": row["text"], "instruction_id": i, "kind": row["kind"], "style": row["style"],
                     "level": level, "scenario": f"{level}/{row['style']}", "obj_id": obj_id,
                     "part": target["part"] or None, "target_name": target["target_name"], "key": meta["key"],

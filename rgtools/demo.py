@@ -92,6 +92,8 @@ class DemoConfig:
     """How the language models fuse their target feature: ``concat`` (the paper's tiling), ``attention`` (also
     a per-cell relevance map) or ``gated`` (attention, and the quality map multiplied by the relevance map);
     measured on this budget in docs/models.md."""
+    relevance_weight: float = 0.0
+    """λr of the relevance-map loss (``--fusion attention`` or ``gated``; docs/models.md)."""
     quality_weight: float = 20.0
     """Weight of grasp pixels in the map losses: learns in hundreds of steps instead of thousands."""
     lr: float = 1e-3
@@ -124,6 +126,9 @@ class DemoConfig:
             raise ConfigError("--model: give at least one model")
         if self.workers < 0:
             raise ConfigError(f"--workers must be ≥ 0, got {self.workers}")
+        from rgtools.models.config import ModelConfig  # the model options' own checks, before any stage runs
+
+        ModelConfig(name="text-grconvnet", fusion=self.fusion, relevance_weight=self.relevance_weight).validate()
 
     @property
     def num_workers(self) -> int:
@@ -231,7 +236,8 @@ def run_demo(cfg: DemoConfig) -> DemoResult:
         run_name = name + ("-depth" if depth and cfg.full else "")
         with timer.stage(f"train {run_name}"):
             model = ModelConfig(name=name, image_size=cfg.image_size, channels=cfg.channels,
-                                use_depth=depth, quality_weight=cfg.quality_weight, fusion=cfg.fusion)
+                                use_depth=depth, quality_weight=cfg.quality_weight, fusion=cfg.fusion,
+                                relevance_weight=cfg.relevance_weight)
             result = train.train(train.TrainConfig(
                 data=str(shards), model=model, out=str(out / "runs" / run_name), epochs=cfg.epochs,
                 batch_size=cfg.batch_size, lr=cfg.lr, seed=cfg.seed, max_steps_per_epoch=cfg.max_steps_per_epoch,

@@ -257,6 +257,36 @@ def test_object_bbox_is_the_whole_objects_box(tiny_shards):
     assert True in seen  # some part box is smaller than its object's
 
 
+def test_target_mask_is_the_targets_pixel_share_in_the_crop(tiny_shards):
+    from rgtools.data import crop_square, target_mask, workspace_square
+
+    size = 48
+    parts = 0
+    for sample in ReasoningGraspDataset(tiny_shards.path, image_size=size, instructions_per_target=1):
+        frame = _frame_of(tiny_shards, sample["key"])
+        mask = sample["mask"].numpy()
+        assert mask.shape == (1, size, size) and mask.dtype == np.float32
+        assert 0.0 <= mask.min() and mask.max() <= 1.0 and mask.sum() > 0
+        obj = frame.inst == sample["obj_id"] + 1
+        x0, y0, side = workspace_square(frame.inst)
+        object_share = crop_square(obj.astype(np.float32), x0, y0, side, size, nearest=False)
+        # a part covers no more of any crop pixel than its object does, and less of the crop in all
+        assert (mask[0] <= object_share + 1e-6).all()
+        if sample["part"] is not None:
+            parts += 1
+            assert mask.sum() < object_share.sum()
+        else:
+            np.testing.assert_allclose(mask[0], object_share, atol=1e-6)
+        # the share lies inside the target's box (one pixel of resampling slack)
+        ys, xs = np.nonzero(mask[0] > 0)
+        bx0, by0, bx1, by1 = sample["bbox"].tolist()
+        assert xs.min() >= bx0 - 1 and xs.max() <= bx1 + 1 and ys.min() >= by0 - 1 and ys.max() <= by1 + 1
+    assert parts > 0
+    # a target with no visible pixel falls back to its box
+    empty = target_mask(np.zeros((40, 40), bool), 0, 0, 40, 20, np.array([2.0, 3.0, 5.0, 9.0]))
+    assert empty.shape == (1, 20, 20) and empty.sum() == 4 * 7 and empty[0, 3:10, 2:6].all()
+
+
 def test_inpaint_depth_fills_holes_like_the_reference():
     import cv2
 

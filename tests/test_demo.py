@@ -88,3 +88,11 @@ def test_report_table3_has_our_rows_in_paper_order_and_the_papers():
     assert [r["model"] for r in ours] == ["reasoning", "no language"]
     assert ours[0]["part/implicit R@3"] == "50.0%"
     assert len(paper) == 6 and paper[2]["model"] == "Reasoning Grasping" and paper[2]["object/explicit R@1"] == "64.5%"
+
+
+def test_demo_checks_the_relevance_weight_against_the_fusion_before_any_stage():
+    from rgtools.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="--relevance-weight"):
+        DemoConfig(models=("text-grconvnet",), relevance_weight=0.1).validate()  # concat has no relevance map
+    DemoConfig(models=("text-grconvnet",), fusion="gated", relevance_weight=0.1).validate()

@@ -8,7 +8,7 @@ from test_models_fakes import FakeDataset, fake_collate
 from rgtools.errors import ConfigError
 from rgtools.models import ModelConfig, build_model
 from rgtools.models.baselines import TrainedBoxPredictor, box_mask
-from rgtools.models.grconvnet import GRConvNet, grasp_loss, prepare_input
+from rgtools.models.grconvnet import GRConvNet, grasp_loss, prepare_input, relevance_loss
 from rgtools.models.reasoning import OfflineReasoner, answer_text, masked_mean, name_mask
 
 
@@ -97,6 +97,46 @@ def test_attention_fusion_models_train_and_round_trip(name, fusion, batch):
     assert torch.allclose(again.infer(batch).maps, model.infer(batch).maps, atol=1e-6)
     with pytest.raises(ConfigError, match="--fusion"):
         ModelConfig(name=name, fusion="sum").validate()
+
+
+def test_relevance_loss_is_balanced_bce_against_the_cells_the_mask_touches():
+    mask = torch.zeros(1, 1, 8, 8)
+    mask[..., 0, 0] = 0.25  # one pixel, a quarter covered: its whole cell (0, 0) of the 2 × 2 grid is a positive
+    logits = torch.zeros(1, 1, 2, 2, requires_grad=True)
+    loss = relevance_loss(logits, mask)
+    target = torch.tensor([[[[1.0, 0.0], [0.0, 0.0]]]])
+    expected = torch.nn.functional.binary_cross_entropy_with_logits(logits, target, pos_weight=torch.tensor(3.0))
+    assert torch.isclose(loss, expected)
+    loss.backward()
+    # balanced: the one positive is pushed up as hard as the three negatives together are pushed down
+    grad = logits.grad[0, 0].flatten()
+    assert grad[0] < 0 and (grad[1:] > 0).all() and torch.isclose(-grad[0], grad[1:].sum())
+    assert torch.isfinite(relevance_loss(torch.zeros(1, 1, 2, 2), torch.zeros(1, 1, 8, 8)))  # no positive cell
+
+
+@pytest.mark.parametrize("name", ["text-grconvnet", "reasoning-grconvnet"])
+def test_relevance_weight_adds_the_mask_loss_and_trains_the_key(name, batch):
+    torch.manual_seed(0)
+    cfg = ModelConfig(name=name, image_size=32, channels=4, feature_dim=8, fusion="gated", decoder_hidden=16,
+                      relevance_weight=2.0)
+    model = build_model(cfg)
+    loss, parts = model.training_loss(batch, 0)
+    without = build_model(ModelConfig.from_dict({**cfg.to_dict(), "relevance_weight": 0.0}))
+    without.load_persistent_state(model.persistent_state())
+    loss0, parts0 = without.training_loss(batch, 0)
+    assert "relevance" in parts and "relevance" not in parts0
+    assert np.isclose(float(loss.detach() - loss0.detach()), 2.0 * parts["relevance"], rtol=1e-4, atol=1e-6)
+    # the relevance term alone: its gradient reaches the key convolution and the target feature's projection
+    model.zero_grad()
+    features = model.grasp.encode(model.grasp_input(batch))
+    _, logits = model.grasp.decode_with_relevance(features, model.target_feature(batch, train=True)[0])
+    relevance_loss(logits, batch["mask"]).backward()
+    assert model.grasp.key.weight.grad.abs().sum() > 0
+    assert model.project.net[0].weight.grad.abs().sum() > 0
+    with pytest.raises(ConfigError, match="--relevance-weight"):
+        ModelConfig(name=name, relevance_weight=1.0).validate()  # concat has no relevance map
+    with pytest.raises(ConfigError, match="--relevance-weight"):
+        ModelConfig(name=name, fusion="gated", relevance_weight=float("nan")).validate()
 
 
 def test_fusion_changes_output_and_trains_the_image_encoder():

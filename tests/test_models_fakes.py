@@ -54,6 +54,8 @@ def make_sample(rng: np.random.Generator, size: int = 32, *, split: str = "train
         instruction = EXPLICIT[index % len(EXPLICIT)].format(name=target_name)
     level = "part" if part_level else "object"
     style = "implicit" if implicit else "explicit"
+    mask = torch.zeros(1, size, size)
+    mask[:, y0:y1, x0:x1] = 1.0
     return {
         "rgb": torch.from_numpy(np.clip(rgb, 0, 1)),
         "depth": torch.from_numpy(depth),
@@ -61,6 +63,7 @@ def make_sample(rng: np.random.Generator, size: int = 32, *, split: str = "train
         "rects": torch.from_numpy(rects),
         "bbox": torch.tensor([x0, y0, x1, y1], dtype=torch.float32),
         "object_bbox": torch.tensor(object_box, dtype=torch.float32),
+        "mask": mask,
         "instruction": instruction,
         "instruction_id": f"{split}-{index}",
         "kind": "part" if part_level else "object",

@@ -65,6 +65,10 @@ class ModelConfig:
     ``gated`` (attention, and the predicted quality map multiplied by the upsampled relevance map, so that the
     quality loss trains "is this the target" directly; not the paper's). No effect on ``grconvnet`` and
     ``vlm-bbox-grconvnet``, which fuse nothing."""
+    relevance_weight: float = 0.0
+    """λr, the weight of an auxiliary loss on the relevance map of the ``attention`` and ``gated`` fusions:
+    class-balanced binary cross-entropy against the cells the target's mask touches
+    (:func:`rgtools.models.grconvnet.relevance_loss`; not the paper's). 0 disables it."""
     text_encoder: str = "minilm"
     """``minilm`` (bundled all-MiniLM-L6-v2) or ``clip`` (local weights in ``clip_weights``)."""
     clip_weights: str | None = None
@@ -132,6 +136,11 @@ class ModelConfig:
             raise ConfigError("--backend llava needs --llava-path DIR (a local LlavaForConditionalGeneration)")
         if self.text_encoder not in ("minilm", "clip"):
             raise ConfigError(f"--text-encoder: expected minilm or clip, got {self.text_encoder!r}")
+        if not (math.isfinite(self.relevance_weight) and self.relevance_weight >= 0):
+            raise ConfigError(f"--relevance-weight: expected a finite weight ≥ 0, got {self.relevance_weight}")
+        if self.relevance_weight > 0 and self.fusion == "concat":
+            raise ConfigError("--relevance-weight supervises the relevance map, which --fusion concat does not "
+                              "have: use --fusion attention or gated")
         if not 0.0 <= self.dropout < 1.0:
             raise ConfigError(f"--dropout: expected a probability in [0, 1), got {self.dropout}")
         for flag, value, allowed in (("--depth-fill", self.depth_fill, DEPTH_FILLS),

@@ -103,6 +103,13 @@ class GRConvNet(nn.Module):
 
     def decode(self, features: torch.Tensor, cond: torch.Tensor | None = None) -> torch.Tensor:
         """Fuse ``cond`` (B, D) by tiling + concatenation, upsample to the four maps (B, 4, S, S)."""
+        return self.decode_with_relevance(features, cond)[0]
+
+    def decode_with_relevance(self, features: torch.Tensor, cond: torch.Tensor | None = None
+                              ) -> tuple[torch.Tensor, torch.Tensor | None]:
+        """:meth:`decode`, also returning the relevance logits ⟨K(x), f⟩ / √D (B, 1, S/4, S/4) of the
+        attention and gated fusions (None for the others), which :func:`relevance_loss` supervises."""
+        logits = None
         if self.cond_dim:
             if cond is None or cond.shape != (features.shape[0], self.cond_dim):
                 got = None if cond is None else tuple(cond.shape)
@@ -111,7 +118,8 @@ class GRConvNet(nn.Module):
             cond = cond.to(features.dtype)
             tiled = cond[:, :, None, None].expand(-1, -1, features.shape[2], features.shape[3])
             if self.attend:
-                relevance = torch.sigmoid((self.key(features) * tiled).sum(1, keepdim=True) / self.cond_dim ** 0.5)
+                logits = (self.key(features) * tiled).sum(1, keepdim=True) / self.cond_dim ** 0.5
+                relevance = torch.sigmoid(logits)
                 features = torch.cat([features * relevance, tiled, relevance], dim=1)
             else:
                 features = torch.cat([features, tiled], dim=1)
@@ -121,7 +129,7 @@ class GRConvNet(nn.Module):
             # quality = graspable here × target here: the quality loss trains the relevance map directly
             where = F.interpolate(relevance, size=maps.shape[-2:], mode="bilinear", align_corners=False)
             maps = torch.cat([maps[:, :1] * where, maps[:, 1:]], dim=1)
-        return maps
+        return maps, logits
 
     def forward(self, x: torch.Tensor, cond: torch.Tensor | None = None) -> torch.Tensor:
         return self.decode(self.encode(x), cond)
@@ -165,6 +173,26 @@ def grasp_loss(pred: torch.Tensor, target: torch.Tensor, quality_weight: float =
         losses = [(weights * F.smooth_l1_loss(pred[:, i], target[:, i], reduction="none")).sum() / weights.sum()
                   for i in range(4)]
     return sum(losses), {n: float(v.detach()) for n, v in zip(names, losses, strict=True)}
+
+
+def relevance_loss(logits: torch.Tensor, mask: torch.Tensor, max_pos_weight: float = 100.0) -> torch.Tensor:
+    """Class-balanced binary cross-entropy of the relevance map against where the target is.
+
+    Parameters
+    ----------
+    logits : (B, 1, h, w) float
+        Relevance logits at the fusion's resolution (S/4).
+    mask : (B, 1, S, S) float in [0, 1]
+        The target's pixel coverage (the ``mask`` field of :mod:`rgtools.data`). A cell is a positive when the
+        target covers any of its pixels (max-pooled, not averaged: under the gated fusion the relevance map caps
+        the quality map, and an average would cap it at the covered share, lowest at the thin parts and edges
+        where grasps sit). Positives are weighted by the batch's negative / positive cell ratio (at most
+        ``max_pos_weight``), so "nowhere" is not the cheap answer for a target covering 1 % of the cells.
+    """
+    target = (F.adaptive_max_pool2d(mask.to(logits.dtype), logits.shape[-2:]) > 0).to(logits.dtype)
+    positives = target.sum()
+    pos_weight = ((target.numel() - positives) / positives.clamp(min=1.0)).clamp(1.0, max_pos_weight)
+    return F.binary_cross_entropy_with_logits(logits, target, pos_weight=pos_weight.detach())
 
 
 def prepare_input(rgb: torch.Tensor | None, depth: torch.Tensor | None, depth_fill: str = "mean") -> torch.Tensor:

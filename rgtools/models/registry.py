@@ -22,7 +22,7 @@ from rgtools.errors import ConfigError
 from rgtools.models.baselines import TrainedBoxPredictor, VLMBoxSource, box_mask
 from rgtools.models.config import ModelConfig
 from rgtools.models.fusion import TargetProjection
-from rgtools.models.grconvnet import GRConvNet, grasp_loss, prepare_input
+from rgtools.models.grconvnet import GRConvNet, grasp_loss, prepare_input, relevance_loss
 from rgtools.models.names import box_source_name, display_name, text_encoder_name  # noqa: F401  (re-exported)
 from rgtools.models.text import build_text_encoder
 
@@ -64,9 +64,13 @@ class GraspModel(nn.Module):
 
     def training_loss(self, batch: dict, epoch: int = 0) -> tuple[torch.Tensor, dict[str, float]]:
         f, text_loss, _, _ = self.target_feature(batch, train=True, epoch=epoch)
-        pred = self.grasp(self.grasp_input(batch), f)
+        pred, logits = self.grasp.decode_with_relevance(self.grasp.encode(self.grasp_input(batch)), f)
         loss, parts = grasp_loss(pred, batch["maps"].float(), self.cfg.quality_weight)
         parts["grasp"] = float(loss.detach())
+        if logits is not None and self.cfg.relevance_weight > 0:
+            where = relevance_loss(logits, batch["mask"].to(logits.device))
+            parts["relevance"] = float(where.detach())
+            loss = loss + self.cfg.relevance_weight * where
         if text_loss is not None:
             parts["text"] = float(text_loss.detach())
             if self.lambda_text(epoch) > 0:
