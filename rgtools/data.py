@@ -170,7 +170,9 @@ def target_mask(mask: np.ndarray, x0: int, y0: int, side: int, size: int, bbox: 
     """(1, size, size) float32 in [0, 1]: the share of each crop pixel covered by the boolean image ``mask``
     (H, W), area-averaged so that a part thinner than a crop pixel keeps its share; when the mask is empty
     (a fully occluded target), 1 inside ``bbox`` (x0, y0, x1, y1 crop pixels), so the target keeps a region."""
-    out = np.clip(crop_square(mask.astype(np.float32), x0, y0, side, size, nearest=False), 0.0, 1.0)
+    # cut the square from the boolean mask first: converting the whole image to float cost ~1 ms a target
+    square = crop_square(mask.view(np.uint8), x0, y0, side, side, nearest=True).astype(np.float32)
+    out = np.clip(crop_square(square, 0, 0, side, size, nearest=False), 0.0, 1.0)
     if not out.any():
         bx0, by0, bx1, by1 = np.clip(np.rint(bbox).astype(np.int64), 0, size - 1)
         out[by0:by1 + 1, bx0:bx1 + 1] = 1.0
