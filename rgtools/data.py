@@ -20,8 +20,9 @@ key                value
                    target: the part's mask)
 ``object_bbox``    (4,) float32 tensor, the same for the whole object's mask (equal to ``bbox`` for an
                    object target); the modular baseline's ``part_box = "object"`` uses it
-``mask``           (1, S, S) float32 tensor in [0, 1], the share of each crop pixel covered by the target's
-                   visible pixels (a part target: the part's); a target with no visible pixel: 1 inside ``bbox``
+``mask``           (1, S, S) float32 tensor in [0, 1], only with ``masks=True``: the share of each crop pixel
+                   covered by the target's visible pixels (a part target: the part's); a target with no
+                   visible pixel: 1 inside ``bbox``
 ``crop``           (3,) float32 tensor ``(x0, y0, scale)``: image px = crop px / scale + (x0, y0)
 ``instruction``    str; also ``instruction_id``, ``kind`` (question | instruction), ``style``
                    (implicit | explicit)
@@ -391,8 +392,10 @@ class ReasoningGraspDataset(_torch_dataset_base()):  # type: ignore[misc]
                  scenarios: Iterable[str] | None = None, image_size: int = 224, shuffle: bool = False,
                  seed: int = 0, instructions: Any = None, dataset: str | None = None, crop_pad: float = 0.1,
                  shuffle_buffer: int = 256, instructions_per_target: int | None = None,
-                 samples_per_epoch: int | None = None, verify: bool = False, depth_fill: str = "zero"):
+                 samples_per_epoch: int | None = None, verify: bool = False, depth_fill: str = "zero",
+                 masks: bool = False):
         super().__init__()
+        self.masks = bool(masks)  # the ``mask`` field costs ~0.6 ms a target: only when a loss needs it
         if depth_fill not in ("zero", "inpaint"):
             raise ConfigError(f"depth_fill: expected zero or inpaint, found {depth_fill!r}")
         self.depth_fill = depth_fill
@@ -491,7 +494,7 @@ class ReasoningGraspDataset(_torch_dataset_base()):  # type: ignore[misc]
             if obj_bbox is None:
                 obj_bbox = bbox
             maps = torch.from_numpy(rects_to_maps(rects, size))
-            mask_t = torch.from_numpy(target_mask(mask, x0, y0, side, size, bbox))
+            extra = {"mask": torch.from_numpy(target_mask(mask, x0, y0, side, size, bbox))} if self.masks else {}
             rects_t = torch.from_numpy(rects)
             bbox_t = torch.from_numpy(bbox)
             obj_bbox_t = bbox_t if obj_bbox is bbox else torch.from_numpy(obj_bbox)
@@ -500,7 +503,7 @@ class ReasoningGraspDataset(_torch_dataset_base()):  # type: ignore[misc]
                 level = "part" if part_index else "object"
                 samples.append({
                     "rgb": rgb, "depth": depth, "maps": maps, "rects": rects_t, "bbox": bbox_t,
-                    "object_bbox": obj_bbox_t, "mask": mask_t, "crop": crop_t,
+                    "object_bbox": obj_bbox_t, **extra, "crop": crop_t,
                     "instruction": row["text"], "instruction_id": i, "kind": row["kind"], "style": row["style"],
                     "level": level, "scenario": f"{level}/{row['style']}", "obj_id": obj_id,
                     "part": target["part"] or None, "target_name": target["target_name"], "key": meta["key"],

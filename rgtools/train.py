@@ -117,8 +117,9 @@ def collate_fn():
 
 def open_dataset(path: str, *, split: str, image_size: int, scenarios: list[str] | None = None,
                  shuffle: bool = False, seed: int = 0, world: int = 1, instructions_per_target: int = 0,
-                 verify: bool = False, depth_fill: str = "zero"):
-    """The export's ``split`` as a ``rgtools.data.ReasoningGraspDataset``.
+                 verify: bool = False, depth_fill: str = "zero", masks: bool = False):
+    """The export's ``split`` as a ``rgtools.data.ReasoningGraspDataset``; ``masks`` adds each sample's target
+    mask (for ``--relevance-weight``).
 
     ``depth_fill="inpaint"`` inpaints the depth holes in the reader (in the DataLoader workers); the model
     fills whatever holes reach it with its own ``depth_fill``, so training and evaluation agree either way.
@@ -133,13 +134,14 @@ def open_dataset(path: str, *, split: str, image_size: int, scenarios: list[str]
     per_target = instructions_per_target or None
     ds = data.ReasoningGraspDataset(path, split=split, scenarios=scenarios, image_size=image_size,
                                     shuffle=shuffle, seed=seed, instructions_per_target=per_target, verify=verify,
-                                    depth_fill=depth_fill)
+                                    depth_fill=depth_fill, masks=masks)
     if world > 1:
         total = ds.count()
         if total:
             ds = data.ReasoningGraspDataset(path, split=split, scenarios=scenarios, image_size=image_size,
                                             shuffle=shuffle, seed=seed, instructions_per_target=per_target,
-                                            samples_per_epoch=math.ceil(total / world), depth_fill=depth_fill)
+                                            samples_per_epoch=math.ceil(total / world), depth_fill=depth_fill,
+                                            masks=masks)
     return ds
 
 
@@ -358,7 +360,7 @@ def _train(cfg: TrainConfig, *, dataset=None, collate=None) -> TrainResult:
                                scenarios=cfg.scenarios, shuffle=True, seed=cfg.seed, world=world,
                                instructions_per_target=cfg.instructions_per_target, verify=cfg.verify,
                                depth_fill="inpaint" if cfg.model.use_depth and cfg.model.depth_fill == "inpaint"
-                               else "zero")
+                               else "zero", masks=cfg.model.relevance_weight > 0)
         collate = collate or collate_fn()
     if collate is None:
         collate = collate_fn()

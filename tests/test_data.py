@@ -262,7 +262,8 @@ def test_target_mask_is_the_targets_pixel_share_in_the_crop(tiny_shards):
 
     size = 48
     parts = 0
-    for sample in ReasoningGraspDataset(tiny_shards.path, image_size=size, instructions_per_target=1):
+    assert "mask" not in next(iter(ReasoningGraspDataset(tiny_shards.path, image_size=size)))  # only on request
+    for sample in ReasoningGraspDataset(tiny_shards.path, image_size=size, instructions_per_target=1, masks=True):
         frame = _frame_of(tiny_shards, sample["key"])
         mask = sample["mask"].numpy()
         assert mask.shape == (1, size, size) and mask.dtype == np.float32

@@ -41,6 +41,16 @@ def test_train_on_shards_writes_checkpoint_and_resumes(tiny_shards, tmp_path):
                              "epochs": 3}))
 
 
+def test_relevance_weight_trains_on_shards_with_the_readers_masks(tiny_shards, tmp_path):
+    # the reader adds the target masks only when the loss needs them; the run logs the relevance term
+    cfg = TrainConfig(data=str(tiny_shards.path), model=ModelConfig(name="text-grconvnet", fusion="gated",
+                                                                     relevance_weight=0.5, **TINY),
+                      out=str(tmp_path / "run"), epochs=1, batch_size=8, max_steps_per_epoch=2)
+    train(cfg)
+    epoch = json.loads((tmp_path / "run" / "history.json").read_text())["epochs"][0]
+    assert epoch["relevance"] > 0 and epoch["steps"] == 2
+
+
 def test_training_reduces_the_loss_on_fixed_samples(tmp_path):
     torch.manual_seed(0)
     cfg = TrainConfig(data="fake", model=ModelConfig(name="text-grconvnet", **TINY), out=str(tmp_path / "t"),
