@@ -360,7 +360,7 @@ def _train(cfg: TrainConfig, *, dataset=None, collate=None) -> TrainResult:
                                scenarios=cfg.scenarios, shuffle=True, seed=cfg.seed, world=world,
                                instructions_per_target=cfg.instructions_per_target, verify=cfg.verify,
                                depth_fill="inpaint" if cfg.model.use_depth and cfg.model.depth_fill == "inpaint"
-                               else "zero", masks=cfg.model.relevance_weight > 0)
+                               else "zero", masks=cfg.model.relevance_loss)
         collate = collate or collate_fn()
     if collate is None:
         collate = collate_fn()

@@ -157,6 +157,13 @@ class ModelConfig:
         return self
 
     @property
+    def relevance_loss(self) -> bool:
+        """Whether training adds the relevance-map loss (a language model with a relevance map and λr > 0),
+        and so needs the reader's target masks."""
+        return self.relevance_weight > 0 and self.fusion != "concat" and self.name in ("text-grconvnet",
+                                                                                       "reasoning-grconvnet")
+
+    @property
     def in_channels(self) -> int:
         return 3 * self.use_rgb + 1 * self.use_depth
 

@@ -68,6 +68,9 @@ class GraspModel(nn.Module):
         loss, parts = grasp_loss(pred, batch["maps"].float(), self.cfg.quality_weight)
         parts["grasp"] = float(loss.detach())
         if logits is not None and self.cfg.relevance_weight > 0:
+            if "mask" not in batch:
+                raise ConfigError("--relevance-weight needs each sample's target mask: read the shards with "
+                                  "ReasoningGraspDataset(..., masks=True), as `rgtools train` does")
             where = relevance_loss(logits, batch["mask"].to(logits.device))
             parts["relevance"] = float(where.detach())
             loss = loss + self.cfg.relevance_weight * where
