@@ -83,11 +83,44 @@ def test_gated_fusion_multiplies_the_quality_map_by_the_relevance_map():
     assert gated.key.weight.grad.abs().sum() > 0
 
 
+def test_key_coords_let_the_target_feature_place_the_relevance_map():
+    # with the position terms a query alone can put the relevance peak at any cell, even on a featureless
+    # image (a bump −(x − x0)² − (y − y0)² written through the key's coordinate weights); without them a
+    # constant feature map gives a constant relevance map whatever the query
+    from rgtools.models.grconvnet import COORDINATE_TERMS, cell_coordinates
+
+    coords = cell_coordinates(4, 6)
+    assert coords.shape == (1, len(COORDINATE_TERMS), 4, 6)
+    assert torch.allclose(coords[0, 0, 0], (torch.arange(6) + 0.5) / 6 * 2 - 1)  # x runs along the columns
+    assert torch.allclose(coords[0, 4], coords[0, 0] * coords[0, 1])
+    net = GRConvNet(3, 2, cond_dim=5, fusion="gated", key_coords=True).eval()
+    assert net.key.in_channels == 4 * 2 + 5
+    features = torch.zeros(1, 8, 8, 8)
+    with torch.no_grad():
+        net.key.weight.zero_(), net.key.bias.zero_()
+        for term in range(5):  # f's component `term` reads coordinate term `term`
+            net.key.weight[term, 8 + term] = 1.0
+    grid = cell_coordinates(8, 8)[0]
+    for row, col in [(1, 6), (5, 2)]:
+        x0, y0 = float(grid[0, row, col]), float(grid[1, row, col])
+        query = torch.tensor([[2 * x0, 2 * y0, -1.0, -1.0, 0.0]]) * 5 ** 0.5  # logit = −(x−x0)² − (y−y0)² + c
+        _, logits = net.decode_with_relevance(features, query)
+        assert divmod(int(logits[0, 0].argmax()), 8) == (row, col)
+    flat = GRConvNet(3, 2, cond_dim=5, fusion="gated").eval()
+    _, logits = flat.decode_with_relevance(torch.ones(1, 8, 8, 8), torch.randn(1, 5))
+    assert torch.allclose(logits, logits[0, 0, 0, 0].expand_as(logits))
+    old = ModelConfig(name="text-grconvnet", fusion="gated").to_dict()
+    del old["key_coords"]
+    assert ModelConfig.from_dict(old).key_coords is False  # checkpoints saved before the option
+
+
 @pytest.mark.parametrize("fusion", ["attention", "gated"])
 @pytest.mark.parametrize("name", ["text-grconvnet", "reasoning-grconvnet"])
 def test_attention_fusion_models_train_and_round_trip(name, fusion, batch):
-    cfg = ModelConfig(name=name, image_size=32, channels=4, feature_dim=8, fusion=fusion, decoder_hidden=16)
+    cfg = ModelConfig(name=name, image_size=32, channels=4, feature_dim=8, fusion=fusion, decoder_hidden=16,
+                      key_coords=True)
     model = build_model(cfg)
+    assert model.grasp.key.in_channels == 4 * 4 + 5
     loss, _ = model.training_loss(batch, 0)
     loss.backward()
     assert f"[{fusion} fusion]" in cfg.label

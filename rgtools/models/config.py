@@ -65,6 +65,10 @@ class ModelConfig:
     ``gated`` (attention, and the predicted quality map multiplied by the upsampled relevance map, so that the
     quality loss trains "is this the target" directly; not the paper's). No effect on ``grconvnet`` and
     ``vlm-bbox-grconvnet``, which fuse nothing."""
+    key_coords: bool = False
+    """``attention`` and ``gated`` fusions: the relevance key also reads each cell's position (x, y and their
+    second-order terms, :func:`rgtools.models.grconvnet.cell_coordinates`), so a target feature that carries
+    where the target is can place the map there (not the paper's)."""
     relevance_weight: float = 0.0
     """λr, the weight of an auxiliary loss on the relevance map of the ``attention`` and ``gated`` fusions:
     class-balanced binary cross-entropy against the cells the target's mask touches

@@ -9,7 +9,7 @@ Layers (C = ``channels``, input S×S, S divisible by 4)::
     [fusion: f (B, D) tiled to D × S/4 × S/4 and concatenated → (4C + D) channels;
      ``fusion="attention"``: also a relevance map a = σ(⟨K(x), f⟩ / √D) per cell, the features gated by it
      and a appended → (4C + D + 1) channels; ``fusion="gated"``: as attention, and the quality map
-     multiplied by a bilinearly upsampled to S × S]
+     multiplied by a bilinearly upsampled to S × S; ``key_coords``: K also reads each cell's x, y, x², y², xy]
     conv4  ConvT 4×4 s2 p1 op1 (4C + D → 2C) + BN + ReLU
     conv5  ConvT 4×4 s2 p2 op1 (2C → C) + BN + ReLU
     conv6  ConvT 9×9 s1 p4 (C → C)
@@ -22,7 +22,10 @@ the transposed convolutions. ``fusion="attention"`` (not the paper's) lets f pic
 K maps each cell of the visual features to a key, its scaled dot product with f through a sigmoid is a
 per-cell relevance map a, and the decoder gets ``x · a``, the tiled f and a itself. A tiled vector can only
 shift every cell's channels by the same amount, so the concatenation has to learn localisation through the
-decoder's ReLUs, which the demo's 1,200 CPU steps do poorly (docs/models.md). The image features are
+decoder's ReLUs, which the demo's 1,200 CPU steps do poorly (docs/models.md). With ``key_coords`` the key
+also reads the cell's position through x, y and their second-order terms, so the logit can hold a quadratic in
+position: a query that carries *where* the target is (the image-aware reasoner's h_avg attended to positioned
+image cells) can make a bump there, which a key of translation-equivariant features alone cannot. The image features are
 **not** detached, so the grasp loss trains the
 encoder too (LGD's ``.detach()`` is a bug we do not copy).
 """
@@ -65,12 +68,14 @@ class GRConvNet(nn.Module):
         Dropout probability before each head (0 disables).
     cond_dim : int
         D, the size of the fused target feature (0: no language).
-    fusion : ``"concat"`` or ``"attention"``
+    fusion : ``"concat"``, ``"attention"`` or ``"gated"``
         How f enters: tiled and concatenated (the paper), or also as a per-cell relevance map (above).
+    key_coords : bool
+        The relevance key also reads the cell's position (:func:`cell_coordinates`); attention and gated only.
     """
 
     def __init__(self, in_channels: int = 3, channels: int = 32, dropout: float = 0.0, cond_dim: int = 0,
-                 fusion: str = "concat"):
+                 fusion: str = "concat", key_coords: bool = False):
         super().__init__()
         if fusion not in FUSIONS:
             raise ValueError(f"fusion must be one of {FUSIONS}, got {fusion!r}")
@@ -78,7 +83,8 @@ class GRConvNet(nn.Module):
         self.cond_dim = cond_dim
         self.attend = bool(cond_dim) and fusion in ("attention", "gated")
         self.gate = bool(cond_dim) and fusion == "gated"
-        self.key = nn.Conv2d(4 * c, cond_dim, 1) if self.attend else None
+        self.key_coords = self.attend and key_coords
+        self.key = nn.Conv2d(4 * c + len(COORDINATE_TERMS) * self.key_coords, cond_dim, 1) if self.attend else None
         self.conv1 = nn.Sequential(nn.Conv2d(in_channels, c, 9, padding=4), nn.BatchNorm2d(c), nn.ReLU())
         self.conv2 = nn.Sequential(nn.Conv2d(c, 2 * c, 4, stride=2, padding=1), nn.BatchNorm2d(2 * c), nn.ReLU())
         self.conv3 = nn.Sequential(nn.Conv2d(2 * c, 4 * c, 4, stride=2, padding=1), nn.BatchNorm2d(4 * c),
@@ -118,7 +124,11 @@ class GRConvNet(nn.Module):
             cond = cond.to(features.dtype)
             tiled = cond[:, :, None, None].expand(-1, -1, features.shape[2], features.shape[3])
             if self.attend:
-                logits = (self.key(features) * tiled).sum(1, keepdim=True) / self.cond_dim ** 0.5
+                keyed = features
+                if self.key_coords:
+                    coords = cell_coordinates(features.shape[2], features.shape[3], features.device, features.dtype)
+                    keyed = torch.cat([features, coords.expand(features.shape[0], -1, -1, -1)], dim=1)
+                logits = (self.key(keyed) * tiled).sum(1, keepdim=True) / self.cond_dim ** 0.5
                 relevance = torch.sigmoid(logits)
                 features = torch.cat([features * relevance, tiled, relevance], dim=1)
             else:
@@ -133,6 +143,20 @@ class GRConvNet(nn.Module):
 
     def forward(self, x: torch.Tensor, cond: torch.Tensor | None = None) -> torch.Tensor:
         return self.decode(self.encode(x), cond)
+
+
+#: The position terms :func:`cell_coordinates` gives the relevance key, in channel order.
+COORDINATE_TERMS = ("x", "y", "x²", "y²", "xy")
+
+
+def cell_coordinates(height: int, width: int, device=None, dtype=torch.float32) -> torch.Tensor:
+    """(1, 5, h, w): each cell centre's x, y in [−1, 1] (x right, y down) and x², y², xy. With these a linear key
+    dotted with f gives a logit quadratic in position, so f can place a bump (a negative-definite quadratic)
+    anywhere on the grid."""
+    ys = (torch.arange(height, device=device, dtype=dtype) + 0.5) / height * 2 - 1
+    xs = (torch.arange(width, device=device, dtype=dtype) + 0.5) / width * 2 - 1
+    y, x = torch.meshgrid(ys, xs, indexing="ij")
+    return torch.stack([x, y, x * x, y * y, x * y])[None]
 
 
 def _stride1_transposed(layer: nn.ConvTranspose2d, x: torch.Tensor) -> torch.Tensor:

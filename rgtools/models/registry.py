@@ -52,7 +52,8 @@ class GraspModel(nn.Module):
     def __init__(self, cfg: ModelConfig, cond_dim: int = 0):
         super().__init__()
         self.cfg = cfg
-        self.grasp = GRConvNet(cfg.in_channels, cfg.channels, cfg.dropout, cond_dim, cfg.fusion)
+        self.grasp = GRConvNet(cfg.in_channels, cfg.channels, cfg.dropout, cond_dim, cfg.fusion,
+                               cfg.key_coords)
 
     def grasp_input(self, batch: dict) -> torch.Tensor:
         return prepare_input(batch["rgb"] if self.cfg.use_rgb else None,
