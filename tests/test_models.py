@@ -450,7 +450,7 @@ def test_presence_head_sends_a_look_alike_instruction_to_the_name_in_view():
         opt.zero_grad()
         loss.backward()
         opt.step()
-    assert float(loss) < 0.2 * first
+    assert float(loss.detach()) < 0.2 * first
     logits = reasoner.presence_logits(reasoner._cells(batch), ["mug", "squat mug"])
     assert ((logits[:, 0] > logits[:, 1]) == torch.tensor([v == ["mug"] for v in in_view])).all()
     ask = {"instruction": ["the coffee holder"] * len(in_view), "rgb": batch["rgb"]}
