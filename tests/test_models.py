@@ -431,43 +431,6 @@ def test_offline_reasoner_resolves_the_visible_target_from_the_image(image):
         assert right <= len(names) // 2
 
 
-def test_presence_head_sends_a_look_alike_instruction_to_the_name_in_view():
-    # "the coffee holder" fits the mug and the squat mug equally (the text alone cannot decide); the frames
-    # show one of them (a red square: the mug, a yellow one: the squat mug). The presence head, trained on
-    # each frame's target names, makes the constrained choice follow what is in view.
-    torch.manual_seed(0)
-    reasoner = OfflineReasoner(hidden=32, max_answer_tokens=6, image=True, presence=True)
-    reasoner.warm_up([("the coffee holder", "mug"), ("the coffee holder", "squat mug")], 60, lr=1e-2,
-                     batch_size=8)
-    batch = _ambiguous_batch()
-    in_view = [["mug"] if name == "mug" else ["squat mug"] for name in batch["target_name"]]
-    params = [p for n, p in reasoner.named_parameters() if n.startswith(("presence", "cells."))]
-    opt = torch.optim.Adam(params, lr=3e-3)
-    first = None
-    for _ in range(150):
-        loss = reasoner.presence_loss(reasoner._cells(batch), in_view)
-        first = float(loss.detach()) if first is None else first
-        opt.zero_grad()
-        loss.backward()
-        opt.step()
-    assert float(loss.detach()) < 0.2 * first
-    logits = reasoner.presence_logits(reasoner._cells(batch), ["mug", "squat mug"])
-    assert ((logits[:, 0] > logits[:, 1]) == torch.tensor([v == ["mug"] for v in in_view])).all()
-    ask = {"instruction": ["the coffee holder"] * len(in_view), "rgb": batch["rgb"]}
-    names, _, ok = reasoner.generate(ask, candidates=["mug", "squat mug", "knife handle"])
-    assert names == [v[0] for v in in_view] and all(ok)
-    # the teacher-forced loss adds the presence term when the batch has the frame's names
-    with torch.no_grad():
-        plain, _ = reasoner.teacher_forced({**batch, "instruction": ask["instruction"]})
-        both, _ = reasoner.teacher_forced({**batch, "instruction": ask["instruction"], "frame_names": in_view})
-        term = reasoner.presence_loss(reasoner._cells(batch), in_view)
-    assert torch.isclose(both, plain + term, atol=1e-5)
-    with pytest.raises(ValueError, match="image"):
-        OfflineReasoner(hidden=8, image=False, presence=True)
-    with pytest.raises(ConfigError, match="--reasoner-presence"):
-        ModelConfig(name="reasoning-grconvnet", reasoner_image=False, reasoner_presence=True).validate()
-
-
 def test_old_reasoning_checkpoints_load_as_text_only():
     old = ModelConfig(name="reasoning-grconvnet").to_dict()
     del old["reasoner_image"], old["reasoner_token_readout"]

@@ -95,10 +95,6 @@ class ModelConfig:
     """Offline backend: ``h_avg`` averages each name token's output state *plus its input embedding* (as a
     transformer's residual stream keeps it); False: the output states alone, as checkpoints made before this
     option."""
-    reasoner_presence: bool = False
-    """Offline backend: a presence head scores which target names are visible in the crop (trained on the
-    names of each frame's targets, with the answer while λt > 0), and choosing among the candidate names adds
-    its log-probability, so look-alikes in view win over those not in view (needs ``reasoner_image``)."""
     llava_path: str | None = None
     """Local folder of a ``LlavaForConditionalGeneration`` checkpoint (backend ``llava``)."""
     lora_rank: int = 64
@@ -142,9 +138,6 @@ class ModelConfig:
             raise ConfigError(f"--backend: expected one of {', '.join(BACKENDS)}, got {self.backend!r}")
         if self.name == "reasoning-grconvnet" and self.backend == "llava" and not self.llava_path:
             raise ConfigError("--backend llava needs --llava-path DIR (a local LlavaForConditionalGeneration)")
-        if self.reasoner_presence and not self.reasoner_image:
-            raise ConfigError("--reasoner-presence reads the image: it needs the image-aware reasoner "
-                              "(reasoner_image)")
         if self.text_encoder not in ("minilm", "clip"):
             raise ConfigError(f"--text-encoder: expected minilm or clip, got {self.text_encoder!r}")
         if not (math.isfinite(self.relevance_weight) and self.relevance_weight >= 0):

@@ -15,10 +15,6 @@ generating) falls back to the mean over all generated positions.
   and every decoder step attends over it again (Luong attention); the attended output state, which mixes
   the name token with the image cells it attended to, is what ``h_avg`` averages. So the generated name
   can depend on which objects and parts are in view, and ``h_avg`` carries where and what the target is.
-  With ``presence=True`` a presence head also scores, for any target name, whether it is visible in the crop
-  (the name's MiniLM embedding as a query, a soft maximum over the cells), trained with the answer on the
-  names of the frame's targets; choosing among candidate names then adds its log-probability, so an
-  instruction that fits two look-alikes ("the coffee holder": mug or squat mug) goes to the one in view.
 * :class:`rgtools.models.llava.LlavaReasoner`: the paper's LLaVA + LoRA (local weights).
 """
 
@@ -110,15 +106,12 @@ class OfflineReasoner(nn.Module):
     token_readout : bool
         ``h_avg`` averages the output states plus the name tokens' embeddings (:meth:`_readout`); False: the
         output states alone.
-    presence : bool
-        A presence head (:meth:`presence_logits`, needs ``image``) trained on the frame's target names
-        (``batch["frame_names"]``) and used to rescore candidate names (:meth:`generate`).
     """
 
     frozen_prefixes = ("encoder.",)
 
     def __init__(self, hidden: int = 256, layers: int = 1, max_answer_tokens: int = 16, image: bool = True,
-                 token_readout: bool = True, presence: bool = False):
+                 token_readout: bool = True):
         super().__init__()
         self.encoder = MiniLMEncoder()
         tok = self.encoder.tokenizer
@@ -148,42 +141,15 @@ class OfflineReasoner(nn.Module):
             self.query0 = nn.Linear(MiniLMEncoder.dim, hidden)  # the instruction's query over the cells
             self.query = nn.Linear(hidden, hidden)               # each decoder step's query
             self.combine = nn.Linear(2 * hidden, hidden)
-        if presence and not image:
-            raise ValueError("the presence head reads the image: it needs image=True")
-        self.presence = presence
-        if presence:
-            self.presence_query = nn.Linear(MiniLMEncoder.dim, hidden)  # a target name → a query over the cells
-            self.presence_key = nn.Linear(hidden, hidden)
-            self.presence_bias = nn.Parameter(torch.zeros(()))
 
     # -- pieces -------------------------------------------------------------------------------
-    def _cells(self, batch: dict) -> torch.Tensor | None:
-        """The image cells (B, N, H), or None (no image, or ``image=False``)."""
+    def _memory(self, batch: dict) -> tuple[torch.Tensor, torch.Tensor] | None:
+        """Keys and values (B, N, H) of the image cells, or None (no image, or ``image=False``)."""
         rgb = batch.get("rgb") if self.image else None
-        return None if rgb is None else self.cells(rgb.to(self.embed.weight.device))
-
-    def _memory(self, cells: torch.Tensor | None) -> tuple[torch.Tensor, torch.Tensor] | None:
-        """Keys and values (B, N, H) of the image cells, or None."""
-        return None if cells is None else (self.key(cells), self.value(cells))
-
-    def presence_logits(self, cells: torch.Tensor, names: list[str]) -> torch.Tensor:
-        """(B, K) logits that each of K target names is visible in each crop: the name's frozen MiniLM
-        embedding, projected to a query, against every cell's key; a log-sum-exp over the cells (a soft
-        maximum: a name is present if some cell shows it). Needs ``presence=True``."""
-        query = self.presence_query(self.encoder(list(names)).to(cells.device))  # (K, H)
-        scores = torch.einsum("kh,bnh->bkn", query, self.presence_key(cells)) * self.hidden_dim ** -0.5
-        return scores.logsumexp(-1) - float(torch.log(torch.tensor(cells.shape[1]))) + self.presence_bias
-
-    def presence_loss(self, cells: torch.Tensor, frame_names: list[list[str]]) -> torch.Tensor:
-        """Binary cross-entropy of :meth:`presence_logits` over the batch's names: a name is positive for a
-        crop whose frame has a target of that name, negative for the other crops (look-alikes in other
-        scenes are the negatives that matter)."""
-        vocabulary = sorted({n for names in frame_names for n in names})
-        index = {n: i for i, n in enumerate(vocabulary)}
-        labels = torch.zeros(len(frame_names), len(vocabulary), device=cells.device)
-        for row, names in enumerate(frame_names):
-            labels[row, [index[n] for n in names]] = 1.0
-        return F.binary_cross_entropy_with_logits(self.presence_logits(cells, vocabulary), labels)
+        if rgb is None:
+            return None
+        cells = self.cells(rgb.to(self.embed.weight.device))
+        return self.key(cells), self.value(cells)
 
     def _attend(self, query: torch.Tensor, memory: tuple[torch.Tensor, torch.Tensor]) -> torch.Tensor:
         """Scaled dot-product attention of queries (B, T, H) over the cells → contexts (B, T, H)."""
@@ -233,18 +199,14 @@ class OfflineReasoner(nn.Module):
 
     # -- API shared with the LLaVA backend ---------------------------------------------------------
     def teacher_forced(self, batch: dict) -> tuple[torch.Tensor, torch.Tensor]:
-        """Text loss (autoregressive CE on the answer, plus the presence head's loss when it has one and the
-        batch has ``frame_names``) and ``h_avg`` (B, H) from the ground-truth answer."""
+        """Text loss (autoregressive CE on the answer) and ``h_avg`` (B, H) from the ground-truth answer."""
         seq = self.encode_answers(list(batch["target_name"]))
-        cells = self._cells(batch)
-        memory = self._memory(cells)
+        memory = self._memory(batch)
         h0, cond = self._context(list(batch["instruction"]), memory)
         inputs, labels = seq[:, :-1], seq[:, 1:].clone()
         labels[labels == self.pad_id] = -100
         states, logits, _ = self._run(inputs, h0, cond, memory=memory)
         loss = F.cross_entropy(logits.reshape(-1, logits.shape[-1]), labels.reshape(-1), ignore_index=-100)
-        if self.presence and cells is not None and batch.get("frame_names") is not None:
-            loss = loss + self.presence_loss(cells, batch["frame_names"])
         mask, _ = name_mask(inputs, self.spt_id)
         return loss, masked_mean(self._readout(inputs, states), mask, inputs != self.pad_id)
 
@@ -265,10 +227,9 @@ class OfflineReasoner(nn.Module):
         return torch.cat(out, dim=1)
 
     @torch.no_grad()
-    def _best_candidates(self, h0: torch.Tensor, cond: torch.Tensor, candidates: list[str], memory=None,
-                         prior: torch.Tensor | None = None) -> torch.Tensor:
-        """The most likely answer among ``candidates`` for each sample: exact sequence log-probability, plus
-        ``prior`` (B, K) log-probabilities when given (the presence head's)."""
+    def _best_candidates(self, h0: torch.Tensor, cond: torch.Tensor, candidates: list[str], memory=None
+                         ) -> torch.Tensor:
+        """The most likely answer among ``candidates`` for each sample (exact sequence log-probability)."""
         b, n = h0.shape[1], len(candidates)
         cands = self.encode_answers(candidates)  # (N, T)
         inputs, labels = cands[:, :-1], cands[:, 1:]
@@ -279,26 +240,16 @@ class OfflineReasoner(nn.Module):
             _, logits, _ = self._run(inputs, h, cond[i:i + 1].expand(n, -1), memory=mem)
             logp = logits.log_softmax(-1).gather(-1, labels.unsqueeze(-1)).squeeze(-1)
             scores[i] = (logp * (labels != self.pad_id)).sum(1)
-        if prior is not None:
-            scores = scores + prior
         return cands[scores.argmax(1)]
 
     def generate(self, batch: dict, candidates: list[str] | None = None) -> tuple[list[str], torch.Tensor, list[bool]]:
         """Greedy answers, or with ``candidates`` (e.g. the catalog's target names) the most likely of those
-        answers (with the presence head: the most likely given the instruction *and* what is in view, the
-        sum of the two log-probabilities); returns the decoded target names, ``h_avg`` (B, H) and whether each
-        answer had an ``[SPT] … [SPT]`` pair."""
-        cells = self._cells(batch)
-        memory = self._memory(cells)
+        answers; returns the decoded target names, ``h_avg`` (B, H) and whether each answer had an
+        ``[SPT] … [SPT]`` pair."""
+        memory = self._memory(batch)
         h0, cond = self._context(list(batch["instruction"]), memory)
-        if not candidates:
-            seq = self._greedy(h0, cond, memory)
-        else:
-            prior = None
-            if self.presence and cells is not None:
-                with torch.no_grad():
-                    prior = F.logsigmoid(self.presence_logits(cells, list(candidates)))
-            seq = self._best_candidates(h0, cond, list(candidates), memory, prior)
+        seq = self._greedy(h0, cond, memory) if not candidates else self._best_candidates(
+            h0, cond, list(candidates), memory)
         states, _, _ = self._run(seq, h0, cond, memory=memory)
         mask, ok = name_mask(seq, self.spt_id)
         valid = (seq != self.pad_id) & (seq != self.bos_id)

@@ -153,8 +153,7 @@ class ReasoningGRConvNet(GraspModel):
                 from rgtools.models.reasoning import OfflineReasoner
 
                 backend = OfflineReasoner(cfg.decoder_hidden, cfg.decoder_layers, cfg.max_answer_tokens,
-                                          image=cfg.reasoner_image, token_readout=cfg.reasoner_token_readout,
-                                          presence=cfg.reasoner_presence)
+                                          image=cfg.reasoner_image, token_readout=cfg.reasoner_token_readout)
         self.reasoner = backend
         self.frozen_prefixes = tuple("reasoner." + p for p in backend.frozen_prefixes)
         self.project = TargetProjection(backend.hidden_dim, cfg.feature_dim)
