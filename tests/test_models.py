@@ -112,15 +112,18 @@ def test_key_coords_let_the_target_feature_place_the_relevance_map():
     old = ModelConfig(name="text-grconvnet", fusion="gated").to_dict()
     del old["key_coords"]
     assert ModelConfig.from_dict(old).key_coords is False  # checkpoints saved before the option
+    with pytest.raises(ConfigError, match="--key-coords"):  # concat has no relevance map to place
+        ModelConfig(name="text-grconvnet", fusion="concat", key_coords=True).validate()
 
 
+@pytest.mark.parametrize("key_coords", [False, True])
 @pytest.mark.parametrize("fusion", ["attention", "gated"])
 @pytest.mark.parametrize("name", ["text-grconvnet", "reasoning-grconvnet"])
-def test_attention_fusion_models_train_and_round_trip(name, fusion, batch):
+def test_attention_fusion_models_train_and_round_trip(name, fusion, key_coords, batch):
     cfg = ModelConfig(name=name, image_size=32, channels=4, feature_dim=8, fusion=fusion, decoder_hidden=16,
-                      key_coords=True)
+                      key_coords=key_coords)
     model = build_model(cfg)
-    assert model.grasp.key.in_channels == 4 * 4 + 5
+    assert model.grasp.key.in_channels == 4 * 4 + 5 * key_coords
     loss, _ = model.training_loss(batch, 0)
     loss.backward()
     assert f"[{fusion} fusion]" in cfg.label

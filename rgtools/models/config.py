@@ -145,6 +145,9 @@ class ModelConfig:
         if self.relevance_weight > 0 and self.fusion == "concat":
             raise ConfigError("--relevance-weight supervises the relevance map, which --fusion concat does not "
                               "have: use --fusion attention or gated")
+        if self.key_coords and self.fusion == "concat":
+            raise ConfigError("--key-coords gives the relevance key the cells' positions, and --fusion concat has "
+                              "no relevance map: use --fusion attention or gated")
         if not 0.0 <= self.dropout < 1.0:
             raise ConfigError(f"--dropout: expected a probability in [0, 1), got {self.dropout}")
         for flag, value, allowed in (("--depth-fill", self.depth_fill, DEPTH_FILLS),

@@ -23,11 +23,11 @@ K maps each cell of the visual features to a key, its scaled dot product with f 
 per-cell relevance map a, and the decoder gets ``x · a``, the tiled f and a itself. A tiled vector can only
 shift every cell's channels by the same amount, so the concatenation has to learn localisation through the
 decoder's ReLUs, which the demo's 1,200 CPU steps do poorly (docs/models.md). With ``key_coords`` the key
-also reads the cell's position through x, y and their second-order terms, so the logit can hold a quadratic in
-position: a query that carries *where* the target is (the image-aware reasoner's h_avg attended to positioned
-image cells) can make a bump there, which a key of translation-equivariant features alone cannot. The image features are
-**not** detached, so the grasp loss trains the
-encoder too (LGD's ``.detach()`` is a bug we do not copy).
+also reads the cell's position through x, y and their second-order terms, so the logit can hold a quadratic
+in position: a query that carries *where* the target is (the image-aware reasoner's h_avg attended to
+positioned image cells) can make a bump there, which a key of translation-equivariant features alone
+cannot. The image features are **not** detached, so the grasp loss trains the encoder too (LGD's
+``.detach()`` is a bug we do not copy).
 """
 
 from __future__ import annotations
