@@ -29,6 +29,7 @@ key                value
 ``level``          "object" | "part"; ``scenario`` is ``f"{level}/{style}"``
 ``obj_id``         int; ``part`` str | None; ``target_name`` str (e.g. "mug handle")
 ``key``            the frame key, e.g. ``s0003_kinect_0042``
+``frame_names``    sorted list of the target names of every target of the frame (what is in view)
 =================  ======================================================================================
 
 **Crop.** A square around the workspace: the bounding box of the labelled pixels of the instance mask,
@@ -477,6 +478,8 @@ class ReasoningGraspDataset(_torch_dataset_base()):  # type: ignore[misc]
         crop_t = torch.tensor(crop, dtype=torch.float32)
         rects_all, rect_parts = frame["rects"], frame["rect_parts"]
         rect_obj = np.rint(rects_all[:, 6]).astype(np.int64)
+        # every target name of the frame (what is in view): the reasoner's name verifier learns from it
+        frame_names = sorted({t["target_name"] for t in meta["targets"]})
         samples = []
         for target, ids in plan:
             obj_id, part_index = int(target["obj_id"]), int(target["part_index"])
@@ -507,6 +510,7 @@ class ReasoningGraspDataset(_torch_dataset_base()):  # type: ignore[misc]
                     "instruction": row["text"], "instruction_id": i, "kind": row["kind"], "style": row["style"],
                     "level": level, "scenario": f"{level}/{row['style']}", "obj_id": obj_id,
                     "part": target["part"] or None, "target_name": target["target_name"], "key": meta["key"],
+                    "frame_names": frame_names,
                 })
         return samples
 

@@ -367,6 +367,12 @@ def _train(cfg: TrainConfig, *, dataset=None, collate=None) -> TrainResult:
     loader = make_loader(dataset, cfg, collate, rank, world)
 
     # -- model and optimizer ------------------------------------------------------------------------
+    if cfg.model.verify_names and not cfg.model.target_names:
+        if not cfg.data:
+            raise ConfigError("--verify-names needs the candidate names: give ModelConfig.target_names or --data")
+        from rgtools.evaluate import catalog_names
+
+        cfg.model.target_names = catalog_names(cfg.data)  # saved in config.json: eval and predict use them
     model = build_model(cfg.model).to(device)
     params = [p for p in model.parameters() if p.requires_grad]
     optimizer = torch.optim.Adam(params, lr=cfg.lr, weight_decay=cfg.weight_decay)

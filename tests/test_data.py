@@ -60,6 +60,19 @@ def test_sample_fields_shapes_and_dtypes(tiny_shards):
     assert isinstance(sample["obj_id"], int)
 
 
+def test_frame_names_list_every_target_in_view(tiny_shards):
+    # the name verifier draws its negatives from the names *not* in the frame: one sorted list per frame,
+    # holding the target of every sample of that frame
+    by_frame: dict = {}
+    for sample in ReasoningGraspDataset(tiny_shards.path, image_size=32):
+        names = sample["frame_names"]
+        assert names == sorted(set(names)) and sample["target_name"] in names
+        by_frame.setdefault(sample["key"], (names, set()))[1].add(sample["target_name"])
+        assert by_frame[sample["key"]][0] == names
+    assert any(len(targets) > 1 for _, targets in by_frame.values())
+    assert all(targets <= set(names) for names, targets in by_frame.values())
+
+
 def test_depth_is_metres_from_16_bit_png(tiny_shards):
     sample = next(iter(ReasoningGraspDataset(tiny_shards.path, image_size=32)))
     frame = _frame_of(tiny_shards, sample["key"])

@@ -510,3 +510,147 @@ def test_reasoning_model_clips_the_backend_apart_from_the_grasp_path():
     model.on_epoch_start(2)
     assert len(model.clip_groups()) == 1
     assert len(build_model(ModelConfig(name="grconvnet", image_size=32, channels=4)).clip_groups()) == 1
+
+
+# -- the name verifier (ModelConfig.verify_names) -----------------------------------------------------
+
+VERIFY_NAMES = ["mug", "mug handle", "banana", "banana stem", "knife", "knife handle", "cup", "cup handle",
+                "spoon", "teapot spout"]
+
+
+def test_relevance_logits_of_several_features_are_the_fusions_maps():
+    torch.manual_seed(0)
+    net = GRConvNet(3, 4, cond_dim=8, fusion="gated", key_coords=True).eval()
+    features = net.encode(torch.rand(2, 3, 32, 32))
+    conds = torch.randn(2, 3, 8)
+    many = net.relevance_logits(features, conds)
+    assert many.shape == (2, 3, 8, 8)
+    for j in range(3):
+        _, one = net.decode_with_relevance(features, conds[:, j])
+        assert torch.allclose(many[:, j:j + 1], one, atol=1e-5)
+    with pytest.raises(ValueError, match="relevance map"):
+        GRConvNet(3, 4, cond_dim=8).relevance_logits(features, conds)
+
+
+def test_rank_answers_is_an_exact_search_of_the_candidates():
+    torch.manual_seed(0)
+    reasoner = OfflineReasoner(hidden=16, max_answer_tokens=8).eval()
+    batch = {"instruction": ["I would like to drink coffee", "peel the fruit"], "rgb": torch.rand(2, 3, 32, 32)}
+    candidates = VERIFY_NAMES[:6]
+    names, logp, h = reasoner.rank_answers(batch, candidates, k=3)  # 6 beams cover the 6 candidates: exact
+    assert len(names) == 2 and all(len(row) == 3 for row in names) and logp.shape == (2, 3) and h.shape == (2, 3, 16)
+    with torch.no_grad():
+        memory = reasoner._memory(batch)
+        h0, cond = reasoner._context(batch["instruction"], memory)
+        seq = reasoner.encode_answers(candidates)
+        inputs, labels = seq[:, :-1], seq[:, 1:]
+        for i in range(2):
+            mem = tuple(m[i:i + 1].expand(len(candidates), -1, -1) for m in memory)
+            _, logits, _ = reasoner._run(inputs, h0[:, i:i + 1].expand(-1, len(candidates), -1).contiguous(),
+                                         cond[i:i + 1].expand(len(candidates), -1), memory=mem)
+            full = (logits.log_softmax(-1).gather(-1, labels[..., None])[..., 0] * (labels != reasoner.pad_id)).sum(1)
+            best = full.argsort(descending=True)[:3]
+            assert names[i] == [candidates[j] for j in best.tolist()]
+            assert torch.allclose(logp[i], full[best], atol=1e-4)
+    # each answer's h_avg is the teacher-forced one of that name, and the best is what generate() picks
+    assert torch.allclose(h, reasoner.answer_states(batch, names), atol=1e-5)
+    assert reasoner.generate(batch, candidates=candidates)[0] == [row[0] for row in names]
+    # more answers asked for than there are candidates: all of them, once each
+    names_all, logp_all, _ = reasoner.rank_answers(batch, candidates[:2], k=5)
+    assert sorted(names_all[0]) == sorted(candidates[:2]) and torch.isfinite(logp_all).all()
+
+
+def _verify_model(**kw) -> torch.nn.Module:
+    cfg = ModelConfig(name="reasoning-grconvnet", image_size=32, channels=4, feature_dim=8, fusion="gated",
+                      decoder_hidden=16, max_answer_tokens=8, verify_names=4, target_names=VERIFY_NAMES, **kw)
+    return build_model(cfg)
+
+
+def test_verifier_loss_uses_absent_look_alikes_and_trains_the_key(batch):
+    torch.manual_seed(0)
+    model = _verify_model()
+    negatives = model.look_alikes(batch, 3)
+    assert all(len(row) == 3 and not set(row) & set(present) for row, present in zip(negatives, batch["frame_names"],
+                                                                                    strict=True))
+    assert all(set(row) <= {"cup", "cup handle", "spoon", "teapot spout"} for row in negatives)
+    loss, parts = model.training_loss(batch, 0)
+    off = build_model(ModelConfig.from_dict({**model.cfg.to_dict(), "verify_names": 0}))
+    off.load_persistent_state(model.persistent_state())
+    assert "verify" in parts and "verify" not in off.training_loss(batch, 0)[1]
+    model.zero_grad()
+    features = model.grasp.encode(model.grasp_input(batch))
+    f = model.target_feature(batch, train=True)[0]
+    weight, verify = model.auxiliary_losses(batch, features, f, 0)["verify"]
+    assert weight == model.cfg.verify_weight
+    verify.backward()
+    assert model.grasp.key.weight.grad.abs().sum() > 0 and model.project.net[0].weight.grad.abs().sum() > 0
+    with pytest.raises(ConfigError, match="frame_names"):
+        model.look_alikes({k: v for k, v in batch.items() if k != "frame_names"}, 3)
+    # the config round-trips with its candidate names
+    assert ModelConfig.from_dict(model.cfg.to_dict()).target_names == VERIFY_NAMES
+
+
+def test_verified_inference_picks_the_most_likely_name_in_view(batch):
+    torch.manual_seed(0)
+    model = _verify_model().eval()
+    out = model.infer(batch)
+    assert set(out.texts) <= set(VERIFY_NAMES) and out.maps.shape == (6, 4, 32, 32)
+    with torch.no_grad():
+        features = model.grasp.encode(model.grasp_input(batch))
+        names, logp, h = model.reasoner.rank_answers(batch, VERIFY_NAMES, 4)
+        f, presence = model.presence_logits(features, h)
+        best = (logp + torch.nn.functional.logsigmoid(presence)).argmax(1)
+        assert out.texts == [names[i][j] for i, j in enumerate(best.tolist())]
+        expected = model.grasp.decode(features, f[torch.arange(6), best])
+    assert torch.allclose(out.maps, expected, atol=1e-6)
+
+
+def test_verifier_learns_which_look_alike_is_in_view():
+    # one instruction fits the mug and the cup; each frame shows one of them (red: mug, blue: cup). Trained on
+    # the verifier's loss alone, the presence logit must rank the visible name above the other on new frames.
+    torch.manual_seed(0)
+    model = _verify_model(verify_weight=1.0)
+    model.cfg.target_names = ["mug", "cup"]
+    model.cfg.verify_names = 2
+
+    def frames(n: int, seed: int) -> dict:
+        rng = np.random.default_rng(seed)
+        rgb = torch.full((n, 3, 32, 32), 0.5)
+        mask = torch.zeros(n, 1, 32, 32)
+        names = []
+        for i in range(n):
+            red = bool(rng.integers(2))
+            x, y = (int(v) for v in rng.integers(0, 22, 2))
+            rgb[i, :, y:y + 10, x:x + 10] = torch.tensor((0.9, 0.1, 0.1) if red else (0.1, 0.2, 0.9))[:, None, None]
+            mask[i, :, y:y + 10, x:x + 10] = 1.0
+            names.append("mug" if red else "cup")
+        return {"instruction": ["I want a hot drink"] * n, "target_name": names, "frame_names": [[m] for m in names],
+                "rgb": rgb, "mask": mask}
+
+    params = [p for n, p in model.named_parameters() if p.requires_grad and not n.startswith("reasoner.")]
+    opt = torch.optim.Adam(params, lr=1e-2)
+    for step in range(60):  # 32 / 32 right after 60 steps with three torch seeds
+        batch = frames(8, step)
+        features = model.grasp.encode(model.grasp_input(batch))
+        f = model.target_feature(batch, train=True, epoch=2)[0]
+        _, loss = model.auxiliary_losses(batch, features, f, 2)["verify"]
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+    model.eval()
+    test = frames(32, 10_000)
+    with torch.no_grad():
+        features = model.grasp.encode(model.grasp_input(test))
+        h = model.reasoner.answer_states(test, [["mug", "cup"]] * 32)
+        _, presence = model.presence_logits(features, h)
+    picked = ["mug" if p[0] > p[1] else "cup" for p in presence.tolist()]
+    right = sum(a == b for a, b in zip(picked, test["target_name"], strict=True))
+    assert right >= 30, right
+
+
+def test_verify_names_config():
+    ModelConfig(name="reasoning-grconvnet", fusion="gated", verify_names=6).validate()
+    for bad in ({"verify_names": 1}, {"verify_names": -2}, {"verify_names": 4, "fusion": "concat"},
+                {"verify_names": 4, "name": "text-grconvnet"}, {"verify_names": 4, "verify_weight": float("nan")}):
+        with pytest.raises(ConfigError, match="--verify"):
+            ModelConfig(**{"name": "reasoning-grconvnet", "fusion": "gated", **bad}).validate()

@@ -74,6 +74,7 @@ def make_sample(rng: np.random.Generator, size: int = 32, *, split: str = "train
         "part": part if part_level else "",
         "target_name": target_name,
         "key": f"{split}_{index:05d}",
+        "frame_names": sorted([o[0] for o in OBJECTS] + [f"{o[0]} {o[3]}" for o in OBJECTS]),
         "crop": (0.0, 0.0, 1.0),
     }
 

@@ -51,6 +51,25 @@ def test_relevance_weight_trains_on_shards_with_the_readers_masks(tiny_shards, t
     assert epoch["relevance"] > 0 and epoch["steps"] == 2
 
 
+def test_verify_names_trains_on_shards_with_the_catalogs_names(tiny_shards, tmp_path):
+    # train fills in the export's catalog as the candidate names and saves them, so eval and predict use them
+    from rgtools.evaluate import catalog_names
+    from rgtools.train import collate_fn, open_dataset
+
+    cfg = TrainConfig(data=str(tiny_shards.path), model=ModelConfig(name="reasoning-grconvnet", fusion="gated",
+                                                                     verify_names=3, **TINY),
+                      out=str(tmp_path / "run"), epochs=1, batch_size=8, max_steps_per_epoch=2)
+    train(cfg)
+    run = tmp_path / "run"
+    assert json.loads((run / "history.json").read_text())["epochs"][0]["verify"] > 0
+    model, _ = load_model(run)
+    names = catalog_names(str(tiny_shards.path))
+    assert model.cfg.target_names == names and model.cfg.verify_names == 3
+    batch = next(iter(torch.utils.data.DataLoader(open_dataset(str(tiny_shards.path), split="test", image_size=32),
+                                                  batch_size=4, collate_fn=collate_fn())))
+    assert set(model.infer(batch).texts) <= set(names)
+
+
 def test_training_reduces_the_loss_on_fixed_samples(tmp_path):
     torch.manual_seed(0)
     cfg = TrainConfig(data="fake", model=ModelConfig(name="text-grconvnet", **TINY), out=str(tmp_path / "t"),

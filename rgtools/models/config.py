@@ -73,6 +73,18 @@ class ModelConfig:
     """λr, the weight of an auxiliary loss on the relevance map of the ``attention`` and ``gated`` fusions:
     class-balanced binary cross-entropy against the cells the target's mask touches
     (:func:`rgtools.models.grconvnet.relevance_loss`; not the paper's). 0 disables it."""
+    verify_names: int = 0
+    """Offline reasoning backend with the ``attention`` or ``gated`` fusion: K ≥ 2 candidate names (a beam
+    search over ``target_names``) are each checked against the image, and the answer is the name that maximises
+    log p(name | instruction, image) + log p(name in view), the second read off the grasp module's relevance map
+    (its largest logit) and trained with each frame's absent look-alike names as negatives (not the paper's).
+    0 disables it."""
+    verify_weight: float = 0.2
+    """λv, the weight of the name verifier's loss (binary cross-entropy: the target's name in view, K − 1
+    look-alike names that are not in the frame out of view); used with ``verify_names``."""
+    target_names: list[str] = field(default_factory=list)
+    """The names the verifier chooses among (``verify_names``); ``rgtools train`` fills in the export's catalog
+    (every object and "object part" name) when it is empty."""
     text_encoder: str = "minilm"
     """``minilm`` (bundled all-MiniLM-L6-v2) or ``clip`` (local weights in ``clip_weights``)."""
     clip_weights: str | None = None
@@ -148,6 +160,14 @@ class ModelConfig:
         if self.key_coords and self.fusion == "concat":
             raise ConfigError("--key-coords gives the relevance key the cells' positions, and --fusion concat has "
                               "no relevance map: use --fusion attention or gated")
+        if not isinstance(self.verify_names, int) or self.verify_names < 0 or self.verify_names == 1:
+            raise ConfigError(f"--verify-names: expected 0 (off) or a candidate count ≥ 2, got {self.verify_names!r}")
+        if self.verify_names and (self.name != "reasoning-grconvnet" or self.backend != "offline"
+                                  or self.fusion == "concat"):
+            raise ConfigError("--verify-names checks candidate names against the relevance map: it needs "
+                              "--model reasoning-grconvnet with the offline backend and --fusion attention or gated")
+        if not (math.isfinite(self.verify_weight) and self.verify_weight >= 0):
+            raise ConfigError(f"--verify-weight: expected a finite weight ≥ 0, got {self.verify_weight}")
         if not 0.0 <= self.dropout < 1.0:
             raise ConfigError(f"--dropout: expected a probability in [0, 1), got {self.dropout}")
         for flag, value, allowed in (("--depth-fill", self.depth_fill, DEPTH_FILLS),

@@ -124,11 +124,7 @@ class GRConvNet(nn.Module):
             cond = cond.to(features.dtype)
             tiled = cond[:, :, None, None].expand(-1, -1, features.shape[2], features.shape[3])
             if self.attend:
-                keyed = features
-                if self.key_coords:
-                    coords = cell_coordinates(features.shape[2], features.shape[3], features.device, features.dtype)
-                    keyed = torch.cat([features, coords.expand(features.shape[0], -1, -1, -1)], dim=1)
-                logits = (self.key(keyed) * tiled).sum(1, keepdim=True) / self.cond_dim ** 0.5
+                logits = self.relevance_logits(features, cond[:, None])
                 relevance = torch.sigmoid(logits)
                 features = torch.cat([features * relevance, tiled, relevance], dim=1)
             else:
@@ -143,6 +139,29 @@ class GRConvNet(nn.Module):
 
     def forward(self, x: torch.Tensor, cond: torch.Tensor | None = None) -> torch.Tensor:
         return self.decode(self.encode(x), cond)
+
+    def relevance_logits(self, features: torch.Tensor, conds: torch.Tensor) -> torch.Tensor:
+        """Relevance logits ⟨K(x), f⟩ / √D of N target features at once (attention and gated fusions).
+
+        Parameters
+        ----------
+        features : (B, 4C, h, w)
+            Visual features after res5 (:meth:`encode`).
+        conds : (B, N, D)
+            N target features per sample (N = 1 in :meth:`decode`; the candidate names' features when
+            :class:`rgtools.models.registry.ReasoningGRConvNet` verifies names).
+
+        Returns
+        -------
+        (B, N, h, w) float
+        """
+        if not self.attend:
+            raise ValueError("only the attention and gated fusions have a relevance map")
+        keyed = features
+        if self.key_coords:
+            coords = cell_coordinates(features.shape[2], features.shape[3], features.device, features.dtype)
+            keyed = torch.cat([features, coords.expand(features.shape[0], -1, -1, -1)], dim=1)
+        return torch.einsum("bdhw,bnd->bnhw", self.key(keyed), conds.to(features.dtype)) / self.cond_dim ** 0.5
 
 
 #: The position terms :func:`cell_coordinates` gives the relevance key, in channel order.

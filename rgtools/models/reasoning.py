@@ -256,6 +256,110 @@ class OfflineReasoner(nn.Module):
         names = [self.tokenizer.decode(seq[i][mask[i]].tolist()).strip() for i in range(len(seq))]
         return names, masked_mean(self._readout(seq, states), mask, valid), ok.tolist()
 
+    # -- name verification (ModelConfig.verify_names) ----------------------------------------------
+    @staticmethod
+    def _repeat(h0: torch.Tensor, cond: torch.Tensor, memory, n: int):
+        """Each sample's decoder context repeated ``n`` times, sample-major: h0 (L, B·n, H), cond (B·n, H), memory."""
+        mem = None if memory is None else tuple(m.repeat_interleave(n, dim=0) for m in memory)
+        return h0.repeat_interleave(n, dim=1), cond.repeat_interleave(n, dim=0), mem
+
+    def _states_of(self, seq: torch.Tensor, h0, cond, memory) -> torch.Tensor:
+        """h_avg (B, H) of answer sequences ``seq`` (B, T) that start with ``[BOS]``."""
+        states, _, _ = self._run(seq, h0, cond, memory=memory)
+        mask, _ = name_mask(seq, self.spt_id)
+        return masked_mean(self._readout(seq, states), mask, (seq != self.pad_id) & (seq != self.bos_id))
+
+    def answer_states(self, batch: dict, names: list[list[str]]) -> torch.Tensor:
+        """h_avg (B, N, H) of N given answers per sample, teacher-forced on the sample's instruction and image:
+        the feature each name would be fused with (the verifier's negatives)."""
+        b, n = len(names), len(names[0])
+        memory = self._memory(batch)
+        h0, cond = self._context(list(batch["instruction"]), memory)
+        seq = self.encode_answers([name for row in names for name in row])  # (B·N, T)
+        h, c, mem = self._repeat(h0, cond, memory, n)
+        return self._states_of(seq, h, c, mem).view(b, n, -1)
+
+    def _trie(self, candidates: tuple[str, ...]) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """The answers ``[SPT] name [SPT] [EOS]`` of ``candidates`` as a token trie below ``[BOS]``: per node its
+        child tokens (N, C) (−1: none) and child nodes (N, C), and whether the node ends an answer (N,)."""
+        cached = getattr(self, "_trie_cache", None)
+        if cached is not None and cached[0] == candidates:
+            return cached[1]
+        children: list[dict[int, int]] = [{}]
+        for row in self.encode_answers(list(candidates))[:, 1:].tolist():
+            node = 0
+            for token in row:
+                if token == self.pad_id:
+                    break
+                if token not in children[node]:
+                    children[node][token] = len(children)
+                    children.append({})
+                node = children[node][token]
+        width = max(1, max(len(c) for c in children))
+        tokens = torch.full((len(children), width), -1, dtype=torch.long)
+        nodes = torch.zeros((len(children), width), dtype=torch.long)
+        for i, c in enumerate(children):
+            for j, (token, child) in enumerate(c.items()):
+                tokens[i, j], nodes[i, j] = token, child
+        leaf = torch.tensor([not c for c in children])
+        device = self.embed.weight.device
+        trie = (tokens.to(device), nodes.to(device), leaf.to(device))
+        self._trie_cache = (candidates, trie)
+        return trie
+
+    @torch.no_grad()
+    def rank_answers(self, batch: dict, candidates: list[str], k: int
+                     ) -> tuple[list[list[str]], torch.Tensor, torch.Tensor]:
+        """The ``k`` most likely answers among ``candidates`` per sample, found by a beam search of width 2k over
+        the candidates' token trie. Each step scores only the beams, so the cost does not grow with the number
+        of candidates as :meth:`_best_candidates`'s does; the search is exact when 2k ≥ the number of candidates,
+        and the log-probabilities of the answers it returns are exact in any case.
+
+        Returns
+        -------
+        names : B lists of k target names (k at most the number of candidates), most likely first
+        logp : (B, k) float, log p(answer | instruction, image)
+        h_avg : (B, k, H) the states each answer would be fused with
+        """
+        memory = self._memory(batch)
+        h0, cond = self._context(list(batch["instruction"]), memory)
+        tokens, nodes, leaf = self._trie(tuple(candidates))
+        b, width, device = h0.shape[1], tokens.shape[1], h0.device
+        answers = max(1, min(k, int(leaf.sum())))
+        k = min(2 * answers, int(leaf.sum()))  # the beams
+        h, c, mem = self._repeat(h0, cond, memory, k)
+        node = torch.zeros((b, k), dtype=torch.long, device=device)
+        score = torch.full((b, k), float("-inf"), device=device)
+        score[:, 0] = 0.0  # one live beam at the root: no duplicates
+        seq = torch.full((b * k, 1), self.bos_id, dtype=torch.long, device=device)
+        state = None
+        offsets = (torch.arange(b, device=device) * k)[:, None]
+        for _ in range(self.max_answer_tokens + 1):
+            done = leaf[node]
+            if bool(done.all()):
+                break
+            _, logits, state = self._run(seq[:, -1:], h, c, state, memory=mem)
+            logp = logits[:, -1].log_softmax(-1).view(b, k, -1)
+            child_tokens = tokens[node]  # (B, k, C)
+            step = torch.where(child_tokens >= 0, logp.gather(-1, child_tokens.clamp(min=0)), float("-inf"))
+            # a finished answer carries on unchanged, as its own only child
+            stay = torch.full_like(step, float("-inf"))
+            stay[..., 0] = 0.0
+            step = torch.where(done[..., None], stay, step)
+            score, index = (score[..., None] + step).view(b, -1).topk(k, dim=1)
+            parent, slot = index // width, index % width
+            parent_node, parent_done = node.gather(1, parent), done.gather(1, parent)
+            token = tokens[parent_node, slot]
+            node = torch.where(parent_done, parent_node, nodes[parent_node, slot])
+            token = torch.where(parent_done | (token < 0), self.pad_id, token)
+            rows = (parent + offsets).view(-1)
+            seq = torch.cat([seq[rows], token.view(-1, 1)], dim=1)
+            state = state[:, rows]
+        h_avg = self._states_of(seq, h, c, mem).view(b, k, -1)[:, :answers]
+        mask, _ = name_mask(seq, self.spt_id)
+        names = [self.tokenizer.decode(seq[i][mask[i]].tolist()).strip() for i in range(len(seq))]
+        return [names[i * k:i * k + answers] for i in range(b)], score[:, :answers], h_avg
+
     def warm_up(self, pairs: list[tuple[str, str]], steps: int, *, lr: float = 2e-3, batch_size: int = 32,
                 seed: int = 0) -> list[float]:
         """Text-only pre-training on (instruction, target name) pairs; returns the per-step text losses.

@@ -16,6 +16,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import torch
+import torch.nn.functional as F
 from torch import nn
 
 from rgtools.errors import ConfigError
@@ -65,7 +66,8 @@ class GraspModel(nn.Module):
 
     def training_loss(self, batch: dict, epoch: int = 0) -> tuple[torch.Tensor, dict[str, float]]:
         f, text_loss, _, _ = self.target_feature(batch, train=True, epoch=epoch)
-        pred, logits = self.grasp.decode_with_relevance(self.grasp.encode(self.grasp_input(batch)), f)
+        features = self.grasp.encode(self.grasp_input(batch))
+        pred, logits = self.grasp.decode_with_relevance(features, f)
         loss, parts = grasp_loss(pred, batch["maps"].float(), self.cfg.quality_weight)
         parts["grasp"] = float(loss.detach())
         if logits is not None and self.cfg.relevance_weight > 0:
@@ -75,6 +77,10 @@ class GraspModel(nn.Module):
             where = relevance_loss(logits, batch["mask"].to(logits.device))
             parts["relevance"] = float(where.detach())
             loss = loss + self.cfg.relevance_weight * where
+        extra = self.auxiliary_losses(batch, features, f, epoch)
+        for name, (weight, value) in extra.items():
+            parts[name] = float(value.detach())
+            loss = loss + weight * value
         if text_loss is not None:
             parts["text"] = float(text_loss.detach())
             if self.lambda_text(epoch) > 0:
@@ -83,6 +89,12 @@ class GraspModel(nn.Module):
 
     def lambda_text(self, epoch: int) -> float:
         return 0.0
+
+    def auxiliary_losses(self, batch: dict, features: torch.Tensor, f: torch.Tensor | None, epoch: int
+                         ) -> dict[str, tuple[float, torch.Tensor]]:
+        """Extra training losses on the visual features (B, 4C, h, w) and the fused feature: {name: (weight,
+        loss)}. None here; the reasoning model's name verifier adds one."""
+        return {}
 
     def forward(self, batch: dict, epoch: int = 0) -> tuple[torch.Tensor, dict[str, float]]:
         """The training loss (so that DDP wraps it)."""
@@ -195,6 +207,78 @@ class ReasoningGRConvNet(GraspModel):
         names, h, ok = self.reasoner.generate(batch, self.candidates) if self.candidates else \
             self.reasoner.generate(batch)
         return self.project(h.float()), None, names, ok
+
+    # -- name verification (cfg.verify_names) ------------------------------------------------------
+    def presence_logits(self, features: torch.Tensor, h: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """For N candidate answers' states ``h`` (B, N, H): their fused features f (B, N, D) and the logit that
+        each name is in view (B, N), the largest cell of its relevance map over the visual features."""
+        f = self.project(h.float())
+        return f, self.grasp.relevance_logits(features, f).flatten(2).amax(2)
+
+    def look_alikes(self, batch: dict, count: int) -> list[list[str]] | None:
+        """``count`` negatives per sample for the verifier: names of ``cfg.target_names`` that are not in the frame
+        (``batch["frame_names"]``), drawn from the eight most similar to the target's name (cosine of their
+        frozen MiniLM embeddings), so the verifier learns the look-alikes the reasoner confuses. None when no
+        sample has one."""
+        if "frame_names" not in batch:
+            raise ConfigError("--verify-names needs each sample's frame_names (the reader of rgtools.data gives them)")
+        names = list(self.cfg.target_names)
+        encoder = self.reasoner.encoder
+        with torch.no_grad():
+            if getattr(self, "_name_bank", (None,))[0] != names:
+                self._name_bank = (names, F.normalize(encoder(names).float(), dim=-1))
+            bank = self._name_bank[1]
+            similarity = F.normalize(encoder(list(batch["target_name"])).float(), dim=-1) @ bank.T
+        out = []
+        for i, present in enumerate(batch["frame_names"]):
+            absent = torch.tensor([n not in present for n in names], device=similarity.device)
+            pool = similarity[i].masked_fill(~absent, float("-inf")).topk(min(8, len(names))).indices
+            pool = pool[absent[pool]]
+            if len(pool) == 0:
+                return None
+            pick = pool[torch.randint(len(pool), (count,), device=pool.device)]
+            out.append([names[j] for j in pick.tolist()])
+        return out
+
+    def auxiliary_losses(self, batch: dict, features: torch.Tensor, f: torch.Tensor | None, epoch: int
+                         ) -> dict[str, tuple[float, torch.Tensor]]:
+        """The name verifier's loss: binary cross-entropy of the presence logit, the target's name in view and
+        K − 1 absent look-alikes out of view (:meth:`look_alikes`)."""
+        if not self.cfg.verify_names or f is None:
+            return {}
+        negatives = self.look_alikes(batch, self.cfg.verify_names - 1)
+        if negatives is None:
+            return {}
+        with torch.set_grad_enabled(torch.is_grad_enabled() and epoch < self.freeze_epoch):
+            h = self.reasoner.answer_states(batch, negatives)
+        _, absent = self.presence_logits(features, h)
+        present = self.grasp.relevance_logits(features, f[:, None]).flatten(2).amax(2)
+        logits = torch.cat([present, absent], dim=1)
+        labels = torch.zeros_like(logits)
+        labels[:, 0] = 1.0
+        # the one positive weighs as much as the K − 1 negatives together
+        weights = torch.ones_like(logits)
+        weights[:, 0] = logits.shape[1] - 1
+        return {"verify": (self.cfg.verify_weight, F.binary_cross_entropy_with_logits(logits, labels, weights))}
+
+    @torch.no_grad()
+    def infer(self, batch: dict) -> Inference:
+        """As :meth:`GraspModel.infer`; with ``cfg.verify_names`` = K the answer is the one of the K most likely
+        candidate names that maximises log p(name | instruction, image) + log σ(presence logit)."""
+        if not self.cfg.verify_names or self.gt_names:
+            return super().infer(batch)
+        candidates = self.candidates or list(self.cfg.target_names)
+        if not candidates:
+            raise ConfigError("--verify-names needs the candidate names (ModelConfig.target_names, which "
+                              "`rgtools train` fills in from the export's catalog)")
+        features = self.grasp.encode(self.grasp_input(batch))
+        names, logp, h = self.reasoner.rank_answers(batch, candidates, self.cfg.verify_names)
+        f, presence = self.presence_logits(features, h)
+        best = (logp + F.logsigmoid(presence)).argmax(1)
+        rows = torch.arange(len(best), device=best.device)
+        maps = self.grasp.decode(features, f[rows, best])
+        texts = [names[i][j] for i, j in enumerate(best.tolist())]
+        return Inference(maps=maps.float().cpu(), texts=texts, text_ok=[True] * len(texts))
 
     def persistent_state(self) -> dict[str, torch.Tensor]:
         keep = getattr(self.reasoner, "persistent_key", None)
