@@ -94,6 +94,11 @@ class DemoConfig:
     measured on this budget in docs/models.md."""
     relevance_weight: float = 0.0
     """λr of the relevance-map loss (``--fusion attention`` or ``gated``; docs/models.md)."""
+    key_coords: bool = False
+    """The relevance key also reads each cell's position (``--fusion attention`` or ``gated``; docs/models.md)."""
+    verify_names: int = 0
+    """The reasoning model checks its K most likely names against the image (``--fusion attention`` or
+    ``gated``; 0: off; docs/models.md)."""
     quality_weight: float = 20.0
     """Weight of grasp pixels in the map losses: learns in hundreds of steps instead of thousands."""
     lr: float = 1e-3
@@ -128,7 +133,9 @@ class DemoConfig:
             raise ConfigError(f"--workers must be ≥ 0, got {self.workers}")
         from rgtools.models.config import ModelConfig  # the model options' own checks, before any stage runs
 
-        ModelConfig(name="text-grconvnet", fusion=self.fusion, relevance_weight=self.relevance_weight).validate()
+        ModelConfig(name="text-grconvnet", fusion=self.fusion, relevance_weight=self.relevance_weight,
+                    key_coords=self.key_coords).validate()
+        ModelConfig(name="reasoning-grconvnet", fusion=self.fusion, verify_names=self.verify_names).validate()
 
     @property
     def num_workers(self) -> int:
@@ -237,7 +244,9 @@ def run_demo(cfg: DemoConfig) -> DemoResult:
         with timer.stage(f"train {run_name}"):
             model = ModelConfig(name=name, image_size=cfg.image_size, channels=cfg.channels,
                                 use_depth=depth, quality_weight=cfg.quality_weight, fusion=cfg.fusion,
-                                relevance_weight=cfg.relevance_weight)
+                                relevance_weight=cfg.relevance_weight,
+                                key_coords=cfg.key_coords and name in ("text-grconvnet", "reasoning-grconvnet"),
+                                verify_names=cfg.verify_names if name == "reasoning-grconvnet" else 0)
             result = train.train(train.TrainConfig(
                 data=str(shards), model=model, out=str(out / "runs" / run_name), epochs=cfg.epochs,
                 batch_size=cfg.batch_size, lr=cfg.lr, seed=cfg.seed, max_steps_per_epoch=cfg.max_steps_per_epoch,
