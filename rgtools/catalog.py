@@ -106,3 +106,20 @@ def catalog_for_root(root: str | Path) -> Catalog:
     """The catalog of a dataset root: its own ``catalog.json``, else the bundled GraspNet-1Billion one."""
     own = Path(root) / "catalog.json"
     return read_catalog(own) if own.is_file() else bundled_catalog("graspnet")
+
+
+def catalog_names(data: str | Path) -> list[str]:
+    """Every target name (objects and "object part") of the catalog an export was made from, sorted: the
+    candidates of constrained decoding (``rgtools eval --constrain-names``) and of the name verifier.
+
+    ``data`` is the export folder; its ``manifest.json`` names the dataset."""
+    manifest = Path(data) / "manifest.json"
+    try:
+        dataset = json.loads(manifest.read_text(encoding="utf-8"))["dataset"]
+    except (OSError, ValueError, KeyError) as exc:
+        raise DataError(manifest, f"cannot read the export's dataset name ({exc})") from exc
+    names = []
+    for obj in bundled_catalog(dataset):
+        names.append(obj.target_name(None))
+        names.extend(obj.target_name(p) for p in obj.parts)
+    return sorted(set(names))

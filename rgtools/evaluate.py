@@ -57,6 +57,7 @@ import numpy as np
 
 from rgtools import progress
 from rgtools._optional import require
+from rgtools.catalog import catalog_names  # noqa: F401  (re-exported: rgtools.evaluate.catalog_names)
 from rgtools.constants import SCENARIOS
 from rgtools.errors import ConfigError, DataError
 from rgtools.fileio import atomic_path, write_json, write_text
@@ -525,22 +526,6 @@ def evaluate_checkpoint(ckpt: str, cfg: EvalConfig, out: Path, *, batches_for=No
             "seconds": seconds, "seconds_per_1000": 1000 * seconds / done, "predictions": str(pred_path),
             "overlays": [str(p) for p in overlays], "protocol": cfg.protocol, "min_distance": min_distance,
             "peak_threshold": threshold, "per_target": tally.per_target()}
-
-
-def catalog_names(data: str) -> list[str]:
-    """Every target name of the export's catalog (objects and "object part"), for constrained decoding."""
-    from rgtools.catalog import bundled_catalog
-
-    manifest = Path(data) / "manifest.json"
-    try:
-        dataset = json.loads(manifest.read_text(encoding="utf-8"))["dataset"]
-    except (OSError, ValueError, KeyError) as exc:
-        raise DataError(manifest, f"cannot read the export's dataset name ({exc})") from exc
-    names = []
-    for obj in bundled_catalog(dataset):
-        names.append(obj.target_name(None))
-        names.extend(obj.target_name(p) for p in obj.parts)
-    return sorted(set(names))
 
 
 def _bad(path, n: int, field_name: str, problem: str) -> DataError:

@@ -370,7 +370,7 @@ def _train(cfg: TrainConfig, *, dataset=None, collate=None) -> TrainResult:
     if cfg.model.verify_names and not cfg.model.target_names:
         if not cfg.data:
             raise ConfigError("--verify-names needs the candidate names: give ModelConfig.target_names or --data")
-        from rgtools.evaluate import catalog_names
+        from rgtools.catalog import catalog_names
 
         cfg.model.target_names = catalog_names(cfg.data)  # saved in config.json: eval and predict use them
     model = build_model(cfg.model).to(device)

@@ -53,7 +53,7 @@ def test_relevance_weight_trains_on_shards_with_the_readers_masks(tiny_shards, t
 
 def test_verify_names_trains_on_shards_with_the_catalogs_names(tiny_shards, tmp_path):
     # train fills in the export's catalog as the candidate names and saves them, so eval and predict use them
-    from rgtools.evaluate import catalog_names
+    from rgtools.catalog import catalog_names
     from rgtools.train import collate_fn, open_dataset
 
     cfg = TrainConfig(data=str(tiny_shards.path), model=ModelConfig(name="reasoning-grconvnet", fusion="gated",
