@@ -250,11 +250,9 @@ class OfflineReasoner(nn.Module):
         h0, cond = self._context(list(batch["instruction"]), memory)
         seq = self._greedy(h0, cond, memory) if not candidates else self._best_candidates(
             h0, cond, list(candidates), memory)
-        states, _, _ = self._run(seq, h0, cond, memory=memory)
         mask, ok = name_mask(seq, self.spt_id)
-        valid = (seq != self.pad_id) & (seq != self.bos_id)
         names = [self.tokenizer.decode(seq[i][mask[i]].tolist()).strip() for i in range(len(seq))]
-        return names, masked_mean(self._readout(seq, states), mask, valid), ok.tolist()
+        return names, self._states_of(seq, h0, cond, memory), ok.tolist()
 
     # -- name verification (ModelConfig.verify_names) ----------------------------------------------
     @staticmethod
