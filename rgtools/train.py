@@ -367,9 +367,10 @@ def _train(cfg: TrainConfig, *, dataset=None, collate=None) -> TrainResult:
     loader = make_loader(dataset, cfg, collate, rank, world)
 
     # -- model and optimizer ------------------------------------------------------------------------
-    if cfg.model.verify_names and not cfg.model.target_names:
+    if (cfg.model.verify_names or cfg.model.name_weight) and not cfg.model.target_names:
         if not cfg.data:
-            raise ConfigError("--verify-names needs the candidate names: give ModelConfig.target_names or --data")
+            raise ConfigError("--verify-names and --name-weight need the catalog's names: give "
+                              "ModelConfig.target_names or --data")
         from rgtools.catalog import catalog_names
 
         cfg.model.target_names = catalog_names(cfg.data)  # saved in config.json: eval and predict use them
@@ -387,7 +388,7 @@ def _train(cfg: TrainConfig, *, dataset=None, collate=None) -> TrainResult:
         losses = model.warm_up_text(pairs, cfg.text_warmup_steps, lr=cfg.lr, seed=cfg.seed)
         history["warmup"] = {"pairs": len(pairs), "steps": len(losses), "first_loss": losses[0] if losses else None,
                              "final_loss": float(np.mean(losses[-20:])) if losses else None}
-        log.info("reasoner warm-up: %d steps on %d pairs, text loss %.3f → %.3f", len(losses), len(pairs),
+        log.info("text warm-up: %d steps on %d pairs, text loss %.3f → %.3f", len(losses), len(pairs),
                  losses[0] if losses else float("nan"), history["warmup"]["final_loss"] or float("nan"))
     instruct = None
     if cfg.instruct_json:

@@ -575,7 +575,7 @@ def test_verifier_loss_uses_absent_look_alikes_and_trains_the_key(batch):
     assert all(set(row) <= {"cup", "cup handle", "spoon", "teapot spout"} for row in negatives)
     loss, parts = model.training_loss(batch, 0)
     off = build_model(ModelConfig.from_dict({**model.cfg.to_dict(), "verify_names": 0}))
-    off.load_persistent_state(model.persistent_state())
+    off.load_persistent_state({k: v for k, v in model.persistent_state().items() if not k.startswith("presence_key.")})
     assert "verify" in parts and "verify" not in off.training_loss(batch, 0)[1]
     model.zero_grad()
     features = model.grasp.encode(model.grasp_input(batch))
@@ -583,7 +583,10 @@ def test_verifier_loss_uses_absent_look_alikes_and_trains_the_key(batch):
     weight, verify = model.auxiliary_losses(batch, features, f, 0)["verify"]
     assert weight == model.cfg.verify_weight
     verify.backward()
-    assert model.grasp.key.weight.grad.abs().sum() > 0 and model.project.net[0].weight.grad.abs().sum() > 0
+    assert model.presence_key.weight.grad.abs().sum() > 0 and model.project.net[0].weight.grad.abs().sum() > 0
+    assert model.grasp.conv1[0].weight.grad.abs().sum() > 0  # the features learn what is in view
+    # the negatives do not push down the fusion's relevance map: its key gets no gradient from the verifier
+    assert model.grasp.key.weight.grad is None or not model.grasp.key.weight.grad.any()
     with pytest.raises(ConfigError, match="frame_names"):
         model.look_alikes({k: v for k, v in batch.items() if k != "frame_names"}, 3)
     # the config round-trips with its candidate names
@@ -654,3 +657,68 @@ def test_verify_names_config():
                 {"verify_names": 4, "name": "text-grconvnet"}, {"verify_names": 4, "verify_weight": float("nan")}):
         with pytest.raises(ConfigError, match="--verify"):
             ModelConfig(**{"name": "reasoning-grconvnet", "fusion": "gated", **bad}).validate()
+
+
+def test_text_name_loss_classifies_the_target_from_the_fused_feature(batch):
+    torch.manual_seed(0)
+    names = sorted(set(batch["target_name"]))
+    cfg = ModelConfig(name="text-grconvnet", image_size=32, channels=4, feature_dim=8, fusion="gated",
+                      name_weight=0.5, target_names=names)
+    model = build_model(cfg)
+    loss, parts = model.training_loss(batch, 0)
+    off = build_model(ModelConfig.from_dict({**cfg.to_dict(), "name_weight": 0.0}))
+    off.load_persistent_state({k: v for k, v in model.persistent_state().items() if not k.startswith("name_head.")})
+    loss0, parts0 = off.training_loss(batch, 0)
+    assert "name" in parts and "name" not in parts0
+    assert np.isclose(float(loss.detach() - loss0.detach()), 0.5 * parts["name"], rtol=1e-4, atol=1e-6)
+    f = model.target_feature(batch, train=True)[0]
+    model.zero_grad()
+    model.auxiliary_losses(batch, None, f, 0)["name"][1].backward()
+    assert model.project.net[0].weight.grad.abs().sum() > 0 and model.name_head.weight.grad.abs().sum() > 0
+    # a name outside the catalog is ignored; a batch of only such names adds no loss
+    unknown = {**batch, "target_name": ["not in the catalog"] * len(batch["target_name"])}
+    assert model.auxiliary_losses(unknown, None, f, 0) == {}
+    # the checkpoint holds the classifier and loads back into the same config
+    again = build_model(ModelConfig.from_dict(model.cfg.to_dict()))
+    again.load_persistent_state(model.persistent_state())
+    assert torch.equal(again.name_head.weight, model.name_head.weight)
+    for bad in ({"name_weight": -1.0}, {"name_weight": float("nan")}, {"name_weight": 1.0, "name": "grconvnet"}):
+        with pytest.raises(ConfigError, match="--name-weight"):
+            ModelConfig(**{"name": "text-grconvnet", **bad}).validate()
+    with pytest.raises(ConfigError, match="--name-weight"):
+        build_model(ModelConfig(name="text-grconvnet", name_weight=1.0))  # no names to classify into
+
+
+def test_text_name_loss_gathers_every_wording_of_a_target():
+    # two wordings per target, implicit ones sharing no words with the name: trained on the name loss alone,
+    # f of two wordings of one target must end closer than f of two targets.
+    torch.manual_seed(0)
+    wordings = {"mug": ["I want a hot drink", "pass me the mug"],
+                "knife": ["I need to cut this bread", "hand me the knife"]}
+    cfg = ModelConfig(name="text-grconvnet", image_size=32, channels=4, feature_dim=8, name_weight=1.0,
+                      target_names=list(wordings))
+    model = build_model(cfg)
+    texts = [t for ts in wordings.values() for t in ts]
+    targets = [n for n, ts in wordings.items() for _ in ts]
+    batch = {"instruction": texts, "target_name": targets}
+
+    @torch.no_grad()
+    def cosines() -> tuple[float, float]:
+        f = torch.nn.functional.normalize(model.target_feature(batch, train=True)[0], dim=-1)
+        same = (f[0] @ f[1] + f[2] @ f[3]) / 2
+        other = (f[0] @ f[2] + f[0] @ f[3] + f[1] @ f[2] + f[1] @ f[3]) / 4
+        return float(same), float(other)
+
+    grasp_before = {k: v.clone() for k, v in model.grasp.state_dict().items()}
+    pairs = list(zip(texts, targets, strict=True)) + [("a name outside the catalog", "teapot")]
+    losses = model.warm_up_text(pairs, 100, lr=1e-2, batch_size=8)  # the text warm-up: the name loss alone
+    same, other = cosines()
+    assert len(losses) == 100 and losses[-1] < 0.1 < losses[0] and same > other + 0.5, (losses[-1], same, other)
+    assert all(torch.equal(v, model.grasp.state_dict()[k]) for k, v in grasp_before.items())  # text only
+    with pytest.raises(ConfigError, match="--name-weight"):
+        build_model(ModelConfig(name="text-grconvnet")).warm_up_text(pairs, 10, lr=1e-2)
+    from rgtools.train import TrainConfig
+
+    with pytest.raises(ConfigError, match="--name-weight"):
+        TrainConfig(data="shards", model=ModelConfig(name="text-grconvnet"), text_warmup_steps=10).validate()
+    TrainConfig(data="shards", model=cfg, text_warmup_steps=10).validate()

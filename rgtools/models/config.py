@@ -76,15 +76,21 @@ class ModelConfig:
     verify_names: int = 0
     """Offline reasoning backend with the ``attention`` or ``gated`` fusion: K ≥ 2 candidate names (a beam
     search over ``target_names``) are each checked against the image, and the answer is the name that maximises
-    log p(name | instruction, image) + log p(name in view), the second read off the grasp module's relevance map
-    (its largest logit) and trained with each frame's absent look-alike names as negatives (not the paper's).
-    0 disables it."""
+    log p(name | instruction, image) + log p(name in view). The second is the largest cell of a presence map of
+    the relevance map's form, ⟨P(x), f⟩ / √D on the grasp module's features, with a 1×1 key P of its own (so its
+    negatives do not push down the map that gates the quality), trained with each frame's absent look-alike
+    names as negatives (not the paper's). 0 disables it."""
     verify_weight: float = 0.2
     """λv, the weight of the name verifier's loss (binary cross-entropy: the target's name in view, K − 1
     look-alike names that are not in the frame out of view); used with ``verify_names``."""
+    name_weight: float = 0.0
+    """λn, ``text-grconvnet``: the weight of a cross-entropy that names the target from the fused feature f (a
+    linear classifier over ``target_names``), so that f, like the reasoner's h_avg, is one query per target rather
+    than one per wording (not the paper's). 0 disables it."""
     target_names: list[str] = field(default_factory=list)
-    """The names the verifier chooses among (``verify_names``); ``rgtools train`` fills in the export's catalog
-    (every object and "object part" name) when it is empty."""
+    """The names the verifier chooses among (``verify_names``) and the text model's name loss classifies into
+    (``name_weight``); ``rgtools train`` fills in the export's catalog (every object and "object part" name) when
+    it is empty."""
     text_encoder: str = "minilm"
     """``minilm`` (bundled all-MiniLM-L6-v2) or ``clip`` (local weights in ``clip_weights``)."""
     clip_weights: str | None = None
@@ -164,10 +170,15 @@ class ModelConfig:
             raise ConfigError(f"--verify-names: expected 0 (off) or a candidate count ≥ 2, got {self.verify_names!r}")
         if self.verify_names and (self.name != "reasoning-grconvnet" or self.backend != "offline"
                                   or self.fusion == "concat"):
-            raise ConfigError("--verify-names checks candidate names against the relevance map: it needs "
+            raise ConfigError("--verify-names checks candidate names against the grasp module's keyed features: it needs "
                               "--model reasoning-grconvnet with the offline backend and --fusion attention or gated")
         if not (math.isfinite(self.verify_weight) and self.verify_weight >= 0):
             raise ConfigError(f"--verify-weight: expected a finite weight ≥ 0, got {self.verify_weight}")
+        if not (math.isfinite(self.name_weight) and self.name_weight >= 0):
+            raise ConfigError(f"--name-weight: expected a finite weight ≥ 0, got {self.name_weight}")
+        if self.name_weight > 0 and self.name != "text-grconvnet":
+            raise ConfigError("--name-weight trains the text model's feature to name its target: it needs "
+                              "--model text-grconvnet (the reasoning model names its target with its text loss)")
         if not 0.0 <= self.dropout < 1.0:
             raise ConfigError(f"--dropout: expected a probability in [0, 1), got {self.dropout}")
         for flag, value, allowed in (("--depth-fill", self.depth_fill, DEPTH_FILLS),
@@ -249,8 +260,9 @@ class TrainConfig:
     (0: all). A frame has about 130 (target, instruction) samples on the default export, so a step budget
     spent on all of them sees few frames; 1 shows every frame once per epoch."""
     text_warmup_steps: int = 0
-    """``reasoning-grconvnet`` with the offline backend: text-only steps on the split's (instruction, target
-    name) pairs before the joint training (batches of 32; no images, a fraction of a second a step on a CPU)."""
+    """Text-only steps on the split's (instruction, target name) pairs before the joint training (batches of 32;
+    no images, a fraction of a second a step on a CPU): ``reasoning-grconvnet`` with the offline backend trains
+    its decoder to name the target, ``text-grconvnet`` with ``--name-weight`` its projection and name classifier."""
     num_workers: int = 0
     """DataLoader worker processes."""
     device: str = "auto"
@@ -281,6 +293,8 @@ class TrainConfig:
         if self.instructions_per_target < 0 or self.text_warmup_steps < 0:
             raise ConfigError(f"--instructions-per-target and --text-warmup-steps must be ≥ 0, got "
                               f"{self.instructions_per_target}, {self.text_warmup_steps}")
+        if self.text_warmup_steps and self.model.name == "text-grconvnet" and not self.model.name_weight:
+            raise ConfigError("--text-warmup-steps trains text-grconvnet's name classifier: give --name-weight too")
         if self.epochs < 1 or self.batch_size < 1:
             raise ConfigError(f"--epochs and --batch-size must be ≥ 1, got {self.epochs}, {self.batch_size}")
         if not (math.isfinite(self.lr) and self.lr > 0):

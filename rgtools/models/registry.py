@@ -140,10 +140,59 @@ class TextGRConvNet(GraspModel):
         self.text_encoder = build_text_encoder(cfg.text_encoder, clip_weights=cfg.clip_weights,
                                                clip_arch=cfg.clip_arch)
         self.project = TargetProjection(self.text_encoder.dim, cfg.feature_dim, hidden=256)
+        if cfg.name_weight > 0:
+            if not cfg.target_names:
+                raise ConfigError("--name-weight needs the names to classify into (ModelConfig.target_names, which "
+                                  "`rgtools train` fills in from the export's catalog)")
+            self.name_head = nn.Linear(cfg.feature_dim, len(cfg.target_names))
+            self._name_index = {name: i for i, name in enumerate(cfg.target_names)}
 
     def target_feature(self, batch: dict, *, train: bool, epoch: int = 0):
         emb = self.text_encoder(list(batch["instruction"])).to(self.project.net[0].weight.device)
         return self.project(emb), None, None, None
+
+    def warm_up_text(self, pairs: list[tuple[str, str]], steps: int, *, lr: float, seed: int = 0,
+                     batch_size: int = 32) -> list[float]:
+        """Text-only warm-up of the projection and the name classifier on (instruction, target name) pairs, the
+        counterpart of the reasoner's: the name loss alone, batches of ``batch_size`` drawn uniformly, its own Adam
+        with a cosine-annealed learning rate. Returns the per-step losses."""
+        if not self.cfg.name_weight:
+            raise ConfigError("--text-warmup-steps trains text-grconvnet's name classifier: give --name-weight too")
+        pairs = [p for p in pairs if p[1] in self._name_index]
+        if not pairs or steps <= 0:
+            return []
+        import math
+        import random
+
+        from rgtools import progress
+
+        rng = random.Random(seed)
+        params = list(self.project.parameters()) + list(self.name_head.parameters())
+        optimizer = torch.optim.Adam(params, lr=lr)
+        losses: list[float] = []
+        for step in progress.track(range(steps), "text warm-up", unit="step"):
+            for group in optimizer.param_groups:
+                group["lr"] = lr * 0.5 * (1.0 + math.cos(math.pi * step / steps))
+            chosen = [pairs[rng.randrange(len(pairs))] for _ in range(batch_size)]
+            batch = {"instruction": [c[0] for c in chosen], "target_name": [c[1] for c in chosen]}
+            _, loss = self.auxiliary_losses(batch, None, self.target_feature(batch, train=True)[0], 0)["name"]
+            optimizer.zero_grad(set_to_none=True)
+            loss.backward()
+            optimizer.step()
+            losses.append(float(loss.detach()))
+        return losses
+
+    def auxiliary_losses(self, batch: dict, features: torch.Tensor, f: torch.Tensor | None, epoch: int
+                         ) -> dict[str, tuple[float, torch.Tensor]]:
+        """The name loss (``cfg.name_weight``): cross-entropy of a linear classifier on f against the target's
+        name. Every wording of a target then pulls f towards one place, as the reasoner's text loss does for its
+        h_avg. Names outside ``cfg.target_names`` are ignored."""
+        if not self.cfg.name_weight or f is None:
+            return {}
+        index = torch.tensor([self._name_index.get(n, -100) for n in batch["target_name"]], device=f.device)
+        if not bool((index >= 0).any()):
+            return {}
+        return {"name": (self.cfg.name_weight, F.cross_entropy(self.name_head(f), index, ignore_index=-100))}
 
 
 class ReasoningGRConvNet(GraspModel):
@@ -169,6 +218,9 @@ class ReasoningGRConvNet(GraspModel):
         self.reasoner = backend
         self.frozen_prefixes = tuple("reasoner." + p for p in backend.frozen_prefixes)
         self.project = TargetProjection(backend.hidden_dim, cfg.feature_dim)
+        if cfg.verify_names:
+            # The verifier's own key: its negatives must not push down the relevance map that gates the quality.
+            self.presence_key = nn.Conv2d(self.grasp.key.in_channels, cfg.feature_dim, 1)
         #: Target names generation is constrained to (offline backend; None: free greedy decoding).
         self.candidates: list[str] | None = None
         #: Inference fuses the ground-truth answer's states (``rgtools eval --gt-names``, an upper bound).
@@ -211,9 +263,14 @@ class ReasoningGRConvNet(GraspModel):
     # -- name verification (cfg.verify_names) ------------------------------------------------------
     def presence_logits(self, features: torch.Tensor, h: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """For N candidate answers' states ``h`` (B, N, H): their fused features f (B, N, D) and the logit that
-        each name is in view (B, N), the largest cell of its relevance map over the visual features."""
+        each name is in view (B, N): the largest cell of ⟨P(x), f⟩ / √D over the visual features, with P the
+        verifier's own 1×1 key (the same form as the fusion's relevance map, not the same weights)."""
         f = self.project(h.float())
-        return f, self.grasp.relevance_logits(features, f).flatten(2).amax(2)
+        return f, self.presence(features, f)
+
+    def presence(self, features: torch.Tensor, f: torch.Tensor) -> torch.Tensor:
+        """Presence logits (B, N) of N fused features f (B, N, D) on the visual features (B, 4C, h, w)."""
+        return self.grasp.relevance_logits(features, f, key=self.presence_key).flatten(2).amax(2)
 
     def look_alikes(self, batch: dict, count: int) -> list[list[str]] | None:
         """``count`` negatives per sample for the verifier: names of ``cfg.target_names`` that are not in the frame
@@ -252,7 +309,7 @@ class ReasoningGRConvNet(GraspModel):
         with torch.set_grad_enabled(torch.is_grad_enabled() and epoch < self.freeze_epoch):
             h = self.reasoner.answer_states(batch, negatives)
         _, absent = self.presence_logits(features, h)
-        present = self.grasp.relevance_logits(features, f[:, None]).flatten(2).amax(2)
+        present = self.presence(features, f[:, None])
         logits = torch.cat([present, absent], dim=1)
         labels = torch.zeros_like(logits)
         labels[:, 0] = 1.0
