@@ -99,6 +99,9 @@ class DemoConfig:
     verify_names: int = 0
     """The reasoning model checks its K most likely names against the image (``--fusion attention`` or
     ``gated``; 0: off; docs/models.md)."""
+    name_weight: float = 0.0
+    """λn: the text model also learns to name its target from its fused feature (0: off; docs/models.md). With
+    it, --text-warmup-steps warms up the text model's projection as well as the reasoner."""
     quality_weight: float = 20.0
     """Weight of grasp pixels in the map losses: learns in hundreds of steps instead of thousands."""
     lr: float = 1e-3
@@ -109,8 +112,9 @@ class DemoConfig:
     """Instructions per target, frame and epoch (drawn anew each epoch): the step budget then covers
     every training frame instead of a fifth of them with every instruction."""
     text_warmup_steps: int = 0
-    """Text-only warm-up steps of the offline reasoning backend before the joint training (400 raised its
-    text accuracy from 69 % to 72 % on the default export, with no clear change in R@k)."""
+    """Text-only warm-up steps of the offline reasoning backend (and, with --name-weight, of the text model's
+    projection) before the joint training (400 raised the reasoner's text accuracy from 69 % to 72 % on the
+    default export, with no clear change in R@k)."""
     max_steps_per_epoch: int = 300
     """Optimiser steps per epoch (0 = the whole training split: about 520 steps with one instruction per
     target on the default export)."""
@@ -134,7 +138,7 @@ class DemoConfig:
         from rgtools.models.config import ModelConfig  # the model options' own checks, before any stage runs
 
         ModelConfig(name="text-grconvnet", fusion=self.fusion, relevance_weight=self.relevance_weight,
-                    key_coords=self.key_coords).validate()
+                    key_coords=self.key_coords, name_weight=self.name_weight).validate()
         ModelConfig(name="reasoning-grconvnet", fusion=self.fusion, verify_names=self.verify_names).validate()
 
     @property
@@ -246,12 +250,14 @@ def run_demo(cfg: DemoConfig) -> DemoResult:
                                 use_depth=depth, quality_weight=cfg.quality_weight, fusion=cfg.fusion,
                                 relevance_weight=cfg.relevance_weight,
                                 key_coords=cfg.key_coords and name in ("text-grconvnet", "reasoning-grconvnet"),
-                                verify_names=cfg.verify_names if name == "reasoning-grconvnet" else 0)
+                                verify_names=cfg.verify_names if name == "reasoning-grconvnet" else 0,
+                name_weight=cfg.name_weight if name == "text-grconvnet" else 0.0)
+            warm_up = name == "reasoning-grconvnet" or (name == "text-grconvnet" and cfg.name_weight > 0)
             result = train.train(train.TrainConfig(
                 data=str(shards), model=model, out=str(out / "runs" / run_name), epochs=cfg.epochs,
                 batch_size=cfg.batch_size, lr=cfg.lr, seed=cfg.seed, max_steps_per_epoch=cfg.max_steps_per_epoch,
                 grad_clip=cfg.grad_clip, instructions_per_target=cfg.instructions_per_target,
-                text_warmup_steps=cfg.text_warmup_steps if name == "reasoning-grconvnet" else 0,
+                text_warmup_steps=cfg.text_warmup_steps if warm_up else 0,
                 resume=(out / "runs" / run_name / "config.json").is_file()))
             runs.append(result)
     with timer.stage("eval"):

@@ -100,3 +100,6 @@ def test_demo_checks_the_relevance_weight_against_the_fusion_before_any_stage():
         with pytest.raises(ConfigError, match=flag):
             DemoConfig(**bad).validate()  # concat again
         DemoConfig(fusion="gated", **bad).validate()
+    with pytest.raises(ConfigError, match="--name-weight"):
+        DemoConfig(name_weight=float("nan")).validate()
+    DemoConfig(name_weight=0.1).validate()  # the text model's name loss needs no relevance map

@@ -70,6 +70,21 @@ def test_verify_names_trains_on_shards_with_the_catalogs_names(tiny_shards, tmp_
     assert set(model.infer(batch).texts) <= set(names)
 
 
+def test_text_name_loss_warms_up_and_trains_on_shards(tiny_shards, tmp_path):
+    from rgtools.catalog import catalog_names
+
+    cfg = TrainConfig(data=str(tiny_shards.path), model=ModelConfig(name="text-grconvnet", fusion="gated",
+                                                                     name_weight=0.1, **TINY),
+                      out=str(tmp_path / "run"), epochs=1, batch_size=8, max_steps_per_epoch=2, text_warmup_steps=5)
+    train(cfg)
+    history = json.loads((tmp_path / "run" / "history.json").read_text())
+    assert history["epochs"][0]["name"] > 0
+    assert history["warmup"]["steps"] == 5 and history["warmup"]["pairs"] > 0
+    model, _ = load_model(tmp_path / "run")
+    assert model.cfg.target_names == catalog_names(str(tiny_shards.path)) and model.cfg.name_weight == 0.1
+    assert model.name_head.out_features == len(model.cfg.target_names)
+
+
 def test_training_reduces_the_loss_on_fixed_samples(tmp_path):
     torch.manual_seed(0)
     cfg = TrainConfig(data="fake", model=ModelConfig(name="text-grconvnet", **TINY), out=str(tmp_path / "t"),
