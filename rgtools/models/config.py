@@ -76,10 +76,9 @@ class ModelConfig:
     verify_names: int = 0
     """Offline reasoning backend with the ``attention`` or ``gated`` fusion: K ≥ 2 candidate names (a beam
     search over ``target_names``) are each checked against the image, and the answer is the name that maximises
-    log p(name | instruction, image) + log p(name in view). The second is the largest cell of a presence map of
-    the relevance map's form, ⟨P(x), f⟩ / √D on the grasp module's features, with a 1×1 key P of its own (so its
-    negatives do not push down the map that gates the quality), trained with each frame's absent look-alike
-    names as negatives (not the paper's). 0 disables it."""
+    log p(name | instruction, image) + log p(name in view), the second read off the grasp module's relevance map
+    (its largest logit) and trained with each frame's absent look-alike names as negatives (not the paper's).
+    0 disables it."""
     verify_weight: float = 0.2
     """λv, the weight of the name verifier's loss (binary cross-entropy: the target's name in view, K − 1
     look-alike names that are not in the frame out of view); used with ``verify_names``."""
@@ -170,7 +169,7 @@ class ModelConfig:
             raise ConfigError(f"--verify-names: expected 0 (off) or a candidate count ≥ 2, got {self.verify_names!r}")
         if self.verify_names and (self.name != "reasoning-grconvnet" or self.backend != "offline"
                                   or self.fusion == "concat"):
-            raise ConfigError("--verify-names checks candidate names against the grasp module's keyed features: it needs "
+            raise ConfigError("--verify-names checks candidate names against the relevance map: it needs "
                               "--model reasoning-grconvnet with the offline backend and --fusion attention or gated")
         if not (math.isfinite(self.verify_weight) and self.verify_weight >= 0):
             raise ConfigError(f"--verify-weight: expected a finite weight ≥ 0, got {self.verify_weight}")

@@ -140,8 +140,7 @@ class GRConvNet(nn.Module):
     def forward(self, x: torch.Tensor, cond: torch.Tensor | None = None) -> torch.Tensor:
         return self.decode(self.encode(x), cond)
 
-    def relevance_logits(self, features: torch.Tensor, conds: torch.Tensor, key: nn.Conv2d | None = None
-                         ) -> torch.Tensor:
+    def relevance_logits(self, features: torch.Tensor, conds: torch.Tensor) -> torch.Tensor:
         """Relevance logits ⟨K(x), f⟩ / √D of N target features at once (attention and gated fusions).
 
         Parameters
@@ -151,8 +150,6 @@ class GRConvNet(nn.Module):
         conds : (B, N, D)
             N target features per sample (N = 1 in :meth:`decode`; the candidate names' features when
             :class:`rgtools.models.registry.ReasoningGRConvNet` verifies names).
-        key : a 1×1 convolution (4C [+ 5] → D), optional
-            Another key over the same (positioned) features than the fusion's K, e.g. the name verifier's.
 
         Returns
         -------
@@ -164,8 +161,7 @@ class GRConvNet(nn.Module):
         if self.key_coords:
             coords = cell_coordinates(features.shape[2], features.shape[3], features.device, features.dtype)
             keyed = torch.cat([features, coords.expand(features.shape[0], -1, -1, -1)], dim=1)
-        key = self.key if key is None else key
-        return torch.einsum("bdhw,bnd->bnhw", key(keyed), conds.to(features.dtype)) / self.cond_dim ** 0.5
+        return torch.einsum("bdhw,bnd->bnhw", self.key(keyed), conds.to(features.dtype)) / self.cond_dim ** 0.5
 
 
 #: The position terms :func:`cell_coordinates` gives the relevance key, in channel order.

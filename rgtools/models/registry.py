@@ -218,9 +218,6 @@ class ReasoningGRConvNet(GraspModel):
         self.reasoner = backend
         self.frozen_prefixes = tuple("reasoner." + p for p in backend.frozen_prefixes)
         self.project = TargetProjection(backend.hidden_dim, cfg.feature_dim)
-        if cfg.verify_names:
-            # The verifier's own key: its negatives must not push down the relevance map that gates the quality.
-            self.presence_key = nn.Conv2d(self.grasp.key.in_channels, cfg.feature_dim, 1)
         #: Target names generation is constrained to (offline backend; None: free greedy decoding).
         self.candidates: list[str] | None = None
         #: Inference fuses the ground-truth answer's states (``rgtools eval --gt-names``, an upper bound).
@@ -263,14 +260,10 @@ class ReasoningGRConvNet(GraspModel):
     # -- name verification (cfg.verify_names) ------------------------------------------------------
     def presence_logits(self, features: torch.Tensor, h: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """For N candidate answers' states ``h`` (B, N, H): their fused features f (B, N, D) and the logit that
-        each name is in view (B, N): the largest cell of ⟨P(x), f⟩ / √D over the visual features, with P the
-        verifier's own 1×1 key (the same form as the fusion's relevance map, not the same weights)."""
+        each name is in view (B, N), the largest cell of its relevance map over the visual features. (A presence
+        key of its own, apart from the fusion's, was measured and scored lower: docs/models.md.)"""
         f = self.project(h.float())
-        return f, self.presence(features, f)
-
-    def presence(self, features: torch.Tensor, f: torch.Tensor) -> torch.Tensor:
-        """Presence logits (B, N) of N fused features f (B, N, D) on the visual features (B, 4C, h, w)."""
-        return self.grasp.relevance_logits(features, f, key=self.presence_key).flatten(2).amax(2)
+        return f, self.grasp.relevance_logits(features, f).flatten(2).amax(2)
 
     def look_alikes(self, batch: dict, count: int) -> list[list[str]] | None:
         """``count`` negatives per sample for the verifier: names of ``cfg.target_names`` that are not in the frame
@@ -309,7 +302,7 @@ class ReasoningGRConvNet(GraspModel):
         with torch.set_grad_enabled(torch.is_grad_enabled() and epoch < self.freeze_epoch):
             h = self.reasoner.answer_states(batch, negatives)
         _, absent = self.presence_logits(features, h)
-        present = self.presence(features, f[:, None])
+        present = self.grasp.relevance_logits(features, f[:, None]).flatten(2).amax(2)
         logits = torch.cat([present, absent], dim=1)
         labels = torch.zeros_like(logits)
         labels[:, 0] = 1.0
