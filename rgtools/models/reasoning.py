@@ -368,29 +368,12 @@ class OfflineReasoner(nn.Module):
         two epochs of the joint training. The warm-up needs no images (a step costs a fraction of a second
         on a CPU), samples pairs uniformly, and uses its own Adam with a cosine-annealed learning rate.
         """
-        if not pairs or steps <= 0:
-            return []
-        import math
-        import random
+        from rgtools.models.warmup import warm_up
 
-        from rgtools import progress
-
-        rng = random.Random(seed)
-        params = [p for p in self.parameters() if p.requires_grad]
-        optimizer = torch.optim.Adam(params, lr=lr)
-        losses: list[float] = []
         was_training = self.training
         self.train()
-        for step in progress.track(range(steps), "reasoner warm-up", unit="step"):
-            for group in optimizer.param_groups:
-                group["lr"] = lr * 0.5 * (1.0 + math.cos(math.pi * step / steps))
-            chosen = [pairs[rng.randrange(len(pairs))] for _ in range(batch_size)]
-            loss, _ = self.teacher_forced({"instruction": [c[0] for c in chosen],
-                                           "target_name": [c[1] for c in chosen]})
-            optimizer.zero_grad(set_to_none=True)
-            loss.backward()
-            optimizer.step()
-            losses.append(float(loss.detach()))
+        losses = warm_up(lambda batch: self.teacher_forced(batch)[0], [p for p in self.parameters() if p.requires_grad],
+                         pairs, steps, lr=lr, batch_size=batch_size, seed=seed, label="reasoner warm-up")
         self.train(was_training)
         return losses
 

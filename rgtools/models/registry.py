@@ -158,29 +158,13 @@ class TextGRConvNet(GraspModel):
         with a cosine-annealed learning rate. Returns the per-step losses."""
         if not self.cfg.name_weight:
             raise ConfigError("--text-warmup-steps trains text-grconvnet's name classifier: give --name-weight too")
-        pairs = [p for p in pairs if p[1] in self._name_index]
-        if not pairs or steps <= 0:
-            return []
-        import math
-        import random
+        from rgtools.models.warmup import warm_up
 
-        from rgtools import progress
+        def name_loss(batch: dict) -> torch.Tensor:
+            return self.auxiliary_losses(batch, None, self.target_feature(batch, train=True)[0], 0)["name"][1]
 
-        rng = random.Random(seed)
-        params = list(self.project.parameters()) + list(self.name_head.parameters())
-        optimizer = torch.optim.Adam(params, lr=lr)
-        losses: list[float] = []
-        for step in progress.track(range(steps), "text warm-up", unit="step"):
-            for group in optimizer.param_groups:
-                group["lr"] = lr * 0.5 * (1.0 + math.cos(math.pi * step / steps))
-            chosen = [pairs[rng.randrange(len(pairs))] for _ in range(batch_size)]
-            batch = {"instruction": [c[0] for c in chosen], "target_name": [c[1] for c in chosen]}
-            _, loss = self.auxiliary_losses(batch, None, self.target_feature(batch, train=True)[0], 0)["name"]
-            optimizer.zero_grad(set_to_none=True)
-            loss.backward()
-            optimizer.step()
-            losses.append(float(loss.detach()))
-        return losses
+        return warm_up(name_loss, [*self.project.parameters(), *self.name_head.parameters()],
+                       [p for p in pairs if p[1] in self._name_index], steps, lr=lr, batch_size=batch_size, seed=seed)
 
     def auxiliary_losses(self, batch: dict, features: torch.Tensor, f: torch.Tensor | None, epoch: int
                          ) -> dict[str, tuple[float, torch.Tensor]]:
