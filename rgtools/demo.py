@@ -251,7 +251,7 @@ def run_demo(cfg: DemoConfig) -> DemoResult:
                                 relevance_weight=cfg.relevance_weight,
                                 key_coords=cfg.key_coords and name in ("text-grconvnet", "reasoning-grconvnet"),
                                 verify_names=cfg.verify_names if name == "reasoning-grconvnet" else 0,
-                name_weight=cfg.name_weight if name == "text-grconvnet" else 0.0)
+                                name_weight=cfg.name_weight if name == "text-grconvnet" else 0.0)
             warm_up = name == "reasoning-grconvnet" or (name == "text-grconvnet" and cfg.name_weight > 0)
             result = train.train(train.TrainConfig(
                 data=str(shards), model=model, out=str(out / "runs" / run_name), epochs=cfg.epochs,

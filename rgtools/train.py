@@ -388,7 +388,7 @@ def _train(cfg: TrainConfig, *, dataset=None, collate=None) -> TrainResult:
         losses = model.warm_up_text(pairs, cfg.text_warmup_steps, lr=cfg.lr, seed=cfg.seed)
         history["warmup"] = {"pairs": len(pairs), "steps": len(losses), "first_loss": losses[0] if losses else None,
                              "final_loss": float(np.mean(losses[-20:])) if losses else None}
-        log.info("text warm-up: %d steps on %d pairs, text loss %.3f → %.3f", len(losses), len(pairs),
+        log.info("text warm-up: %d steps on %d pairs, loss %.3f → %.3f", len(losses), len(pairs),
                  losses[0] if losses else float("nan"), history["warmup"]["final_loss"] or float("nan"))
     instruct = None
     if cfg.instruct_json:

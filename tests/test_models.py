@@ -686,6 +686,14 @@ def test_text_name_loss_classifies_the_target_from_the_fused_feature(batch):
         build_model(ModelConfig(name="text-grconvnet", name_weight=1.0))  # no names to classify into
 
 
+def test_text_warm_up_refuses_pairs_that_name_no_known_target():
+    model = build_model(ModelConfig(name="text-grconvnet", image_size=32, channels=4, feature_dim=8, name_weight=1.0,
+                                    target_names=["mug", "knife"]))
+    with pytest.raises(ConfigError, match="none of the 2 .* pairs"):
+        model.warm_up_text([("pour me tea", "teapot"), ("open the door", "door handle")], 5, lr=1e-2)
+    assert model.warm_up_text([], 5, lr=1e-2) == []
+
+
 def test_text_name_loss_gathers_every_wording_of_a_target():
     # two wordings per target, implicit ones sharing no words with the name: trained on the name loss alone,
     # f of two wordings of one target must end closer than f of two targets.

@@ -163,8 +163,12 @@ class TextGRConvNet(GraspModel):
         def name_loss(batch: dict) -> torch.Tensor:
             return self.auxiliary_losses(batch, None, self.target_feature(batch, train=True)[0], 0)["name"][1]
 
-        return warm_up(name_loss, [*self.project.parameters(), *self.name_head.parameters()],
-                       [p for p in pairs if p[1] in self._name_index], steps, lr=lr, batch_size=batch_size, seed=seed)
+        known = [p for p in pairs if p[1] in self._name_index]
+        if pairs and not known:
+            raise ConfigError(f"--text-warmup-steps: none of the {len(pairs)} (instruction, target name) pairs names a "
+                              f"target of --target-names (e.g. {pairs[0][1]!r}); the export and the names disagree")
+        return warm_up(name_loss, [*self.project.parameters(), *self.name_head.parameters()], known, steps, lr=lr,
+                       batch_size=batch_size, seed=seed)
 
     def auxiliary_losses(self, batch: dict, features: torch.Tensor, f: torch.Tensor | None, epoch: int
                          ) -> dict[str, tuple[float, torch.Tensor]]:
