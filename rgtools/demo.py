@@ -96,6 +96,9 @@ class DemoConfig:
     """λr of the relevance-map loss (``--fusion attention`` or ``gated``; docs/models.md)."""
     key_coords: bool = False
     """The relevance key also reads each cell's position (``--fusion attention`` or ``gated``; docs/models.md)."""
+    key_features: Literal["deep", "local"] = "deep"
+    """What the relevance key reads: res5's features or conv3's local ones (``--fusion attention`` or ``gated``;
+    docs/models.md)."""
     verify_names: int = 0
     """The reasoning model checks its K most likely names against the image (``--fusion attention`` or
     ``gated``; 0: off; docs/models.md)."""
@@ -138,7 +141,7 @@ class DemoConfig:
         from rgtools.models.config import ModelConfig  # the model options' own checks, before any stage runs
 
         ModelConfig(name="text-grconvnet", fusion=self.fusion, relevance_weight=self.relevance_weight,
-                    key_coords=self.key_coords, name_weight=self.name_weight).validate()
+                    key_coords=self.key_coords, key_features=self.key_features, name_weight=self.name_weight).validate()
         ModelConfig(name="reasoning-grconvnet", fusion=self.fusion, verify_names=self.verify_names).validate()
 
     @property
@@ -250,6 +253,8 @@ def run_demo(cfg: DemoConfig) -> DemoResult:
                                 use_depth=depth, quality_weight=cfg.quality_weight, fusion=cfg.fusion,
                                 relevance_weight=cfg.relevance_weight,
                                 key_coords=cfg.key_coords and name in ("text-grconvnet", "reasoning-grconvnet"),
+                                key_features=cfg.key_features if name in ("text-grconvnet", "reasoning-grconvnet")
+                                else "deep",
                                 verify_names=cfg.verify_names if name == "reasoning-grconvnet" else 0,
                                 name_weight=cfg.name_weight if name == "text-grconvnet" else 0.0)
             warm_up = name == "reasoning-grconvnet" or (name == "text-grconvnet" and cfg.name_weight > 0)

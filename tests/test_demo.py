@@ -96,7 +96,8 @@ def test_demo_checks_the_relevance_weight_against_the_fusion_before_any_stage():
     with pytest.raises(ConfigError, match="--relevance-weight"):
         DemoConfig(models=("text-grconvnet",), relevance_weight=0.1).validate()  # concat has no relevance map
     DemoConfig(models=("text-grconvnet",), fusion="gated", relevance_weight=0.1).validate()
-    for flag, bad in (("--key-coords", {"key_coords": True}), ("--verify-names", {"verify_names": 6})):
+    for flag, bad in (("--key-coords", {"key_coords": True}), ("--key-features", {"key_features": "local"}),
+                      ("--verify-names", {"verify_names": 6})):
         with pytest.raises(ConfigError, match=flag):
             DemoConfig(**bad).validate()  # concat again
         DemoConfig(fusion="gated", **bad).validate()

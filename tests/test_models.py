@@ -116,12 +116,45 @@ def test_key_coords_let_the_target_feature_place_the_relevance_map():
         ModelConfig(name="text-grconvnet", fusion="concat", key_coords=True).validate()
 
 
-@pytest.mark.parametrize("key_coords", [False, True])
+def test_a_local_key_reads_only_what_lies_near_its_cell():
+    # key_features="local": the relevance logit of a cell depends on conv3's 18 px window around it, not on the
+    # rest of the crop, while res5's cells see about 100 px
+    torch.manual_seed(0)
+    image = torch.rand(1, 3, 64, 64)
+    far = image.clone()
+    far[:, :, :8, :8] = 1 - far[:, :, :8, :8]  # the top-left corner changes; cell (8, 8) covers px 32–35
+    f = torch.randn(1, 6)
+    changes = {}
+    for key_features in ("deep", "local"):
+        torch.manual_seed(1)
+        net = GRConvNet(3, 2, cond_dim=6, fusion="gated", key_features=key_features).eval()
+        with torch.no_grad():
+            logits = [net.decode_with_relevance(net.encode(x), f)[1][0, 0] for x in (image, far)]
+        changes[key_features] = (logits[0] - logits[1]).abs()
+    assert float(changes["local"][8:, 8:].max()) == 0.0 and float(changes["local"][0, 0]) > 0
+    assert float(changes["deep"][8, 8]) > 0
+    local = GRConvNet(3, 2, cond_dim=6, fusion="gated", key_features="local").eval()
+    features = local.encode(image)
+    assert features.shape == (1, 16, 16, 16)  # res5's 4C channels, then conv3's 4C
+    shuffled = torch.cat([torch.randn(1, 8, 16, 16), features[:, 8:]], dim=1)
+    with torch.no_grad():  # the key ignores res5; the decoder reads it
+        (maps_a, logits_a), (maps_b, logits_b) = (local.decode_with_relevance(x, f) for x in (features, shuffled))
+    assert torch.equal(logits_a, logits_b) and not torch.allclose(maps_a, maps_b)
+    old = ModelConfig(name="text-grconvnet", fusion="gated").to_dict()
+    del old["key_features"]
+    assert ModelConfig.from_dict(old).key_features == "deep"  # checkpoints saved before the option
+    with pytest.raises(ConfigError, match="--key-features"):
+        ModelConfig(name="text-grconvnet", fusion="concat", key_features="local").validate()
+    with pytest.raises(ConfigError, match="--key-features: expected deep or local"):
+        ModelConfig(name="text-grconvnet", fusion="gated", key_features="shallow").validate()
+
+
+@pytest.mark.parametrize("key_coords,key_features", [(False, "deep"), (True, "deep"), (True, "local")])
 @pytest.mark.parametrize("fusion", ["attention", "gated"])
 @pytest.mark.parametrize("name", ["text-grconvnet", "reasoning-grconvnet"])
-def test_attention_fusion_models_train_and_round_trip(name, fusion, key_coords, batch):
+def test_attention_fusion_models_train_and_round_trip(name, fusion, key_coords, key_features, batch):
     cfg = ModelConfig(name=name, image_size=32, channels=4, feature_dim=8, fusion=fusion, decoder_hidden=16,
-                      key_coords=key_coords)
+                      key_coords=key_coords, key_features=key_features)
     model = build_model(cfg)
     assert model.grasp.key.in_channels == 4 * 4 + 5 * key_coords
     loss, _ = model.training_loss(batch, 0)

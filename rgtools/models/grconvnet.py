@@ -9,7 +9,8 @@ Layers (C = ``channels``, input S×S, S divisible by 4)::
     [fusion: f (B, D) tiled to D × S/4 × S/4 and concatenated → (4C + D) channels;
      ``fusion="attention"``: also a relevance map a = σ(⟨K(x), f⟩ / √D) per cell, the features gated by it
      and a appended → (4C + D + 1) channels; ``fusion="gated"``: as attention, and the quality map
-     multiplied by a bilinearly upsampled to S × S; ``key_coords``: K also reads each cell's x, y, x², y², xy]
+     multiplied by a bilinearly upsampled to S × S; ``key_coords``: K also reads each cell's x, y, x², y², xy;
+     ``key_features="local"``: K reads conv3's output (receptive field 18 px) instead of res5's]
     conv4  ConvT 4×4 s2 p1 op1 (4C + D → 2C) + BN + ReLU
     conv5  ConvT 4×4 s2 p2 op1 (2C → C) + BN + ReLU
     conv6  ConvT 9×9 s1 p4 (C → C)
@@ -26,7 +27,11 @@ decoder's ReLUs, which the demo's 1,200 CPU steps do poorly (docs/models.md). Wi
 also reads the cell's position through x, y and their second-order terms, so the logit can hold a quadratic
 in position: a query that carries *where* the target is (the image-aware reasoner's h_avg attended to
 positioned image cells) can make a bump there, which a key of translation-equivariant features alone
-cannot. The image features are **not** detached, so the grasp loss trains the encoder too (LGD's
+cannot. With ``key_features="local"`` the key reads conv3's output, whose cells see 18 × 18 px, instead of
+res5's, whose cells see about 100 px, most of a 128 px crop: a key that sees the whole scene can find the
+target in a training scene by its context (what lies around it, where) and at this budget often does, which
+does not carry over to a new scene; a key of local appearance has to say what the cell itself looks like.
+The image features are **not** detached, so the grasp loss trains the encoder too (LGD's
 ``.detach()`` is a bug we do not copy).
 """
 
@@ -72,10 +77,13 @@ class GRConvNet(nn.Module):
         How f enters: tiled and concatenated (the paper), or also as a per-cell relevance map (above).
     key_coords : bool
         The relevance key also reads the cell's position (:func:`cell_coordinates`); attention and gated only.
+    key_features : ``"deep"`` or ``"local"``
+        What the relevance key reads: res5's output, or conv3's (local appearance); attention and gated only.
+        With ``"local"``, :meth:`encode` appends conv3's 4C channels to res5's, and the decoder reads the first 4C.
     """
 
     def __init__(self, in_channels: int = 3, channels: int = 32, dropout: float = 0.0, cond_dim: int = 0,
-                 fusion: str = "concat", key_coords: bool = False):
+                 fusion: str = "concat", key_coords: bool = False, key_features: str = "deep"):
         super().__init__()
         if fusion not in FUSIONS:
             raise ValueError(f"fusion must be one of {FUSIONS}, got {fusion!r}")
@@ -84,6 +92,10 @@ class GRConvNet(nn.Module):
         self.attend = bool(cond_dim) and fusion in ("attention", "gated")
         self.gate = bool(cond_dim) and fusion == "gated"
         self.key_coords = self.attend and key_coords
+        if key_features not in ("deep", "local"):
+            raise ValueError(f"key_features must be 'deep' or 'local', got {key_features!r}")
+        self.key_local = self.attend and key_features == "local"
+        self.visual_channels = 4 * c
         self.key = nn.Conv2d(4 * c + len(COORDINATE_TERMS) * self.key_coords, cond_dim, 1) if self.attend else None
         self.conv1 = nn.Sequential(nn.Conv2d(in_channels, c, 9, padding=4), nn.BatchNorm2d(c), nn.ReLU())
         self.conv2 = nn.Sequential(nn.Conv2d(c, 2 * c, 4, stride=2, padding=1), nn.BatchNorm2d(2 * c), nn.ReLU())
@@ -104,8 +116,11 @@ class GRConvNet(nn.Module):
                 nn.init.xavier_uniform_(m.weight, gain=1)
 
     def encode(self, x: torch.Tensor) -> torch.Tensor:
-        """(B, in, S, S) → visual features after res5, (B, 4C, S/4, S/4)."""
-        return self.res(self.conv3(self.conv2(self.conv1(x))))
+        """(B, in, S, S) → visual features after res5, (B, 4C, S/4, S/4); with ``key_features="local"`` conv3's
+        output follows as 4C more channels, (B, 8C, S/4, S/4), for the relevance key."""
+        local = self.conv3(self.conv2(self.conv1(x)))
+        deep = self.res(local)
+        return torch.cat([deep, local], dim=1) if self.key_local else deep
 
     def decode(self, features: torch.Tensor, cond: torch.Tensor | None = None) -> torch.Tensor:
         """Fuse ``cond`` (B, D) by tiling + concatenation, upsample to the four maps (B, 4, S, S)."""
@@ -126,7 +141,8 @@ class GRConvNet(nn.Module):
             if self.attend:
                 logits = self.relevance_logits(features, cond[:, None])
                 relevance = torch.sigmoid(logits)
-                features = torch.cat([features * relevance, tiled, relevance], dim=1)
+                deep = features[:, :self.visual_channels]
+                features = torch.cat([deep * relevance, tiled, relevance], dim=1)
             else:
                 features = torch.cat([features, tiled], dim=1)
         x = _stride1_transposed(self.conv6, self.conv5(self.conv4(features)))
@@ -145,8 +161,8 @@ class GRConvNet(nn.Module):
 
         Parameters
         ----------
-        features : (B, 4C, h, w)
-            Visual features after res5 (:meth:`encode`).
+        features : (B, 4C, h, w), or (B, 8C, h, w) with ``key_features="local"``
+            The visual features of :meth:`encode`.
         conds : (B, N, D)
             N target features per sample (N = 1 in :meth:`decode`; the candidate names' features when
             :class:`rgtools.models.registry.ReasoningGRConvNet` verifies names).
@@ -157,10 +173,10 @@ class GRConvNet(nn.Module):
         """
         if not self.attend:
             raise ValueError("only the attention and gated fusions have a relevance map")
-        keyed = features
+        keyed = features[:, self.visual_channels:] if self.key_local else features
         if self.key_coords:
             coords = cell_coordinates(features.shape[2], features.shape[3], features.device, features.dtype)
-            keyed = torch.cat([features, coords.expand(features.shape[0], -1, -1, -1)], dim=1)
+            keyed = torch.cat([keyed, coords.expand(features.shape[0], -1, -1, -1)], dim=1)
         return torch.einsum("bdhw,bnd->bnhw", self.key(keyed), conds.to(features.dtype)) / self.cond_dim ** 0.5
 
 

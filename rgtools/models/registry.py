@@ -54,7 +54,7 @@ class GraspModel(nn.Module):
         super().__init__()
         self.cfg = cfg
         self.grasp = GRConvNet(cfg.in_channels, cfg.channels, cfg.dropout, cond_dim, cfg.fusion,
-                               cfg.key_coords)
+                               cfg.key_coords, cfg.key_features)
 
     def grasp_input(self, batch: dict) -> torch.Tensor:
         return prepare_input(batch["rgb"] if self.cfg.use_rgb else None,
