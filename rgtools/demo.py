@@ -96,9 +96,9 @@ class DemoConfig:
     """λr of the relevance-map loss (``--fusion attention`` or ``gated``; docs/models.md)."""
     key_coords: bool = False
     """The relevance key also reads each cell's position (``--fusion attention`` or ``gated``; docs/models.md)."""
-    key_features: Literal["deep", "local"] = "deep"
-    """What the relevance key reads: res5's features or conv3's local ones (``--fusion attention`` or ``gated``;
-    docs/models.md)."""
+    key_features: Literal["deep", "middle", "local"] = "deep"
+    """What the relevance key reads: res5's features, res2's or conv3's local ones (``--fusion attention`` or
+    ``gated``; docs/models.md)."""
     verify_names: int = 0
     """The reasoning model checks its K most likely names against the image (``--fusion attention`` or
     ``gated``; 0: off; docs/models.md)."""

@@ -125,7 +125,7 @@ def test_a_local_key_reads_only_what_lies_near_its_cell():
     far[:, :, :8, :8] = 1 - far[:, :, :8, :8]  # the top-left corner changes; cell (8, 8) covers px 32–35
     f = torch.randn(1, 6)
     changes = {}
-    for key_features in ("deep", "local"):
+    for key_features in ("deep", "middle", "local"):
         torch.manual_seed(1)
         net = GRConvNet(3, 2, cond_dim=6, fusion="gated", key_features=key_features).eval()
         with torch.no_grad():
@@ -133,6 +133,7 @@ def test_a_local_key_reads_only_what_lies_near_its_cell():
         changes[key_features] = (logits[0] - logits[1]).abs()
     assert float(changes["local"][8:, 8:].max()) == 0.0 and float(changes["local"][0, 0]) > 0
     assert float(changes["deep"][8, 8]) > 0
+    assert float(changes["middle"][12:, 12:].max()) == 0.0 and float(changes["middle"][5, 5]) > 0  # 50 px
     local = GRConvNet(3, 2, cond_dim=6, fusion="gated", key_features="local").eval()
     features = local.encode(image)
     assert features.shape == (1, 16, 16, 16)  # res5's 4C channels, then conv3's 4C
@@ -145,11 +146,12 @@ def test_a_local_key_reads_only_what_lies_near_its_cell():
     assert ModelConfig.from_dict(old).key_features == "deep"  # checkpoints saved before the option
     with pytest.raises(ConfigError, match="--key-features"):
         ModelConfig(name="text-grconvnet", fusion="concat", key_features="local").validate()
-    with pytest.raises(ConfigError, match="--key-features: expected deep or local"):
+    with pytest.raises(ConfigError, match="--key-features: expected deep, middle or local"):
         ModelConfig(name="text-grconvnet", fusion="gated", key_features="shallow").validate()
 
 
-@pytest.mark.parametrize("key_coords,key_features", [(False, "deep"), (True, "deep"), (True, "local")])
+@pytest.mark.parametrize("key_coords,key_features", [(False, "deep"), (True, "deep"), (True, "local"),
+                                                     (False, "middle")])
 @pytest.mark.parametrize("fusion", ["attention", "gated"])
 @pytest.mark.parametrize("name", ["text-grconvnet", "reasoning-grconvnet"])
 def test_attention_fusion_models_train_and_round_trip(name, fusion, key_coords, key_features, batch):

@@ -69,11 +69,11 @@ class ModelConfig:
     """``attention`` and ``gated`` fusions: the relevance key also reads each cell's position (x, y and their
     second-order terms, :func:`rgtools.models.grconvnet.cell_coordinates`), so a target feature that carries
     where the target is can place the map there (not the paper's)."""
-    key_features: Literal["deep", "local"] = "deep"
+    key_features: Literal["deep", "middle", "local"] = "deep"
     """``attention`` and ``gated`` fusions: what the relevance key reads, GR-ConvNet's features after res5
-    (``deep``, cells that see most of the crop) or after conv3 (``local``, cells that see 18 px of it), so that
-    the key must recognise the target by its own appearance rather than by the scene around it (not the
-    paper's; docs/models.md)."""
+    (``deep``, cells that see 98 px, most of a 128 px crop), after res2 (``middle``, 50 px) or after conv3
+    (``local``, 18 px), so that the key must recognise the target by its own appearance rather than by the
+    scene around it (not the paper's; docs/models.md)."""
     relevance_weight: float = 0.0
     """λr, the weight of an auxiliary loss on the relevance map of the ``attention`` and ``gated`` fusions:
     class-balanced binary cross-entropy against the cells the target's mask touches
@@ -170,10 +170,10 @@ class ModelConfig:
         if self.key_coords and self.fusion == "concat":
             raise ConfigError("--key-coords gives the relevance key the cells' positions, and --fusion concat has "
                               "no relevance map: use --fusion attention or gated")
-        if self.key_features not in ("deep", "local"):
-            raise ConfigError(f"--key-features: expected deep or local, got {self.key_features!r}")
-        if self.key_features == "local" and self.fusion == "concat":
-            raise ConfigError("--key-features local chooses what the relevance key reads, and --fusion concat has "
+        if self.key_features not in ("deep", "middle", "local"):
+            raise ConfigError(f"--key-features: expected deep, middle or local, got {self.key_features!r}")
+        if self.key_features != "deep" and self.fusion == "concat":
+            raise ConfigError(f"--key-features {self.key_features} chooses what the relevance key reads, and --fusion concat has "
                               "no relevance map: use --fusion attention or gated")
         if not isinstance(self.verify_names, int) or self.verify_names < 0 or self.verify_names == 1:
             raise ConfigError(f"--verify-names: expected 0 (off) or a candidate count ≥ 2, got {self.verify_names!r}")

@@ -10,7 +10,8 @@ Layers (C = ``channels``, input S×S, S divisible by 4)::
      ``fusion="attention"``: also a relevance map a = σ(⟨K(x), f⟩ / √D) per cell, the features gated by it
      and a appended → (4C + D + 1) channels; ``fusion="gated"``: as attention, and the quality map
      multiplied by a bilinearly upsampled to S × S; ``key_coords``: K also reads each cell's x, y, x², y², xy;
-     ``key_features="local"``: K reads conv3's output (receptive field 18 px) instead of res5's]
+     ``key_features``: K reads conv3's output (``local``, receptive field 18 px) or res2's (``middle``, 50 px)
+     instead of res5's (``deep``, 98 px)]
     conv4  ConvT 4×4 s2 p1 op1 (4C + D → 2C) + BN + ReLU
     conv5  ConvT 4×4 s2 p2 op1 (2C → C) + BN + ReLU
     conv6  ConvT 9×9 s1 p4 (C → C)
@@ -28,7 +29,7 @@ also reads the cell's position through x, y and their second-order terms, so the
 in position: a query that carries *where* the target is (the image-aware reasoner's h_avg attended to
 positioned image cells) can make a bump there, which a key of translation-equivariant features alone
 cannot. With ``key_features="local"`` the key reads conv3's output, whose cells see 18 × 18 px, instead of
-res5's, whose cells see about 100 px, most of a 128 px crop: a key that sees the whole scene can find the
+res5's, whose cells see 98 px, most of a 128 px crop (``"middle"``: res2's, 50 px): a key that sees the whole scene can find the
 target in a training scene by its context (what lies around it, where) and at this budget often does, which
 does not carry over to a new scene; a key of local appearance has to say what the cell itself looks like.
 The image features are **not** detached, so the grasp loss trains the encoder too (LGD's
@@ -77,9 +78,10 @@ class GRConvNet(nn.Module):
         How f enters: tiled and concatenated (the paper), or also as a per-cell relevance map (above).
     key_coords : bool
         The relevance key also reads the cell's position (:func:`cell_coordinates`); attention and gated only.
-    key_features : ``"deep"`` or ``"local"``
-        What the relevance key reads: res5's output, or conv3's (local appearance); attention and gated only.
-        With ``"local"``, :meth:`encode` appends conv3's 4C channels to res5's, and the decoder reads the first 4C.
+    key_features : ``"deep"``, ``"middle"`` or ``"local"``
+        What the relevance key reads: res5's output, res2's, or conv3's (local appearance); attention and gated
+        only. With ``"middle"`` or ``"local"``, :meth:`encode` appends those 4C channels to res5's, and the decoder
+        reads the first 4C.
     """
 
     def __init__(self, in_channels: int = 3, channels: int = 32, dropout: float = 0.0, cond_dim: int = 0,
@@ -92,9 +94,10 @@ class GRConvNet(nn.Module):
         self.attend = bool(cond_dim) and fusion in ("attention", "gated")
         self.gate = bool(cond_dim) and fusion == "gated"
         self.key_coords = self.attend and key_coords
-        if key_features not in ("deep", "local"):
-            raise ValueError(f"key_features must be 'deep' or 'local', got {key_features!r}")
-        self.key_local = self.attend and key_features == "local"
+        if key_features not in KEY_BLOCKS:
+            raise ValueError(f"key_features must be one of {tuple(KEY_BLOCKS)}, got {key_features!r}")
+        self.key_local = self.attend and key_features != "deep"
+        self.key_blocks = KEY_BLOCKS[key_features]
         self.visual_channels = 4 * c
         self.key = nn.Conv2d(4 * c + len(COORDINATE_TERMS) * self.key_coords, cond_dim, 1) if self.attend else None
         self.conv1 = nn.Sequential(nn.Conv2d(in_channels, c, 9, padding=4), nn.BatchNorm2d(c), nn.ReLU())
@@ -116,10 +119,11 @@ class GRConvNet(nn.Module):
                 nn.init.xavier_uniform_(m.weight, gain=1)
 
     def encode(self, x: torch.Tensor) -> torch.Tensor:
-        """(B, in, S, S) → visual features after res5, (B, 4C, S/4, S/4); with ``key_features="local"`` conv3's
-        output follows as 4C more channels, (B, 8C, S/4, S/4), for the relevance key."""
-        local = self.conv3(self.conv2(self.conv1(x)))
-        deep = self.res(local)
+        """(B, in, S, S) → visual features after res5, (B, 4C, S/4, S/4); with ``key_features`` ``"local"`` or
+        ``"middle"``, conv3's or res2's output follows as 4C more channels, (B, 8C, S/4, S/4), for the relevance
+        key."""
+        local = self.res[:self.key_blocks](self.conv3(self.conv2(self.conv1(x))))
+        deep = self.res[self.key_blocks:](local)
         return torch.cat([deep, local], dim=1) if self.key_local else deep
 
     def decode(self, features: torch.Tensor, cond: torch.Tensor | None = None) -> torch.Tensor:
@@ -161,7 +165,7 @@ class GRConvNet(nn.Module):
 
         Parameters
         ----------
-        features : (B, 4C, h, w), or (B, 8C, h, w) with ``key_features="local"``
+        features : (B, 4C, h, w), or (B, 8C, h, w) with ``key_features`` ``"local"`` or ``"middle"``
             The visual features of :meth:`encode`.
         conds : (B, N, D)
             N target features per sample (N = 1 in :meth:`decode`; the candidate names' features when
@@ -179,6 +183,9 @@ class GRConvNet(nn.Module):
             keyed = torch.cat([keyed, coords.expand(features.shape[0], -1, -1, -1)], dim=1)
         return torch.einsum("bdhw,bnd->bnhw", self.key(keyed), conds.to(features.dtype)) / self.cond_dim ** 0.5
 
+
+#: ``key_features`` → how many residual blocks the relevance key's features have passed (res5: all five).
+KEY_BLOCKS = {"local": 0, "middle": 2, "deep": 5}
 
 #: The position terms :func:`cell_coordinates` gives the relevance key, in channel order.
 COORDINATE_TERMS = ("x", "y", "x²", "y²", "xy")
