@@ -29,9 +29,10 @@ also reads the cell's position through x, y and their second-order terms, so the
 in position: a query that carries *where* the target is (the image-aware reasoner's h_avg attended to
 positioned image cells) can make a bump there, which a key of translation-equivariant features alone
 cannot. With ``key_features="local"`` the key reads conv3's output, whose cells see 18 × 18 px, instead of
-res5's, whose cells see 98 px, most of a 128 px crop (``"middle"``: res2's, 50 px): a key that sees the whole scene can find the
-target in a training scene by its context (what lies around it, where) and at this budget often does, which
-does not carry over to a new scene; a key of local appearance has to say what the cell itself looks like.
+res5's, whose cells see 98 px, most of a 128 px crop (``"middle"``: res2's, 50 px). A key that sees the
+whole scene can find the target in a training scene by its context (what lies around it, where), and at
+this budget often does, which does not carry over to a new scene; a key of local appearance has to say what
+the cell itself looks like.
 The image features are **not** detached, so the grasp loss trains the encoder too (LGD's
 ``.detach()`` is a bug we do not copy).
 """
@@ -122,9 +123,9 @@ class GRConvNet(nn.Module):
         """(B, in, S, S) → visual features after res5, (B, 4C, S/4, S/4); with ``key_features`` ``"local"`` or
         ``"middle"``, conv3's or res2's output follows as 4C more channels, (B, 8C, S/4, S/4), for the relevance
         key."""
-        local = self.res[:self.key_blocks](self.conv3(self.conv2(self.conv1(x))))
-        deep = self.res[self.key_blocks:](local)
-        return torch.cat([deep, local], dim=1) if self.key_local else deep
+        shallow = self.res[:self.key_blocks](self.conv3(self.conv2(self.conv1(x))))
+        deep = self.res[self.key_blocks:](shallow)
+        return torch.cat([deep, shallow], dim=1) if self.key_local else deep
 
     def decode(self, features: torch.Tensor, cond: torch.Tensor | None = None) -> torch.Tensor:
         """Fuse ``cond`` (B, D) by tiling + concatenation, upsample to the four maps (B, 4, S, S)."""

@@ -92,8 +92,8 @@ class GraspModel(nn.Module):
 
     def auxiliary_losses(self, batch: dict, features: torch.Tensor, f: torch.Tensor | None, epoch: int
                          ) -> dict[str, tuple[float, torch.Tensor]]:
-        """Extra training losses on the visual features (B, 4C, h, w) and the fused feature: {name: (weight,
-        loss)}. None here; the reasoning model's name verifier adds one."""
+        """Extra training losses on the visual features (:meth:`GRConvNet.encode`) and the fused feature:
+        {name: (weight, loss)}. None here; the reasoning model's name verifier adds one."""
         return {}
 
     def forward(self, batch: dict, epoch: int = 0) -> tuple[torch.Tensor, dict[str, float]]:
