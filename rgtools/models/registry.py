@@ -251,7 +251,11 @@ class ReasoningGRConvNet(GraspModel):
         each name is in view (B, N), the largest cell of its relevance map over the visual features. (A presence
         key of its own, apart from the fusion's, was measured and scored lower: docs/models.md.)"""
         f = self.project(h.float())
-        return f, self.grasp.relevance_logits(features, f).flatten(2).amax(2)
+        return f, self.presence(features, f)
+
+    def presence(self, features: torch.Tensor, f: torch.Tensor) -> torch.Tensor:
+        """Presence logits (B, N) of N fused features f (B, N, D): the largest cell of each one's relevance map."""
+        return self.grasp.relevance_logits(features, f).flatten(2).amax(2)
 
     def look_alikes(self, batch: dict, count: int) -> list[list[str]] | None:
         """``count`` negatives per sample for the verifier: names of ``cfg.target_names`` that are not in the frame
@@ -290,7 +294,7 @@ class ReasoningGRConvNet(GraspModel):
         with torch.set_grad_enabled(torch.is_grad_enabled() and epoch < self.freeze_epoch):
             h = self.reasoner.answer_states(batch, negatives)
         _, absent = self.presence_logits(features, h)
-        present = self.grasp.relevance_logits(features, f[:, None]).flatten(2).amax(2)
+        present = self.presence(features, f[:, None])
         logits = torch.cat([present, absent], dim=1)
         labels = torch.zeros_like(logits)
         labels[:, 0] = 1.0
